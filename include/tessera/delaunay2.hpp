@@ -64,7 +64,11 @@ public:
   Delaunay2() = default;
   // Builds the triangulation of interleaved coordinates x0, y0, x1, y1, ...
   // Throws InputError if a coordinate is not finite or the data leave the kernel's range.
+  // The object keeps a copy of the coordinates (points()).
   explicit Delaunay2(std::span<const double> xy, const Delaunay2Options& options = {});
+  // The same without the copy: the object takes the vector over (moved from only if the
+  // construction succeeds; on an InputError it is left as it was).
+  explicit Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options = {});
   // The same from separate x and y arrays of equal length.
   Delaunay2(std::span<const double> x, std::span<const double> y,
             const Delaunay2Options& options = {});
@@ -146,7 +150,7 @@ private:
   // Removes vertex v from a two-dimensional triangulation (vertex_of_input already updated).
   void remove_vertex(std::uint32_t v);
   // This object becomes the triangulation of a few distinct points (a removed vertex's
-  // link), without the checks and the spatial sort of a full build; no coordinates kept.
+  // link), without the checks and the spatial sort of a full build.
   void triangulate_small(std::span<const double> xy);
   // Range of the coordinates so far (for the range check of inserted points).
   void track_magnitudes(std::span<const double> xy);

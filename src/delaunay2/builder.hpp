@@ -14,13 +14,15 @@
 
 namespace tessera {
 
-// The builder works on vertices numbered in insertion order, with their coordinates
-// copied in that order: consecutive insertions then touch neighbouring memory, which is
-// what makes a spatial order pay off beyond the cache sizes. Its result is renumbered to
-// input indices at the end (the perturbation is lexicographic, so numbering is free).
+// The builder works on vertices numbered in insertion order, with the coordinates
+// rearranged in place into that order: consecutive insertions then touch neighbouring
+// memory, which is what makes a spatial order pay off beyond the cache sizes. At the end
+// the triangles are renumbered to input indices and the coordinates put back (the
+// perturbation is lexicographic, so numbering is free). Rearranging in place rather than
+// copying keeps the peak memory of a build one coordinate array lower.
 //
 // After construction the same machinery serves the dynamic operations, with vertices
-// numbered by input index and the object's own coordinates (the second constructor).
+// numbered by input index (the second constructor).
 // The triangle containing p (closed), or an infinite triangle whose hull edge p is strictly
 // beyond: walks from t across edges that separate it from p. `coords` holds the points of
 // the vertex numbers used in tri.
@@ -32,13 +34,13 @@ inline std::uint32_t next3(std::uint32_t i) { return i == 2 ? 0 : i + 1; }
 inline std::uint32_t prev3(std::uint32_t i) { return i == 0 ? 2 : i - 1; }
 
 struct Delaunay2Builder {
-  // Bulk construction of every point of xy, in the given order.
-  Delaunay2Builder(Delaunay2& target, std::span<const double> xy,
-                   std::span<const std::uint32_t> insertion_order);
+  // Bulk construction of every point of target.points_, inserted in the given order (a
+  // permutation of the input indices).
+  Delaunay2Builder(Delaunay2& target, std::vector<std::uint32_t> insertion_order);
   // Dynamic use on an existing two-dimensional triangulation.
   explicit Delaunay2Builder(Delaunay2& target);
 
-  // Fills dt: triangles, and vertex_of_input for the duplicates.
+  // Fills dt: triangles, and vertex_of_input (the duplicates merged).
   void build();
 
   static constexpr std::uint32_t kInfinite = Delaunay2::kInfinite;
@@ -46,7 +48,7 @@ struct Delaunay2Builder {
 
   const double* point(std::uint32_t v) const { return coords_ + 2 * std::size_t{v}; }
   std::uint32_t input_of(std::uint32_t v) const {
-    return input_index_.empty() ? v : input_index_[v];
+    return order_.empty() ? v : order_[v];
   }
   bool is_infinite(std::uint32_t t) const {
     const std::uint32_t* c = &dt.tri_[3 * std::size_t{t}];
@@ -74,11 +76,13 @@ struct Delaunay2Builder {
   void merge_duplicate(std::uint32_t v, std::uint32_t w, std::uint32_t t);
 
   Delaunay2& dt;
-  std::span<const std::uint32_t> input_index_;  // bulk: insertion rank -> input index
-  std::unique_ptr<double[]> xy_;                // bulk: coordinates in insertion order
-  const double* coords_ = nullptr;              // xy_, or dt.points_ when dynamic
-  std::vector<std::uint32_t> bulk_representative_;
-  std::vector<std::uint32_t>* representative_;  // duplicates: union-find over vertex numbers
+  std::vector<std::uint32_t> order_;  // bulk: insertion rank -> input index
+  int shift_ = 0;                     // bulk: coordinates scaled by 2^shift_ while building
+  const double* coords_ = nullptr;    // dt.points_
+  struct Merge {
+    std::uint32_t duplicate, vertex;  // bulk: insertion ranks of two equal points
+  };
+  std::vector<Merge> merges_;
   std::ptrdiff_t finite_delta_ = 0;             // finite triangles made minus destroyed
   std::size_t merged_ = 0;                      // insertions that met an equal vertex
   std::vector<std::uint32_t> cavity_;

@@ -36,7 +36,10 @@ Delaunay2::Delaunay2(std::span<const double> x, std::span<const double> y,
         return xy;
       }(), options) {}
 
-Delaunay2::Delaunay2(std::span<const double> xy, const Delaunay2Options& options) {
+Delaunay2::Delaunay2(std::span<const double> xy, const Delaunay2Options& options)
+    : Delaunay2(std::vector<double>(xy.begin(), xy.end()), options) {}
+
+Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) {
   if (xy.size() % 2 != 0)
     throw InputError("2D points need an even number of coordinates, got " +
                      std::to_string(xy.size()));
@@ -44,72 +47,71 @@ Delaunay2::Delaunay2(std::span<const double> xy, const Delaunay2Options& options
     throw InputError("too many points: " + std::to_string(xy.size() / 2) + " (at most " +
                      std::to_string(kMaxPoints) + ")");
   check_range(xy, 2);
-  track_magnitudes(xy);
-  const std::size_t n = xy.size() / 2;
+  points_ = std::move(xy);
+  track_magnitudes(points_);
+  const std::size_t n = points_.size() / 2;
   live_inputs_ = n;
-  vertex_of_input_.resize(n);
-  std::iota(vertex_of_input_.begin(), vertex_of_input_.end(), 0u);
   if (n == 0) return;
 
-  const std::vector<std::uint32_t> order = brio_order_2d(xy, options.seed);
+  std::vector<std::uint32_t> order = brio_order_2d(points_, options.seed);
   // Dimension: is there a point off the line of the first two distinct points?
-  const double* a = &xy[2 * std::size_t{order[0]}];
+  auto point = [&](std::size_t k) { return &points_[2 * std::size_t{order[k]}]; };
+  const double* a = point(0);
   std::size_t ib = 1;
-  while (ib < n && xy[2 * order[ib]] == a[0] && xy[2 * order[ib] + 1] == a[1]) ++ib;
+  while (ib < n && point(ib)[0] == a[0] && point(ib)[1] == a[1]) ++ib;
   std::size_t ic = ib + 1;
   if (ib < n)
-    while (ic < n && orient2d(a, &xy[2 * order[ib]], &xy[2 * order[ic]]) == 0) ++ic;
+    while (ic < n && orient2d(a, point(ib), point(ic)) == 0) ++ic;
 
-  if (ic >= n || options.algorithm != Delaunay2Algorithm::incremental) {
-    points_.assign(xy.begin(), xy.end());
-    // The distinct points in lexicographic order, duplicates merged onto the first index.
-    // On one line this is the order along the line: the chain of a 1-dimensional result.
-    std::vector<std::uint32_t> sorted(n);
-    std::iota(sorted.begin(), sorted.end(), 0u);
-    std::sort(sorted.begin(), sorted.end(), [&](std::uint32_t i, std::uint32_t j) {
-      if (points_[2 * i] != points_[2 * j]) return points_[2 * i] < points_[2 * j];
-      if (points_[2 * i + 1] != points_[2 * j + 1]) return points_[2 * i + 1] < points_[2 * j + 1];
-      return i < j;
-    });
-    std::vector<std::uint32_t> distinct;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t v = sorted[k];
-      if (!distinct.empty() && points_[2 * distinct.back()] == points_[2 * v] &&
-          points_[2 * distinct.back() + 1] == points_[2 * v + 1]) {
-        vertex_of_input_[v] = distinct.back();
-      } else {
-        distinct.push_back(v);
-      }
-    }
-    vertex_count_ = distinct.size();
-    if (ic >= n) {
-      dimension_ = ib >= n ? 0 : 1;
-      chain_ = std::move(distinct);
-      return;
-    }
+  if (ic < n && options.algorithm == Delaunay2Algorithm::incremental) {
     dimension_ = 2;
-    std::vector<std::uint32_t> triangles;
-    switch (options.algorithm) {
-      case Delaunay2Algorithm::lawson_flip: triangles = detail::delaunay2_lawson_flip(points_, distinct); break;
-      case Delaunay2Algorithm::divide_and_conquer:
-        triangles = detail::delaunay2_divide_and_conquer(points_, distinct);
-        break;
-      case Delaunay2Algorithm::lifting_map: triangles = detail::delaunay2_lifting_map(points_, distinct); break;
-      case Delaunay2Algorithm::incremental: break;
-    }
-    assemble(triangles);
+    Delaunay2Builder(*this, std::move(order)).build();
+    vertex_count_ = 0;
+    for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
+    finite_triangles_ = 0;
+    for (std::size_t t = 0; t < tri_.size() / 3; ++t) finite_triangles_ += is_finite_triangle(&tri_[3 * t]);
     return;
   }
 
+  order = {};
+  vertex_of_input_.resize(n);
+  std::iota(vertex_of_input_.begin(), vertex_of_input_.end(), 0u);
+  // The distinct points in lexicographic order, duplicates merged onto the first index.
+  // On one line this is the order along the line: the chain of a 1-dimensional result.
+  std::vector<std::uint32_t> sorted(n);
+  std::iota(sorted.begin(), sorted.end(), 0u);
+  std::sort(sorted.begin(), sorted.end(), [&](std::uint32_t i, std::uint32_t j) {
+    if (points_[2 * i] != points_[2 * j]) return points_[2 * i] < points_[2 * j];
+    if (points_[2 * i + 1] != points_[2 * j + 1]) return points_[2 * i + 1] < points_[2 * j + 1];
+    return i < j;
+  });
+  std::vector<std::uint32_t> distinct;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t v = sorted[k];
+    if (!distinct.empty() && points_[2 * distinct.back()] == points_[2 * v] &&
+        points_[2 * distinct.back() + 1] == points_[2 * v + 1]) {
+      vertex_of_input_[v] = distinct.back();
+    } else {
+      distinct.push_back(v);
+    }
+  }
+  vertex_count_ = distinct.size();
+  if (ic >= n) {
+    dimension_ = ib >= n ? 0 : 1;
+    chain_ = std::move(distinct);
+    return;
+  }
   dimension_ = 2;
-  // The builder keeps its own copy in insertion order; ours is made after it is gone,
-  // which keeps the peak memory one copy lower.
-  Delaunay2Builder(*this, xy, order).build();
-  points_.assign(xy.begin(), xy.end());
-  vertex_count_ = 0;
-  for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
-  finite_triangles_ = 0;
-  for (std::size_t t = 0; t < tri_.size() / 3; ++t) finite_triangles_ += is_finite_triangle(&tri_[3 * t]);
+  std::vector<std::uint32_t> triangles;
+  switch (options.algorithm) {
+    case Delaunay2Algorithm::lawson_flip: triangles = detail::delaunay2_lawson_flip(points_, distinct); break;
+    case Delaunay2Algorithm::divide_and_conquer:
+      triangles = detail::delaunay2_divide_and_conquer(points_, distinct);
+      break;
+    case Delaunay2Algorithm::lifting_map: triangles = detail::delaunay2_lifting_map(points_, distinct); break;
+    case Delaunay2Algorithm::incremental: break;
+  }
+  assemble(triangles);
 }
 
 std::vector<std::uint32_t> Delaunay2::triangles() const {

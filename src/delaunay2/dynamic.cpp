@@ -8,6 +8,7 @@
 // infinite triangles fill the outer part of the hole.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "builder.hpp"
@@ -49,7 +50,7 @@ void Delaunay2::rebuild_from_live_points() {
       xy.push_back(points_[2 * i + 1]);
     }
   const bool was_dynamic = !vertex_cell_.empty();
-  Delaunay2 sub(xy);
+  Delaunay2 sub(std::move(xy));
   auto global = [&](std::uint32_t v) { return v < kFree ? live[v] : v; };
   tri_.resize(sub.tri_.size());
   std::transform(sub.tri_.begin(), sub.tri_.end(), tri_.begin(), global);
@@ -274,8 +275,7 @@ void Delaunay2::triangulate_small(std::span<const double> xy) {
   in_cavity_.clear();
   chain_.clear();
   vertex_cell_.clear();
-  vertex_of_input_.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) vertex_of_input_[i] = i;
+  points_.assign(xy.begin(), xy.end());
   // Distinct points (a link); collinear ones leave the dimension at 1.
   std::size_t c = 2;
   while (c < n && orient2d(&xy[0], &xy[2], &xy[2 * c]) == 0) ++c;
@@ -290,9 +290,9 @@ void Delaunay2::triangulate_small(std::span<const double> xy) {
     order = hilbert_order_2d(xy);
   } else {
     order.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+    std::iota(order.begin(), order.end(), 0u);
   }
-  Delaunay2Builder(*this, xy, order).build();
+  Delaunay2Builder(*this, std::move(order)).build();
 }
 
 void Delaunay2::move(std::uint32_t id, double x, double y) {

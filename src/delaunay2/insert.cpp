@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numeric>
+#include <span>
 
 #include "builder.hpp"
 #include "kernel/huge_pages.hpp"
@@ -15,6 +17,58 @@ bool same_point(const double* a, const double* b) { return a[0] == b[0] && a[1] 
 bool strictly_between(const double* a, const double* b, const double* p) {
   const int k = a[0] != b[0] ? 0 : 1;
   return (a[k] < p[k] && p[k] < b[k]) || (b[k] < p[k] && p[k] < a[k]);
+}
+
+// Rearranges the points (pairs of xy) in place, following the cycles of the permutation:
+// point k becomes point order[k] scaled by 2^shift, or with `inverse`, point order[k]
+// becomes point k scaled by 2^-shift. One bit per point marks the points done.
+void permute_points(std::vector<double>& xy, std::span<const std::uint32_t> order, int shift,
+                    bool inverse) {
+  const std::size_t n = order.size();
+  struct Point {
+    double x, y;
+  };
+  // ldexp, not a multiplication by 2^shift: for subnormal data 2^shift overflows.
+  const int by = inverse ? -shift : shift;
+  auto scaled = [by](Point p) { return by == 0 ? p : Point{std::ldexp(p.x, by), std::ldexp(p.y, by)}; };
+  auto at = [&](std::size_t k) -> Point { return {xy[2 * k], xy[2 * k + 1]}; };
+  auto put = [&](std::size_t k, Point p) {
+    xy[2 * k] = p.x;
+    xy[2 * k + 1] = p.y;
+  };
+  std::vector<std::uint64_t> done((n + 63) / 64, 0);
+  auto mark = [&](std::size_t k) { done[k / 64] |= std::uint64_t{1} << (k % 64); };
+  for (std::size_t s = 0; s < n; ++s) {
+    if (done[s / 64] >> (s % 64) & 1) continue;
+    if (!inverse) {
+      // Position j takes the point at order[j]; the one at s is saved for the cycle's end.
+      const Point first = at(s);
+      std::size_t j = s;
+      for (;;) {
+        mark(j);
+        const std::size_t from = order[j];
+        if (from == s) {
+          put(j, scaled(first));
+          break;
+        }
+        put(j, scaled(at(from)));
+        j = from;
+      }
+    } else {
+      // The point at j goes to order[j]: carry it along the cycle.
+      Point carried = at(s);
+      mark(s);
+      std::size_t to = order[s];
+      while (to != s) {
+        const Point next = at(to);
+        put(to, scaled(carried));
+        mark(to);
+        carried = next;
+        to = order[to];
+      }
+      put(s, scaled(carried));
+    }
+  }
 }
 
 }  // namespace
@@ -93,55 +147,46 @@ std::uint32_t Delaunay2Builder::new_triangle(std::uint32_t a, std::uint32_t b, s
   return t;
 }
 
-Delaunay2Builder::Delaunay2Builder(Delaunay2& target, std::span<const double> xy,
-                                   std::span<const std::uint32_t> insertion_order)
-    : dt(target), input_index_(insertion_order), representative_(&bulk_representative_) {
-  const std::size_t n = insertion_order.size();
-  xy_.reset(new double[2 * n]);  // uninitialised: every entry is written below
-  detail::advise_huge_pages(xy_.get(), 2 * n * sizeof(double));
-  bulk_representative_.resize(n);
+Delaunay2Builder::Delaunay2Builder(Delaunay2& target, std::vector<std::uint32_t> insertion_order)
+    : dt(target), order_(std::move(insertion_order)) {
   // Data far from unit scale (1e-200, 1e+200) would defeat the floating-point filters
   // (underflow, overflow) and send every predicate down the exact path. Scaling every
   // coordinate by one power of two is exact within the kernel's range and changes the
-  // sign of no predicate, so the copy is brought near 1.
+  // sign of no predicate, so the points are brought near 1 while building.
   double largest = 0.0;
-  for (const double x : xy) largest = std::max(largest, std::abs(x));
-  const int shift = largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double x = xy[2 * std::size_t{insertion_order[k]}];
-    const double y = xy[2 * std::size_t{insertion_order[k]} + 1];
-    // ldexp, not a multiplication by 2^shift: for subnormal data 2^shift overflows.
-    xy_[2 * k] = shift == 0 ? x : std::ldexp(x, shift);
-    xy_[2 * k + 1] = shift == 0 ? y : std::ldexp(y, shift);
-    bulk_representative_[k] = static_cast<std::uint32_t>(k);
-  }
-  coords_ = xy_.get();
+  for (const double x : dt.points_) largest = std::max(largest, std::abs(x));
+  shift_ = largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
+  permute_points(dt.points_, order_, shift_, /*inverse=*/false);
+  coords_ = dt.points_.data();
 }
 
 Delaunay2Builder::Delaunay2Builder(Delaunay2& target)
-    : dt(target), coords_(target.points_.data()), representative_(&target.vertex_of_input_) {}
+    : dt(target), coords_(target.points_.data()) {}
 
 void Delaunay2Builder::merge_duplicate(std::uint32_t v, std::uint32_t w, std::uint32_t t) {
   ++merged_;
-  auto& representative = *representative_;
-  if (input_of(w) < input_of(v)) {
-    representative[v] = w;
-    return;
-  }
-  // v comes first in the input: it becomes the vertex, w points to it. The points are
-  // equal and the perturbation is lexicographic, so no predicate changes.
-  representative[w] = v;
-  representative[v] = v;
-  if (input_index_.empty()) {
-    // Dynamic (move onto a later point): vertex_of_input is final, not a union-find, so
-    // every input of w's class follows at once, and v takes over w's triangle.
-    for (auto& r : representative)
+  const bool v_first = input_of(v) < input_of(w);
+  if (!order_.empty()) {
+    merges_.push_back(v_first ? Merge{w, v} : Merge{v, w});
+    if (!v_first) return;
+  } else {
+    auto& vertex_of_input = dt.vertex_of_input_;
+    if (!v_first) {
+      vertex_of_input[v] = w;
+      return;
+    }
+    // Dynamic (move onto a later point): every input of w's class follows at once, and v
+    // takes over w's triangle.
+    for (auto& r : vertex_of_input)
       if (r == w) r = v;
+    vertex_of_input[v] = v;
     if (!dt.vertex_cell_.empty()) {
       dt.vertex_cell_[v] = t;
       dt.vertex_cell_[w] = kNone;
     }
   }
+  // v comes first in the input: it becomes the vertex in w's place. The points are equal
+  // and the perturbation is lexicographic, so no predicate changes.
   const std::uint32_t start = t;
   do {
     std::uint32_t* c = &dt.tri_[3 * std::size_t{t}];
@@ -221,7 +266,7 @@ void Delaunay2Builder::build() {
   // The first triangle: the first point, the first point distinct from it, and the first
   // point not on their line, in insertion order. The caller has handled the case of no
   // such triple (dimension < 2).
-  const std::uint32_t n32 = static_cast<std::uint32_t>(input_index_.size());
+  const std::uint32_t n32 = static_cast<std::uint32_t>(order_.size());
   const std::uint32_t a = 0;
   std::uint32_t b = 1;
   while (same_point(point(b), point(a))) ++b;
@@ -258,13 +303,21 @@ void Delaunay2Builder::build() {
   // Free slots are skipped by the exports; mark them.
   for (const std::uint32_t f : dt.free_slots_) dt.tri_[3 * std::size_t{f}] = kFree;
 
-  // Back to input indices.
+  // Back to input indices and input order.
   for (std::uint32_t& v : dt.tri_)
-    if (v < kFree) v = input_index_[v];
-  for (std::uint32_t k = 0; k < n32; ++k) {
-    std::uint32_t r = bulk_representative_[k];
-    while (bulk_representative_[r] != r) r = bulk_representative_[r];
-    dt.vertex_of_input_[input_index_[k]] = input_index_[r];
+    if (v < kFree) v = order_[v];
+  permute_points(dt.points_, order_, shift_, /*inverse=*/true);
+  for (Merge& m : merges_) m = {order_[m.duplicate], order_[m.vertex]};
+  // order_'s storage becomes vertex_of_input. Each merge points to a smaller input index,
+  // so following them ends at the representative.
+  std::vector<std::uint32_t>& vertex_of_input = dt.vertex_of_input_;
+  vertex_of_input = std::move(order_);
+  std::iota(vertex_of_input.begin(), vertex_of_input.end(), 0u);
+  for (const Merge& m : merges_) vertex_of_input[m.duplicate] = m.vertex;
+  for (const Merge& m : merges_) {
+    std::uint32_t r = m.vertex;
+    while (vertex_of_input[r] != r) r = vertex_of_input[r];
+    vertex_of_input[m.duplicate] = r;
   }
 }
 

@@ -144,6 +144,27 @@ TEST(Delaunay2, HullAndNeighbours) {
   }
 }
 
+// Taking the vector over (no copy) gives the same triangulation, and the points come back
+// in input order, bit for bit, after the build rearranged and scaled them in place.
+TEST(Delaunay2, MovedInVectorGivesTheSame) {
+  for (const auto& set : standard_point_sets_2d(1000, 12)) {
+    const Delaunay2 copied(set.xy);
+    std::vector<double> xy = set.xy;
+    const Delaunay2 moved(std::move(xy));
+    expect_valid(moved, set.name);
+    EXPECT_EQ(canonical(moved), canonical(copied)) << set.name;
+    EXPECT_TRUE(std::equal(moved.points().begin(), moved.points().end(), set.xy.begin(),
+                           set.xy.end())) << set.name;
+    EXPECT_TRUE(std::equal(moved.vertex_of_input().begin(), moved.vertex_of_input().end(),
+                           copied.vertex_of_input().begin(), copied.vertex_of_input().end()))
+        << set.name;
+  }
+  // Rejected input is not taken.
+  std::vector<double> bad{0, 0, 1, NAN};
+  EXPECT_THROW(Delaunay2(std::move(bad)), InputError);
+  EXPECT_EQ(bad.size(), 4u);
+}
+
 TEST(Delaunay2, RejectsBadInput) {
   EXPECT_THROW(Delaunay2(std::vector<double>{1, 2, 3}), InputError);
   EXPECT_THROW(Delaunay2(std::vector<double>{1, 2, 3, NAN}), InputError);
