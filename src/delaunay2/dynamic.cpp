@@ -153,10 +153,59 @@ void Delaunay2::remove(std::uint32_t id) {
   if (finite_triangles_ == 0) rebuild_from_live_points();  // the rest is collinear
 }
 
+void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
+                                  std::span<const std::uint32_t> outside) {
+  // The hole of an interior vertex is the polygon of its link, star-shaped, and the
+  // triangles that fill it are Delaunay triangles of the remaining points (seed 001), so
+  // their circumcircles are empty of every link vertex. Hence the triangle on the inner
+  // side of a hole edge has the apex that, of the candidates left of the edge, has no
+  // other in its circle: the first one the pencil of circles through the edge meets. The
+  // apex cuts the polygon into two smaller ones, filled the same way: O(d^2) predicates
+  // for degree d (about 6 on average), no allocation.
+  //
+  // Polygon (a, b): link vertices a, a+1, ..., b (indices into link), closed by its base
+  // edge link[b] -> link[a], the interior on the left; `parent` is the half-edge beyond the
+  // base. Link edge j (link[j] -> link[j+1]) has outside[j] beyond it.
+  struct Polygon {
+    std::uint32_t a, b, parent;
+  };
+  thread_local std::vector<Polygon> pending;
+  Delaunay2Builder builder(*this);
+  const std::uint32_t d = static_cast<std::uint32_t>(link.size());
+  auto point = [&](std::uint32_t j) { return &points_[2 * std::size_t{link[j]}]; };
+  auto half_edge = Delaunay2Builder::half_edge;
+  pending.assign(1, {0, d - 1, outside[d - 1]});
+  while (!pending.empty()) {
+    const Polygon p = pending.back();
+    pending.pop_back();
+    const double* from = point(p.b);
+    const double* to = point(p.a);
+    std::uint32_t apex = kNone;
+    for (std::uint32_t k = p.a + 1; k < p.b; ++k)
+      if (orient2d(from, to, point(k)) > 0 &&
+          (apex == kNone || incircle_sos(from, to, point(apex), point(k)) > 0))
+        apex = k;
+    // Triangle (link[b], link[a], link[apex]): edge 2 is the base, edge 0 runs
+    // link[a] -> link[apex], edge 1 link[apex] -> link[b].
+    const std::uint32_t t = builder.new_triangle(link[p.b], link[p.a], link[apex]);
+    builder.link(half_edge(t, 2), p.parent);
+    if (apex == p.a + 1) builder.link(half_edge(t, 0), outside[p.a]);
+    else pending.push_back({p.a, apex, half_edge(t, 0)});
+    if (p.b == apex + 1) builder.link(half_edge(t, 1), outside[apex]);
+    else pending.push_back({apex, p.b, half_edge(t, 1)});
+  }
+  // d triangles were removed, d - 2 made, all finite.
+  finite_triangles_ -= 2;
+}
+
 void Delaunay2::remove_vertex(std::uint32_t v) {
   // The star of v counter-clockwise: slot star[j] = (v, link[j], link[j+1]); outside[j]
-  // is the half-edge beyond its link edge link[j] -> link[j+1].
-  std::vector<std::uint32_t> star, link, outside;
+  // is the half-edge beyond its link edge link[j] -> link[j+1]. Scratch reused from
+  // removal to removal, so that a removal allocates nothing.
+  thread_local std::vector<std::uint32_t> star, link, outside;
+  star.clear();
+  link.clear();
+  outside.clear();
   const std::uint32_t start = vertex_cell_[v];
   std::uint32_t t = start;
   std::size_t finite_star = 0;
@@ -170,6 +219,16 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     t = adj_[3 * t + next3(i)] >> 2;
   } while (t != start);
   const std::size_t m = star.size();
+  for (const std::uint32_t s : star) {
+    tri_[3 * std::size_t{s}] = kFree;
+    free_slots_.push_back(s);
+  }
+  vertex_cell_[v] = kNone;
+  if (std::find(link.begin(), link.end(), kInf) == link.end()) {
+    fill_star_polygon(link, outside);
+    walk_start_ = vertex_cell_[link[0]];
+    return;
+  }
 
   // The finite link vertices, triangulated on their own; local numbers in link order.
   std::vector<std::uint32_t> local_to_global, link_local(m);
@@ -194,11 +253,6 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     return j < m && link_local[(j + 1) % m] == to ? j : m;
   };
 
-  for (const std::uint32_t s : star) {
-    tri_[3 * std::size_t{s}] = kFree;
-    free_slots_.push_back(s);
-  }
-  vertex_cell_[v] = kNone;
   Delaunay2Builder builder(*this);
   builder.finite_delta_ = -static_cast<std::ptrdiff_t>(finite_star);
 

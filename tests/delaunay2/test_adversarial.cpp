@@ -8,6 +8,7 @@
 
 #include "random.hpp"
 #include "tessera/delaunay2.hpp"
+#include "triangle_sets.hpp"
 
 namespace tessera::test {
 namespace {
@@ -29,6 +30,39 @@ TEST(Adversarial2, IntegerGrid1000x1000) {
   const Delaunay2 dt(xy);
   expect_valid(dt, 1000000, 2);
   EXPECT_EQ(dt.triangle_count(), 2u * 999 * 999);
+}
+
+// Removal where every hole is cocircular: a tenth of a 400 x 400 grid, in random order,
+// then the same triangles as a fresh build of the rest.
+TEST(Adversarial2, RemoveATenthOfAGrid) {
+  std::vector<double> xy;
+  for (int i = 0; i < 400; ++i)
+    for (int j = 0; j < 400; ++j) {
+      xy.push_back(i);
+      xy.push_back(j);
+    }
+  Delaunay2 dt(xy);
+  Random rng(31);
+  std::vector<bool> gone(xy.size() / 2, false);
+  for (int k = 0; k < 16000; ++k) {
+    const auto id = static_cast<std::uint32_t>(rng.next() % gone.size());
+    if (gone[id]) continue;
+    dt.remove(id);
+    gone[id] = true;
+  }
+  const std::size_t left = static_cast<std::size_t>(std::count(gone.begin(), gone.end(), false));
+  expect_valid(dt, left, 2);
+  std::vector<double> rest;
+  std::vector<std::uint32_t> ids;
+  for (std::uint32_t i = 0; i < gone.size(); ++i)
+    if (!gone[i]) {
+      ids.push_back(i);
+      rest.push_back(xy[2 * i]);
+      rest.push_back(xy[2 * i + 1]);
+    }
+  auto expected = Delaunay2(rest).triangles();
+  for (auto& v : expected) v = ids[v];
+  EXPECT_EQ(canonical(dt.triangles()), canonical(expected));
 }
 
 TEST(Adversarial2, HundredThousandPointsOnACircle) {

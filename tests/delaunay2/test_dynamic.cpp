@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "point_sets.hpp"
 #include "tessera/delaunay2.hpp"
@@ -93,6 +94,30 @@ TEST(Delaunay2Dynamic, RemoveHullVerticesAndGridCorners) {
   small.insert(1, -1);
   EXPECT_EQ(small.dimension(), 2);
   expect_consistent(small, "small");
+}
+
+// A vertex of high degree whose link is cocircular: the hole is filled by the perturbed
+// in-circle decisions alone, and must match a fresh build of the rest.
+TEST(Delaunay2Dynamic, RemoveTheCentreOfCocircularPoints) {
+  std::vector<double> xy{0.0, 0.0};
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3}, {-5, 0}, {-4, -3}, {-3, -4},
+           {0, -5}, {3, -4}, {4, -3}}) {
+    xy.push_back(x);
+    xy.push_back(y);
+  }
+  for (int k = 0; k < 200; ++k) {  // and many nearly cocircular ones, with the centre
+    const double a = 2 * std::numbers::pi * k / 200;
+    xy.push_back(100 + 7 * std::cos(a));
+    xy.push_back(7 * std::sin(a));
+  }
+  xy.push_back(100);
+  xy.push_back(0);
+  Delaunay2 dt(xy);
+  dt.remove(0);
+  expect_consistent(dt, "exact circle");
+  dt.remove(static_cast<std::uint32_t>(dt.input_size() - 1));
+  expect_consistent(dt, "nearly cocircular");
 }
 
 TEST(Delaunay2Dynamic, MoveKeepsIds) {
