@@ -15,11 +15,11 @@
 namespace tessera {
 
 // The builder works on vertices numbered in insertion order, with the coordinates
-// rearranged in place into that order: consecutive insertions then touch neighbouring
-// memory, which is what makes a spatial order pay off beyond the cache sizes. At the end
-// the triangles are renumbered to input indices and the coordinates put back (the
-// perturbation is lexicographic, so numbering is free). Rearranging in place rather than
-// copying keeps the peak memory of a build one coordinate array lower.
+// rearranged into that order: consecutive insertions then touch neighbouring memory, which
+// is what makes a spatial order pay off beyond the cache sizes. At the end the triangles
+// are renumbered to input indices and the coordinates put back in place (the perturbation
+// is lexicographic, so numbering is free). The object's coordinates are the only copy
+// throughout, which keeps the peak memory of a build one coordinate array lower.
 //
 // After construction the same machinery serves the dynamic operations, with vertices
 // numbered by input index (the second constructor).

@@ -19,56 +19,82 @@ bool strictly_between(const double* a, const double* b, const double* p) {
   return (a[k] < p[k] && p[k] < b[k]) || (b[k] < p[k] && p[k] < a[k]);
 }
 
-// Rearranges the points (pairs of xy) in place, following the cycles of the permutation:
-// point k becomes point order[k] scaled by 2^shift, or with `inverse`, point order[k]
-// becomes point k scaled by 2^-shift. One bit per point marks the points done.
-void permute_points(std::vector<double>& xy, std::span<const std::uint32_t> order, int shift,
-                    bool inverse) {
-  const std::size_t n = order.size();
+// Point k of the result is point order[k] of xy, scaled by 2^shift. Out of place: the
+// loads are independent, so they overlap (in place, following the permutation's cycles,
+// each waits for the previous one; this is four times faster at 10^6 points). The peak
+// memory of a build comes later, when the triangles are there and xy is gone.
+std::vector<double> gather_points(std::span<const double> xy, std::span<const std::uint32_t> order,
+                                  int shift) {
+  std::vector<double> out;
+  out.reserve(xy.size());
+  detail::advise_huge_pages(out);
+  out.resize(xy.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const double* p = &xy[2 * std::size_t{order[k]}];
+    // ldexp, not a multiplication by 2^shift: for subnormal data 2^shift overflows.
+    out[2 * k] = shift == 0 ? p[0] : std::ldexp(p[0], shift);
+    out[2 * k + 1] = shift == 0 ? p[1] : std::ldexp(p[1], shift);
+  }
+  return out;
+}
+
+// The inverse, in place (here the triangles are built and a second array would raise the
+// peak): point order[k] becomes point k scaled by 2^-shift. A walker takes the point at its
+// start k and carries it along k's cycle of the permutation (k -> order[k] -> ...), each
+// point it meets moving on in its place, until it reaches a start, where it leaves the
+// point it carries. One walker is latency-bound (each step's address comes from the
+// previous load), so sixteen walk at once, each covering the stretch of a cycle up to the
+// next start: their cache misses overlap.
+void scatter_points(std::vector<double>& xy, std::span<const std::uint32_t> order, int shift) {
   struct Point {
     double x, y;
   };
-  // ldexp, not a multiplication by 2^shift: for subnormal data 2^shift overflows.
-  const int by = inverse ? -shift : shift;
-  auto scaled = [by](Point p) { return by == 0 ? p : Point{std::ldexp(p.x, by), std::ldexp(p.y, by)}; };
+  auto scaled = [shift](Point p) {
+    return shift == 0 ? p : Point{std::ldexp(p.x, -shift), std::ldexp(p.y, -shift)};
+  };
   auto at = [&](std::size_t k) -> Point { return {xy[2 * k], xy[2 * k + 1]}; };
   auto put = [&](std::size_t k, Point p) {
     xy[2 * k] = p.x;
     xy[2 * k + 1] = p.y;
   };
-  std::vector<std::uint64_t> done((n + 63) / 64, 0);
-  auto mark = [&](std::size_t k) { done[k / 64] |= std::uint64_t{1} << (k % 64); };
-  for (std::size_t s = 0; s < n; ++s) {
-    if (done[s / 64] >> (s % 64) & 1) continue;
-    if (!inverse) {
-      // Position j takes the point at order[j]; the one at s is saved for the cycle's end.
-      const Point first = at(s);
-      std::size_t j = s;
-      for (;;) {
-        mark(j);
-        const std::size_t from = order[j];
-        if (from == s) {
-          put(j, scaled(first));
-          break;
-        }
-        put(j, scaled(at(from)));
-        j = from;
+  const std::size_t n = order.size();
+  // taken: written or a start (the scan for new starts skips it); start: a walker began here.
+  std::vector<std::uint64_t> taken((n + 63) / 64, 0), start((n + 63) / 64, 0);
+  auto test = [](const std::vector<std::uint64_t>& bits, std::size_t k) { return bits[k / 64] >> (k % 64) & 1; };
+  auto set = [](std::vector<std::uint64_t>& bits, std::size_t k) { bits[k / 64] |= std::uint64_t{1} << (k % 64); };
+  struct Walker {
+    Point carried;
+    std::size_t to;
+    bool busy;
+  };
+  constexpr std::size_t kWalkers = 16;
+  Walker walkers[kWalkers] = {};
+  std::size_t cursor = 0, busy = 0;
+  auto launch = [&](Walker& w) {
+    while (cursor < n && test(taken, cursor)) ++cursor;
+    if (cursor == n) return;
+    set(taken, cursor);
+    set(start, cursor);
+    w = {at(cursor), order[cursor], true};
+    ++busy;
+  };
+  for (Walker& w : walkers) launch(w);
+  while (busy > 0)
+    for (Walker& w : walkers) {
+      if (!w.busy) continue;
+      if (test(start, w.to)) {  // the start's own point left with its walker
+        put(w.to, scaled(w.carried));
+        w.busy = false;
+        --busy;
+        launch(w);
+        continue;
       }
-    } else {
-      // The point at j goes to order[j]: carry it along the cycle.
-      Point carried = at(s);
-      mark(s);
-      std::size_t to = order[s];
-      while (to != s) {
-        const Point next = at(to);
-        put(to, scaled(carried));
-        mark(to);
-        carried = next;
-        to = order[to];
-      }
-      put(s, scaled(carried));
+      const Point next = at(w.to);
+      put(w.to, scaled(w.carried));
+      set(taken, w.to);
+      w.carried = next;
+      w.to = order[w.to];
     }
-  }
 }
 
 }  // namespace
@@ -156,7 +182,7 @@ Delaunay2Builder::Delaunay2Builder(Delaunay2& target, std::vector<std::uint32_t>
   double largest = 0.0;
   for (const double x : dt.points_) largest = std::max(largest, std::abs(x));
   shift_ = largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
-  permute_points(dt.points_, order_, shift_, /*inverse=*/false);
+  dt.points_ = gather_points(dt.points_, order_, shift_);
   coords_ = dt.points_.data();
 }
 
@@ -306,7 +332,7 @@ void Delaunay2Builder::build() {
   // Back to input indices and input order.
   for (std::uint32_t& v : dt.tri_)
     if (v < kFree) v = order_[v];
-  permute_points(dt.points_, order_, shift_, /*inverse=*/true);
+  scatter_points(dt.points_, order_, shift_);
   for (Merge& m : merges_) m = {order_[m.duplicate], order_[m.vertex]};
   // order_'s storage becomes vertex_of_input. Each merge points to a smaller input index,
   // so following them ends at the representative.
