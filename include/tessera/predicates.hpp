@@ -181,6 +181,13 @@ int power_test3d(const double* a, double wa, const double* b, double wb, const d
 // Sign of |p - a|^2 - |p - b|^2: -1 when a is closer to p than b, 0 when equidistant.
 int compare_distance2d(const double* p, const double* a, const double* b) noexcept;
 int compare_distance3d(const double* p, const double* a, const double* b) noexcept;
+// Sign of |a - b|^2 - |c - d|^2: which of two segments is longer.
+int compare_lengths2d(const double* a, const double* b, const double* c, const double* d) noexcept;
+int compare_lengths3d(const double* a, const double* b, const double* c, const double* d) noexcept;
+// Sign of (a - c) . (b - c): +1 when the angle at c is acute, 0 right, -1 obtuse, that is
+// when c is outside, on, or inside the circle (sphere) with diameter ab.
+int dot_sign2d(const double* a, const double* b, const double* c) noexcept;
+int dot_sign3d(const double* a, const double* b, const double* c) noexcept;
 
 // Perturbed forms: never zero unless all points are collinear (2D) or coplanar (3D).
 // ia, ib, ... are the points' priorities, normally their vertex ids.

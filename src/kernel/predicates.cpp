@@ -269,27 +269,49 @@ int power_test3d_sos(const double* a, double wa, const double* b, double wb, con
 namespace tessera {
 namespace {
 
-// |p - a|^2 - |p - b|^2 in D dimensions: a filter (rounding depth 4: difference, square,
-// sum, difference; 2 L u as in determinant.hpp), then expansions after the exact rescaling.
+// |a - b|^2 - |c - d|^2 in D <= 3 dimensions: a filter (rounding depth at most 5:
+// difference, square, two sums, difference; 2 L u as in determinant.hpp), then expansions
+// after the exact rescaling.
 template <int D>
-int compare_distance(const double* p, const double* a, const double* b) noexcept {
-  double da = 0.0, db = 0.0;
+int compare_lengths(const double* a, const double* b, const double* c, const double* d) noexcept {
+  double ab = 0.0, cd = 0.0;
   for (int k = 0; k < D; ++k) {
-    const double x = p[k] - a[k], y = p[k] - b[k];
-    da += x * x;
-    db += y * y;
+    const double x = a[k] - b[k], y = c[k] - d[k];
+    ab += x * x;
+    cd += y * y;
   }
-  const double diff = da - db;
-  const double bound = 8.0 * detail::kUnitRoundoff * (da + db) + detail::kUnderflowGuard;
+  const double diff = ab - cd;
+  const double bound = 10.0 * detail::kUnitRoundoff * (ab + cd) + detail::kUnderflowGuard;
   if (std::abs(diff) > bound) return detail::sign_of(diff);
-  const double* pts[] = {p, a, b};
+  const double* pts[] = {a, b, c, d};
+  const int shift = detail::scaling_exponent(pts, 4, D, nullptr, 2);
+  detail::Expansion sum;
+  for (int k = 0; k < D; ++k) {
+    const detail::Expansion x = detail::Expansion::difference(std::ldexp(a[k], shift), std::ldexp(b[k], shift));
+    const detail::Expansion y = detail::Expansion::difference(std::ldexp(c[k], shift), std::ldexp(d[k], shift));
+    sum = sum + x * x - y * y;
+  }
+  return sum.sign();
+}
+
+// (a - c) . (b - c) in D <= 3 dimensions, filtered the same way (depth at most 4).
+template <int D>
+int dot_sign(const double* a, const double* b, const double* c) noexcept {
+  double dot = 0.0, magnitude = 0.0;
+  for (int k = 0; k < D; ++k) {
+    const double term = (a[k] - c[k]) * (b[k] - c[k]);
+    dot += term;
+    magnitude += std::abs(term);
+  }
+  const double bound = 10.0 * detail::kUnitRoundoff * magnitude + detail::kUnderflowGuard;
+  if (std::abs(dot) > bound) return detail::sign_of(dot);
+  const double* pts[] = {a, b, c};
   const int shift = detail::scaling_exponent(pts, 3, D, nullptr, 2);
   detail::Expansion sum;
   for (int k = 0; k < D; ++k) {
-    const double pk = std::ldexp(p[k], shift);
-    const detail::Expansion x = detail::Expansion::difference(pk, std::ldexp(a[k], shift));
-    const detail::Expansion y = detail::Expansion::difference(pk, std::ldexp(b[k], shift));
-    sum = sum + x * x - y * y;
+    const double ck = std::ldexp(c[k], shift);
+    sum = sum + detail::Expansion::difference(std::ldexp(a[k], shift), ck) *
+                    detail::Expansion::difference(std::ldexp(b[k], shift), ck);
   }
   return sum.sign();
 }
@@ -297,11 +319,23 @@ int compare_distance(const double* p, const double* a, const double* b) noexcept
 }  // namespace
 
 int compare_distance2d(const double* p, const double* a, const double* b) noexcept {
-  return compare_distance<2>(p, a, b);
+  return compare_lengths<2>(p, a, p, b);
 }
 
 int compare_distance3d(const double* p, const double* a, const double* b) noexcept {
-  return compare_distance<3>(p, a, b);
+  return compare_lengths<3>(p, a, p, b);
 }
+
+int compare_lengths2d(const double* a, const double* b, const double* c, const double* d) noexcept {
+  return compare_lengths<2>(a, b, c, d);
+}
+
+int compare_lengths3d(const double* a, const double* b, const double* c, const double* d) noexcept {
+  return compare_lengths<3>(a, b, c, d);
+}
+
+int dot_sign2d(const double* a, const double* b, const double* c) noexcept { return dot_sign<2>(a, b, c); }
+
+int dot_sign3d(const double* a, const double* b, const double* c) noexcept { return dot_sign<3>(a, b, c); }
 
 }  // namespace tessera

@@ -155,5 +155,45 @@ TEST(Predicates, CompareDistanceIsExact) {
   EXPECT_EQ(checked, 40000);
 }
 
+// Segment lengths and the diametral-circle test, near ties at three scales, against GMP.
+TEST(Predicates, CompareLengthsAndDotSignAreExact) {
+  Random rng(10);
+  int checked = 0;
+  for (int t = 0; t < 20000; ++t) {
+    const double scale = t % 3 == 0 ? 0x1p-900 : t % 3 == 1 ? 1.0 : 0x1p900;
+    double a[3], b[3], c[3], d[3];
+    for (int k = 0; k < 3; ++k) {
+      a[k] = rng.integer(-4, 4) * scale;
+      b[k] = rng.integer(-4, 4) * scale;
+      c[k] = rng.integer(-4, 4) * scale;
+    }
+    for (int k = 0; k < 3; ++k) {
+      // d: c moved by a permutation of a - b (an exact tie), sometimes nudged by ulps.
+      d[k] = c[k] + (a[(k + t) % 3] - b[(k + t) % 3]);
+      if (t % 2 && d[k] != 0) d[k] = move_ulps(d[k], rng.integer(-2, 2));
+    }
+    if (t % 4 == 1)
+      for (double& x : c)
+        if (x != 0) x = move_ulps(x, rng.integer(-1, 1));
+    for (int dim : {2, 3}) {
+      mpq_class ab = 0, cd = 0, dot = 0;
+      for (int k = 0; k < dim; ++k) {
+        ab += (mpq_class(a[k]) - mpq_class(b[k])) * (mpq_class(a[k]) - mpq_class(b[k]));
+        cd += (mpq_class(c[k]) - mpq_class(d[k])) * (mpq_class(c[k]) - mpq_class(d[k]));
+        dot += (mpq_class(a[k]) - mpq_class(c[k])) * (mpq_class(b[k]) - mpq_class(c[k]));
+      }
+      ASSERT_EQ(dim == 2 ? compare_lengths2d(a, b, c, d) : compare_lengths3d(a, b, c, d), sgn(ab - cd)) << t;
+      ASSERT_EQ(dim == 2 ? dot_sign2d(a, b, c) : dot_sign3d(a, b, c), sgn(dot)) << t;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 40000);
+  // The diametral circle of (0,0)-(2,0): (1,1) on it, (1,0.5) inside, (1,2) outside.
+  const double p0[] = {0, 0}, p1[] = {2, 0}, on[] = {1, 1}, in[] = {1, 0.5}, out[] = {1, 2};
+  EXPECT_EQ(dot_sign2d(p0, p1, on), 0);
+  EXPECT_EQ(dot_sign2d(p0, p1, in), -1);
+  EXPECT_EQ(dot_sign2d(p0, p1, out), 1);
+}
+
 }  // namespace
 }  // namespace tessera::test
