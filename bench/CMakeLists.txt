@@ -28,5 +28,8 @@ endif()
 add_executable(bench_voronoi2 bench_voronoi2.cpp)
 target_link_libraries(bench_voronoi2 PRIVATE tessera benchmark::benchmark tessera_options)
 
+add_executable(bench_proximity bench_proximity.cpp)
+target_link_libraries(bench_proximity PRIVATE tessera benchmark::benchmark tessera_options)
+
 add_executable(memory_delaunay2 memory_delaunay2.cpp)
 target_link_libraries(memory_delaunay2 PRIVATE tessera tessera_options)

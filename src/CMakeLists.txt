@@ -14,6 +14,12 @@ add_library(tessera
   delaunay2/lawson_flip.cpp
   delaunay2/lifting_map.cpp
   delaunay2/validate.cpp
+  proximity/delaunay_graph.cpp
+  proximity/edges.cpp
+  proximity/euclidean_mst.cpp
+  proximity/gabriel.cpp
+  proximity/nearest_neighbors.cpp
+  proximity/relative_neighborhood.cpp
   voronoi/circumcentre.cpp
   voronoi/clip_cells.cpp
   voronoi/vertex_stars.cpp

@@ -36,6 +36,8 @@ tessera_test(test_delaunay2_algorithms delaunay2/test_algorithms.cpp)
 tessera_test(test_voronoi2 voronoi/test_voronoi2.cpp)
 tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 
+tessera_test(test_proximity proximity/test_proximity.cpp)
+
 tessera_test(test_io io/test_io.cpp)
 
 # Full-size adversarial inputs (Release only in scripts/test): `ctest -L adversarial`.

@@ -121,7 +121,8 @@ public:
   // The vertex nearest to (x, y); among equidistant ones, the smallest id. kNone if empty.
   std::uint32_t nearest_vertex(double x, double y, std::uint32_t hint = kNone) const;
   // The k vertices nearest to (x, y), nearest first (ties: smaller id first).
-  std::vector<std::uint32_t> nearest_vertices(double x, double y, std::size_t k) const;
+  std::vector<std::uint32_t> nearest_vertices(double x, double y, std::size_t k,
+                                              std::uint32_t hint = kNone) const;
 
   // Raw storage, all triangles including infinite and free ones: for the algorithms and
   // validators of the library. tri[3t] == kFree marks a free slot.
@@ -134,15 +135,13 @@ public:
 
 private:
   friend struct Delaunay2Builder;
-  // Dynamic support: vertex_cell_ on first use, insertion scratch sized to the storage.
-  void make_dynamic();
+  // Insertion scratch (the cavity marks) sized to the storage.
+  void prepare_insertion();
+  // vertex_cell_ from the triangles.
+  void index_vertex_cells();
   // Rebuilds everything from the live points (dimension changes are rare: a rebuild is
   // simpler than keeping a 1-dimensional structure dynamic).
   void rebuild_from_live_points();
-  // A triangle slot with vertex v (dimension 2): cell_of scans unless dynamic,
-  // slot_with_vertex walks.
-  std::uint32_t cell_of(std::uint32_t v) const;
-  std::uint32_t slot_with_vertex(std::uint32_t v) const;
   // InputError unless (x, y) is finite and within the kernel's range of the points.
   void check_query(double x, double y) const;
   // Walk for queries; start near `hint` when it is a vertex.
@@ -172,7 +171,8 @@ private:
   // Insertion state: recycled triangle slots, and the cavity marks of the search.
   std::vector<std::uint32_t> free_slots_;
   std::vector<std::uint8_t> in_cavity_;
-  // Dynamic operations only (made on first use): one triangle slot per vertex.
+  // Dimension 2: one triangle slot per vertex (where walks from a hint start, and where
+  // removal finds the star); kNone for inputs that are not vertices.
   std::vector<std::uint32_t> vertex_cell_;
   std::size_t vertex_count_ = 0;
   std::size_t finite_triangles_ = 0;

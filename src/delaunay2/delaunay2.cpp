@@ -66,6 +66,8 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
   if (ic < n && options.algorithm == Delaunay2Algorithm::incremental) {
     dimension_ = 2;
     Delaunay2Builder(*this, std::move(order)).build();
+    in_cavity_ = {};  // made again by the first insertion: no memory kept for it
+    index_vertex_cells();
     vertex_count_ = 0;
     for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
     finite_triangles_ = 0;
@@ -112,6 +114,7 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
     case Delaunay2Algorithm::incremental: break;
   }
   assemble(triangles);
+  index_vertex_cells();
 }
 
 std::vector<std::uint32_t> Delaunay2::triangles() const {

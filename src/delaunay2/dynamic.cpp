@@ -23,21 +23,14 @@ constexpr std::uint32_t kInf = Delaunay2::kInfinite;
 
 }  // namespace
 
-void Delaunay2::make_dynamic() {
-  in_cavity_.resize(tri_.size() / 3, 0);
-  if (!vertex_cell_.empty() || dimension_ < 2) return;
-  vertex_cell_.assign(input_size(), kNone);
+void Delaunay2::prepare_insertion() { in_cavity_.resize(tri_.size() / 3, 0); }
+
+void Delaunay2::index_vertex_cells() {
+  vertex_cell_.assign(dimension_ == 2 ? input_size() : 0, kNone);
+  if (dimension_ < 2) return;
   for (std::uint32_t t = 0; t < tri_.size() / 3; ++t)
     for (int i = 0; i < 3; ++i)
       if (tri_[3 * t + i] < kFree) vertex_cell_[tri_[3 * t + i]] = t;
-}
-
-std::uint32_t Delaunay2::cell_of(std::uint32_t v) const {
-  if (!vertex_cell_.empty()) return vertex_cell_[v];
-  for (std::uint32_t t = 0; t < tri_.size() / 3; ++t)
-    for (int i = 0; i < 3; ++i)
-      if (tri_[3 * t + i] == v) return t;
-  return kNone;
 }
 
 void Delaunay2::rebuild_from_live_points() {
@@ -49,7 +42,6 @@ void Delaunay2::rebuild_from_live_points() {
       xy.push_back(points_[2 * i]);
       xy.push_back(points_[2 * i + 1]);
     }
-  const bool was_dynamic = !vertex_cell_.empty();
   Delaunay2 sub(std::move(xy));
   auto global = [&](std::uint32_t v) { return v < kFree ? live[v] : v; };
   tri_.resize(sub.tri_.size());
@@ -63,9 +55,8 @@ void Delaunay2::rebuild_from_live_points() {
   dimension_ = sub.dimension_;
   vertex_count_ = sub.vertex_count_;
   finite_triangles_ = sub.finite_triangles_;
-  vertex_cell_.clear();
   walk_start_ = 0;
-  if (was_dynamic) make_dynamic();
+  index_vertex_cells();
 }
 
 // Appends points after checking them together with the coordinates so far.
@@ -110,7 +101,7 @@ std::uint32_t Delaunay2::insert(std::span<const double> xy) {
     rebuild_from_live_points();
     return first;
   }
-  make_dynamic();
+  prepare_insertion();
   vertex_cell_.resize(input_size(), kNone);
   Delaunay2Builder builder(*this);
   std::uint32_t hint = walk_start_;
@@ -148,7 +139,7 @@ void Delaunay2::remove(std::uint32_t id) {
     rebuild_from_live_points();
     return;
   }
-  make_dynamic();
+  prepare_insertion();
   remove_vertex(v);
   if (finite_triangles_ == 0) rebuild_from_live_points();  // the rest is collinear
 }
@@ -369,7 +360,7 @@ void Delaunay2::move(std::uint32_t id, double x, double y) {
     --live_inputs_;
   } else if (heir != kNone) {
     // The vertex stays for the others, under the smallest of their ids.
-    make_dynamic();
+    prepare_insertion();
     for (auto& r : vertex_of_input_)
       if (r == v) r = heir;
     if (dimension_ < 2) {
@@ -391,7 +382,7 @@ void Delaunay2::move(std::uint32_t id, double x, double y) {
     rebuild_from_live_points();
     return;
   }
-  make_dynamic();
+  prepare_insertion();
   Delaunay2Builder builder(*this);
   walk_start_ = builder.insert(id, walk_start_);
   vertex_count_ += 1 - builder.merged_;

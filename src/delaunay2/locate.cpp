@@ -42,7 +42,7 @@ struct CloserTo {
 
 std::uint32_t Delaunay2::walk(const double* p, std::uint32_t hint) const {
   std::uint32_t start = walk_start_;
-  if (hint < input_size() && vertex_of_input_[hint] != kNone && !vertex_cell_.empty())
+  if (hint < input_size() && vertex_of_input_[hint] != kNone && dimension_ == 2)
     start = vertex_cell_[vertex_of_input_[hint]];
   if (start >= tri_.size() / 3 || tri_[3 * std::size_t{start}] == kFree) {
     start = 0;
@@ -53,10 +53,13 @@ std::uint32_t Delaunay2::walk(const double* p, std::uint32_t hint) const {
 }
 
 void Delaunay2::check_query(double x, double y) const {
-  std::vector<double> probe = {x, y};
-  if (smallest_magnitude_ != 0.0) probe.push_back(smallest_magnitude_);
-  if (largest_magnitude_ != 0.0) probe.push_back(largest_magnitude_);
-  if (auto issue = find_range_issue(probe, 2)) throw InputError("query point: " + issue->message);
+  // The query with the smallest and largest magnitudes so far: no allocation per query.
+  double probe[4] = {x, y};
+  std::size_t count = 2;
+  if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
+  if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
+  if (auto issue = find_range_issue(std::span<const double>(probe, count), 2))
+    throw InputError("query point: " + issue->message);
 }
 
 Location2 Delaunay2::locate(double x, double y, std::uint32_t hint) const {
@@ -173,7 +176,8 @@ std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) 
   return smallest;
 }
 
-std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::size_t k) const {
+std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::size_t k,
+                                                       std::uint32_t hint) const {
   const double p[2] = {x, y};
   auto P = [&](std::uint32_t v) { return &points_[2 * std::size_t{v}]; };
   const CloserTo better{p, points_.data()};
@@ -188,14 +192,14 @@ std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::
   }
   // Best-first search over the Delaunay graph from the nearest vertex: the k nearest
   // vertices of a point span a connected subgraph of the Delaunay triangulation.
-  const std::uint32_t first = nearest_vertex(x, y);
+  const std::uint32_t first = nearest_vertex(x, y, hint);
   struct Entry {
     std::uint32_t vertex, slot;
   };
   auto worse = [&](const Entry& a, const Entry& b) { return better(b.vertex, a.vertex); };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> frontier(worse);
   std::unordered_set<std::uint32_t> seen = {first};
-  frontier.push({first, slot_with_vertex(first)});
+  frontier.push({first, vertex_cell_[first]});
   // Vertices come out by distance, but one tied with the k-th may be found after it:
   // go on while the next is as near as the farthest taken, then order ties by id.
   while (!frontier.empty() &&
@@ -211,16 +215,6 @@ std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::
   std::sort(out.begin(), out.end(), better);
   if (out.size() > k) out.resize(k);
   return out;
-}
-
-std::uint32_t Delaunay2::slot_with_vertex(std::uint32_t v) const {
-  if (!vertex_cell_.empty()) return vertex_cell_[v];
-  // The walk towards v's own position ends in a closed triangle containing it: one of
-  // the triangles having v as a vertex.
-  const std::uint32_t s = walk(&points_[2 * std::size_t{v}], kNone);
-  const std::uint32_t* c = &tri_[3 * std::size_t{s}];
-  if (c[0] == v || c[1] == v || c[2] == v) return s;
-  return cell_of(v);
 }
 
 }  // namespace tessera

@@ -1,0 +1,51 @@
+// What the proximity graphs share: a pass over the Delaunay edges straight from the
+// triangle storage (no adjacency lists), and a radix sort for their results.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "tessera/delaunay2.hpp"
+#include "tessera/proximity.hpp"
+
+namespace tessera::detail {
+
+// Calls f(a, b, left, right) once per edge of the triangulation: its two vertices and the
+// third vertices of the triangles on either side (kNone beyond the hull, and both in
+// dimension 1). Edges come in triangle storage order, which is spatially coherent.
+template <class F>
+void for_each_delaunay_edge(const Delaunay2& dt, F&& f) {
+  if (dt.dimension() == 1) {
+    const std::vector<std::uint32_t> chain = dt.hull();  // the vertices along their line
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) f(chain[k], chain[k + 1], kNone, kNone);
+    return;
+  }
+  if (dt.dimension() < 2) return;
+  const auto tri = dt.raw_triangles();
+  const auto adj = dt.raw_adjacency();
+  constexpr std::uint32_t kInfinite = Delaunay2::kInfinite, kFree = Delaunay2::kFree;
+  for (std::size_t t = 0; t < tri.size() / 3; ++t) {
+    const std::uint32_t* c = &tri[3 * t];
+    if (c[0] == kFree || c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite) continue;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::uint32_t h = adj[3 * t + i], n = h >> 2;
+      const std::uint32_t across = tri[3 * std::size_t{n} + (h & 3)];
+      // Each edge once: from the finite triangle of lower index, or from the finite side.
+      if (across != kInfinite && n < t) continue;
+      f(c[(i + 1) % 3], c[(i + 2) % 3], c[i], across == kInfinite ? kNone : across);
+    }
+  }
+}
+
+// Sorts keys (and values alongside, if given) by their lowest `bits` bits, 16 at a time.
+void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>* values, int bits);
+
+// Edges as sortable keys and back.
+inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return a < b ? std::uint64_t{a} << 32 | b : std::uint64_t{b} << 32 | a;
+}
+// Sorts the keys and turns them into edges.
+std::vector<Edge> sorted_edges(std::vector<std::uint64_t> keys);
+
+}  // namespace tessera::detail
