@@ -14,6 +14,7 @@ option(TESSERA_WERROR "Treat warnings as errors" OFF)
 option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TESSERA_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(TESSERA_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(TESSERA_BUILD_PYTHON "Build the tessera Python module (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
 
 # Warnings and sanitizers apply to our own targets only, through this interface target.
 add_library(tessera_options INTERFACE)
@@ -34,6 +35,10 @@ if(TESSERA_BUILD_TESTS)
 endif()
 if(TESSERA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+# After enable_testing(): python/ registers its pytest files with CTest.
+if(TESSERA_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Installation as a CMake package: find_package(Tessera) gives Tessera::tessera.

@@ -1,0 +1,459 @@
+"""Exact Delaunay triangulations and Voronoi diagrams, with scipy.spatial's names and shapes.
+
+    >>> import numpy as np, tessera
+    >>> tri = tessera.Delaunay(np.random.default_rng(1).random((1000, 2)))
+    >>> tri.simplices.shape[1], tri.validate()
+    (3, [])
+
+Every decision is an exact predicate with symbolic perturbation, so any input of finite
+doubles gives the unique (perturbed) Delaunay triangulation: grids, cocircular, collinear and
+duplicated points included, without Qhull's joggling or "initial simplex is flat" errors.
+Every distinct input point is a vertex; duplicates are merged onto their first occurrence
+(``coplanar``, ``vertex_of_input``). Ids are input indices.
+
+The work is done in C++ (``tessera._tessera``) without the GIL; arrays are numpy views of
+the library's memory where the layout allows, and read-only where they are cached.
+
+Bad input (NaN, infinity, wrong shapes, values outside the exact kernel's range, unknown
+ids) raises ValueError naming the offending entry. This version triangulates 2D points;
+3D input raises NotImplementedError.
+"""
+
+import gc
+import operator
+
+import numpy as np
+
+from . import _tessera
+
+__all__ = ["Delaunay", "Voronoi", "ConvexHull"]
+__version__ = "0.1.0"
+
+# The C++ triangulation class per dimension of the points. A 3D one (issue 7: Delaunay3)
+# is added here when the library has it; every class below dispatches through this table.
+_TRIANGULATIONS = {2: _tessera.Triangulation2}
+
+
+def _as_array(values, name, ndim=None):
+    try:
+        a = np.ascontiguousarray(values, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"{name} must be convertible to an array of float64: {e}") from None
+    if ndim is not None and a.ndim != ndim:
+        raise ValueError(f"{name} must be a {ndim}-dimensional array, got shape {a.shape}")
+    return a
+
+
+def _triangulation(points, who, **options):
+    """The C++ triangulation of an (n, d) array, for the dimension d."""
+    d = points.shape[1]
+    if d in _TRIANGULATIONS:
+        return _TRIANGULATIONS[d](points, **options)
+    if d == 3:
+        raise NotImplementedError(
+            f"tessera.{who}: 3D points (shape {points.shape}) are not supported yet; "
+            "this version handles 2D points, shape (n, 2)")
+    raise ValueError(f"tessera.{who}: points must have shape (n, 2), got {points.shape}")
+
+
+def _check_furthest_site(furthest_site, who):
+    if furthest_site:
+        raise NotImplementedError(f"tessera.{who}: furthest_site=True is not supported")
+
+
+class Delaunay:
+    """Delaunay triangulation of points, scipy.spatial.Delaunay's interface.
+
+    Parameters
+    ----------
+    points : (npoints, 2) array_like of float
+    furthest_site, incremental, qhull_options
+        As in scipy. ``incremental`` and ``qhull_options`` are accepted and ignored: points
+        can always be added, and there is no Qhull to configure. furthest_site=True raises
+        NotImplementedError.
+    seed : int
+        Seed of the randomised insertion order (the result does not depend on it).
+    algorithm : str
+        ``"incremental"`` (the fast one), ``"lawson_flip"``, ``"divide_and_conquer"`` or
+        ``"lifting_map"``: all give the identical triangulation.
+
+    Attributes
+    ----------
+    points : (npoints, 2) float64, the input points (and those added).
+    simplices : (nsimplex, 3) int32, triangles as input indices, counter-clockwise.
+    neighbors : (nsimplex, 3) int32, ``neighbors[i, j]`` is the triangle opposite vertex
+        ``simplices[i, j]``, -1 on the hull.
+    convex_hull : (nfacet, 2) int32, the hull edges, counter-clockwise.
+    vertex_to_simplex : (npoints,) int32, a triangle of each vertex, -1 for points that
+        are not vertices (merged duplicates, removed points, fewer than 3 dimensions).
+    vertex_neighbor_vertices : (indptr, indices), the neighbours of vertex k are
+        ``indices[indptr[k]:indptr[k+1]]``.
+    coplanar : (ncoplanar, 3) int32, one row per merged duplicate input point:
+        [its index, a triangle of the vertex it merged onto, that vertex].
+    vertex_of_input : (npoints,) int32, the vertex representing each input point (itself,
+        the first occurrence of a duplicate, -1 once removed).
+    dimension : int, 2, or 1 if the points are collinear, 0 if they coincide, -1 if none.
+    transform : (nsimplex, 3, 2) float64, scipy's barycentric transforms.
+    """
+
+    def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
+                 *, seed=0, algorithm="incremental"):
+        _check_furthest_site(furthest_site, "Delaunay")
+        points = _as_array(points, "points", 2)
+        self._core = _triangulation(points, "Delaunay", seed=seed, algorithm=algorithm)
+        self.ndim = points.shape[1]
+        self.furthest_site = False
+        self._cache = {}
+
+    # ---- scipy's attributes
+    @property
+    def points(self):
+        return self._core.points()
+
+    @property
+    def npoints(self):
+        return self._core.npoints()
+
+    @property
+    def simplices(self):
+        return self._core.simplices()
+
+    @property
+    def nsimplex(self):
+        return self.simplices.shape[0]
+
+    @property
+    def neighbors(self):
+        return self._core.neighbors()
+
+    @property
+    def convex_hull(self):
+        return self._cached("convex_hull", self._core.convex_hull)
+
+    @property
+    def vertex_to_simplex(self):
+        return self._core.vertex_to_simplex()
+
+    @property
+    def vertex_neighbor_vertices(self):
+        return self._cached("vertex_neighbor_vertices", self._core.vertex_neighbor_vertices)
+
+    @property
+    def coplanar(self):
+        return self._cached("coplanar", self._core.coplanar)
+
+    @property
+    def vertex_of_input(self):
+        return self._cached("vertex_of_input", self._core.vertex_of_input)
+
+    @property
+    def dimension(self):
+        return self._core.dimension()
+
+    @property
+    def transform(self):
+        """scipy's affine maps to barycentric coordinates, (nsimplex, 3, 2): for triangle i,
+        c = transform[i, :2] @ (x - transform[i, 2]) gives the weights of its first two
+        vertices, 1 - c.sum() that of the third (computed in double)."""
+        if "transform" not in self._cache:
+            p, s = self.points, self.simplices
+            last = p[s[:, 2]]
+            m = np.stack([p[s[:, 0]] - last, p[s[:, 1]] - last], axis=2)
+            t = np.empty((len(s), 3, 2))
+            if len(s):
+                t[:, :2] = np.linalg.inv(m)
+            t[:, 2] = last
+            self._cache["transform"] = t
+        return self._cache["transform"]
+
+    def find_simplex(self, xi, bruteforce=False, tol=None):
+        """The triangle containing each point of xi (shape (..., 2)), -1 outside the hull.
+
+        Exact: a point on an edge or a vertex gets one of the triangles having it.
+        ``bruteforce`` and ``tol`` are accepted for scipy's signature and not needed."""
+        xi = _as_array(xi, "xi")
+        if xi.ndim == 0 or xi.shape[-1] != self.ndim:
+            raise ValueError(f"xi must have shape (..., {self.ndim}), got {xi.shape}")
+        return self._core.find_simplex(xi.reshape(-1, self.ndim)).reshape(xi.shape[:-1])
+
+    def add_points(self, points, restart=False):
+        """Inserts points (shape (m, 2)); their ids continue the input indices."""
+        points = _as_array(points, "points", 2)
+        if points.shape[1] != self.ndim:
+            raise ValueError(f"points must have shape (m, {self.ndim}), got {points.shape}")
+        self._change(self._core.insert, points)
+
+    def close(self):
+        """For scipy's incremental interface: nothing to release."""
+
+    # ---- beyond scipy
+    def remove(self, i):
+        """Removes input point i (and the duplicates merged onto it); ids stay the same."""
+        self._change(self._core.remove, _index(i))
+
+    def move(self, i, x, y):
+        """Moves input point i to (x, y), keeping its id."""
+        self._change(self._core.move, _index(i), float(x), float(y))
+
+    def nearest_vertex(self, xi):
+        """The vertex nearest to each point of xi (shape (2,) gives an int, (..., 2) an
+        array); among equidistant vertices the smallest id."""
+        xi = _as_array(xi, "xi")
+        if xi.ndim == 0 or xi.shape[-1] != self.ndim:
+            raise ValueError(f"xi must have shape (..., {self.ndim}), got {xi.shape}")
+        out = self._core.nearest_vertex(xi.reshape(-1, self.ndim)).reshape(xi.shape[:-1])
+        return int(out) if out.ndim == 0 else out
+
+    def nearest_vertices(self, xi, k):
+        """The k vertices nearest to xi, nearest first (ties: smaller id first). For one
+        point (shape (2,)) an array of at most k ids; for (m, 2) an (m, k) array padded
+        with -1 when there are fewer than k vertices."""
+        xi = _as_array(xi, "xi")
+        if xi.ndim == 0 or xi.shape[-1] != self.ndim:
+            raise ValueError(f"xi must have shape (..., {self.ndim}), got {xi.shape}")
+        out = self._core.nearest_vertices(xi.reshape(-1, self.ndim), _index(k))
+        if xi.ndim == 1:
+            row = out[0]
+            return row[row >= 0]
+        return out.reshape(xi.shape[:-1] + (out.shape[1],))
+
+    def validate(self):
+        """The library's exact check (orientation, empty circles, convex hull, Euler counts,
+        every input point accounted for): the list of problems, empty when valid."""
+        return self._core.validate()
+
+    def __repr__(self):
+        return (f"<tessera.Delaunay: {self.npoints} points, {self._core.vertex_count()} vertices, "
+                f"{self.nsimplex} triangles>")
+
+    def _cached(self, name, compute):
+        if name not in self._cache:
+            self._cache[name] = compute()
+        return self._cache[name]
+
+    def _change(self, operation, *args):
+        try:
+            operation(*args)
+        finally:
+            self._cache.clear()
+
+
+def _index(i):
+    return operator.index(i)  # ints and numpy integers; TypeError for anything else
+
+
+class Voronoi:
+    """Voronoi diagram of points, scipy.spatial.Voronoi's interface, and clipped cells.
+
+    Parameters
+    ----------
+    points : (npoints, 2) array_like of float
+    clip : None, (xmin, ymin, xmax, ymax), or a convex polygon (k, 2), counter-clockwise
+        With it, ``cells``, ``areas``, ``centroids`` and ``neighbors_of(i)`` give every
+        input point's cell intersected with that region, in input order.
+
+    Attributes (as scipy's, computed on first use)
+    ----------
+    vertices : (nvertices, 2) float64, the circumcentre of each Delaunay triangle
+        (``vertices[t]`` is that of ``delaunay.simplices[t]``; cocircular points give
+        coincident vertices, where scipy gives one).
+    ridge_points : (nridges, 2) int32, the two points whose cells share each ridge.
+    ridge_vertices : (nridges, 2) int32, its Voronoi vertices, -1 for the end at infinity
+        (an array, where scipy gives a list of lists).
+    regions : list of lists, the Voronoi vertices of each region counter-clockwise, -1
+        standing for the part at infinity.
+    point_region : (npoints,) int32, the region of each input point (a duplicate shares
+        the region of the point it merged onto).
+    """
+
+    def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
+                 *, clip=None):
+        _check_furthest_site(furthest_site, "Voronoi")
+        points = _as_array(points, "points", 2)
+        self.delaunay = _DelaunayView(_triangulation(points, "Voronoi"), points.shape[1])
+        self._core = self.delaunay._core
+        self.ndim = points.shape[1]
+        self.furthest_site = False
+        self.clip = None
+        self._cells = None
+        self._cache = {}
+        if clip is not None:
+            self.clip = _as_array(clip, "clip")
+            self._cells = self._core.clip(self.clip)
+
+    @property
+    def points(self):
+        return self._core.points()
+
+    @property
+    def npoints(self):
+        return self._core.npoints()
+
+    def _diagram(self):
+        if "diagram" not in self._cache:
+            self._cache["diagram"] = self._core.voronoi()
+        return self._cache["diagram"]
+
+    @property
+    def vertices(self):
+        return self._diagram()["vertices"]
+
+    @property
+    def ridge_points(self):
+        return self._diagram()["ridge_points"]
+
+    @property
+    def ridge_vertices(self):
+        return self._diagram()["ridge_vertices"]
+
+    @property
+    def ridge_directions(self):
+        """(nridges, 2): the unit direction of each ray (away from its vertex) and line;
+        (0, 0) for a segment."""
+        return self._diagram()["ridge_directions"]
+
+    @property
+    def ridge_dict(self):
+        if "ridge_dict" not in self._cache:
+            self._cache["ridge_dict"] = {
+                (int(a), int(b)): [int(u), int(w)]
+                for (a, b), (u, w) in zip(self.ridge_points.tolist(), self.ridge_vertices.tolist())}
+        return self._cache["ridge_dict"]
+
+    @property
+    def regions(self):
+        if "regions" not in self._cache:
+            # A million small lists: the cyclic collector would rescan them as they are made.
+            enabled = gc.isenabled()
+            gc.disable()
+            try:
+                self._cache["regions"] = self._core.regions()
+            finally:
+                if enabled:
+                    gc.enable()
+        return self._cache["regions"]
+
+    @property
+    def point_region(self):
+        if "point_region" not in self._cache:
+            self._cache["point_region"] = self._core.vertex_of_input()
+        return self._cache["point_region"]
+
+    # ---- clipped cells
+    def _clipped(self, name):
+        if self._cells is None:
+            raise ValueError("cells are computed by Voronoi(points, clip=box_or_polygon)")
+        return self._cells[name]
+
+    @property
+    def cells(self):
+        """Per input point, its clipped cell as a (m, 2) array, counter-clockwise (m = 0:
+        an empty cell, the point outside the region)."""
+        if "cells" not in self._cache:
+            xy, o = self.cell_vertices, self.cell_offsets.tolist()
+            self._cache["cells"] = [xy[o[i]:o[i + 1]] for i in range(len(o) - 1)]
+        return self._cache["cells"]
+
+    @property
+    def cell_vertices(self):
+        """All cells' vertices, (total, 2): cell i is rows cell_offsets[i]:cell_offsets[i+1]."""
+        return self._clipped("xy")
+
+    @property
+    def cell_offsets(self):
+        return self._clipped("offsets")
+
+    @property
+    def areas(self):
+        """(npoints,) float64: the area of each clipped cell. The cells of distinct points
+        partition the region; a merged duplicate repeats its representative's."""
+        return self._clipped("areas")
+
+    @property
+    def centroids(self):
+        return self._clipped("centroids")
+
+    def neighbors_of(self, i):
+        """The points whose clipped cells share an edge of positive length with cell i,
+        counter-clockwise around it."""
+        i = _index(i)
+        n = self.npoints
+        if not 0 <= i < n:
+            raise ValueError(f"no point {i} (there are {n} points)")
+        o = self._clipped("neighbor_offsets")
+        return self._clipped("neighbors")[o[i]:o[i + 1]]
+
+    def __repr__(self):
+        return f"<tessera.Voronoi: {self.npoints} points{', clipped' if self.clip is not None else ''}>"
+
+
+class _DelaunayView(Delaunay):
+    """The Delaunay triangulation a Voronoi diagram was computed from (read-only use)."""
+
+    def __init__(self, core, ndim):  # pylint: disable=super-init-not-called
+        self._core = core
+        self.ndim = ndim
+        self.furthest_site = False
+        self._cache = {}
+
+    def _change(self, operation, *args):
+        raise ValueError("the triangulation of a Voronoi diagram cannot be changed; "
+                         "use tessera.Delaunay for a dynamic one")
+
+
+class ConvexHull:
+    """Convex hull of points, scipy.spatial.ConvexHull's interface (2D).
+
+    Attributes
+    ----------
+    points : (npoints, 2) float64
+    vertices : int32, the hull's extreme points counter-clockwise (points in the interior of
+        a hull edge are not vertices, as in scipy).
+    simplices : (nfacet, 2) int32, the hull edges [vertices[k], vertices[k+1]].
+    neighbors : (nfacet, 2) int32, ``neighbors[k, j]`` is the edge opposite ``simplices[k, j]``.
+    equations : (nfacet, 3) float64, outward unit normal and offset: n . x + offset <= 0 inside.
+    volume : float, the area enclosed (scipy's name in 2D).
+    area : float, the perimeter (scipy's name in 2D).
+
+    Collinear points give a hull of two vertices (two opposite edges, volume 0); coincident
+    ones a hull of one vertex.
+    """
+
+    def __init__(self, points, incremental=False, qhull_options=None):
+        points = _as_array(points, "points", 2)
+        self._core = _triangulation(points, "ConvexHull")
+        self.ndim = points.shape[1]
+        self.points = self._core.points()
+        self.npoints = self.points.shape[0]
+        self.vertices = self._core.hull(True)
+        v = self.vertices
+        m = len(v)
+        if m >= 2:
+            self.simplices = np.ascontiguousarray(np.stack([v, np.roll(v, -1)], axis=1))
+        else:
+            self.simplices = np.empty((0, 2), dtype=np.int32)
+        k = self.simplices.shape[0]
+        facets = np.arange(k, dtype=np.int32)
+        self.neighbors = np.stack([np.roll(facets, -1), np.roll(facets, 1)], axis=1)
+        self.coplanar = np.empty((0, 3), dtype=np.int32)
+        if m >= 3:  # the shoelace formula, relative to a vertex
+            p = self.points[v] - self.points[v[0]]
+            q = np.roll(p, -1, axis=0)
+            self.volume = float(0.5 * np.sum(p[:, 0] * q[:, 1] - q[:, 0] * p[:, 1]))
+        else:
+            self.volume = 0.0
+        start = self.points[self.simplices[:, 0]]
+        d = self.points[self.simplices[:, 1]] - start
+        lengths = np.hypot(d[:, 0], d[:, 1])
+        self.area = float(np.sum(lengths))
+        normals = np.stack([d[:, 1], -d[:, 0]], axis=1) / lengths[:, None]
+        self.equations = np.concatenate([normals, -np.sum(normals * start, axis=1)[:, None]], axis=1)
+        self.nsimplex = k
+        self.min_bound = self.points.min(axis=0) if self.npoints else np.full(2, np.nan)
+        self.max_bound = self.points.max(axis=0) if self.npoints else np.full(2, np.nan)
+
+    def close(self):
+        """For scipy's incremental interface: nothing to release."""
+
+    def __repr__(self):
+        return f"<tessera.ConvexHull: {self.npoints} points, {len(self.vertices)} vertices>"
