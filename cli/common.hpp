@@ -45,6 +45,7 @@ struct Command {
 Command add_delaunay(CLI::App& parent);
 Command add_voronoi(CLI::App& parent);
 Command add_check(CLI::App& parent);
+Command add_graph(CLI::App& parent);
 
 struct InputOptions {
   std::string path;

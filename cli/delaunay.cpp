@@ -25,6 +25,9 @@ Delaunay2Algorithm algorithm_named(const std::string& name) {
 
 int run_delaunay(const DelaunayOptions& o) {
   const std::vector<OutputFormat> formats = output_formats(o.output);
+  for (std::size_t k = 0; k < formats.size(); ++k)
+    if (formats[k] == OutputFormat::txt)
+      throw UsageError(o.output.paths[k] + ": .txt holds graphs (tessera graph), not triangulations");
   Progress progress("tessera delaunay");
   progress.stage("reading " + o.input.path);
   const Stopwatch read_clock;

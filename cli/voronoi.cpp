@@ -38,9 +38,9 @@ int run_voronoi(const VoronoiOptions& o) {
   const std::vector<OutputFormat> formats = output_formats(o.output);
   for (std::size_t k = 0; k < formats.size(); ++k)
     if (formats[k] == OutputFormat::node || formats[k] == OutputFormat::ele || formats[k] == OutputFormat::neigh ||
-        formats[k] == OutputFormat::edge)
-      throw UsageError(o.output.paths[k] + ": Triangle's ." + std::string(output_format_name(formats[k])) +
-                       " files hold triangulations; write Voronoi cells as .svg .geojson .off .ply .obj or .vtu");
+        formats[k] == OutputFormat::edge || formats[k] == OutputFormat::txt)
+      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
+                       " files hold triangulations or graphs; write Voronoi cells as .svg .geojson .off .ply .obj or .vtu");
   if (!o.box.empty() &&
       (!std::all_of(o.box.begin(), o.box.end(), [](double v) { return std::isfinite(v); }) || !(o.box[0] < o.box[2]) ||
        !(o.box[1] < o.box[3])))

@@ -33,6 +33,7 @@ add_library(tessera
   io/source.cpp
   io/svg.cpp
   io/write_geojson.cpp
+  io/write_graph.cpp
   io/write_mesh.cpp
 )
 add_library(Tessera::tessera ALIAS tessera)

@@ -27,7 +27,9 @@
 //   ply / ply-binary      PLY, ascii or binary_little_endian; ".ply" means ascii.
 //   svg                   a picture scaled to about 1000 px, y pointing up.
 //   geojson               a FeatureCollection of Polygons: one per triangle (property "triangle")
-//                         or one per input point's Voronoi cell (property "site").
+//                         or one per input point's Voronoi cell (property "site"); of
+//                         LineStrings for graphs.
+//   txt                   graphs only: one "a b" line per edge (0-based point indices).
 // Mesh vertices are the input points, so vertex ids equal input indices (merged duplicates
 // appear as unused vertices); heights given in WriteOptions::z become the z coordinate.
 //
@@ -112,12 +114,12 @@ TriangleSet parse_ele(std::string_view text, const std::string& name, std::size_
 // Writing
 
 enum class OutputFormat {
-  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson
+  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson, txt
 };
 
 // The format a file name's extension implies; nullopt for an extension with no format.
 std::optional<OutputFormat> output_format_for(std::string_view path);
-// A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson.
+// A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson txt.
 std::optional<OutputFormat> parse_output_format(std::string_view name);
 std::string_view output_format_name(OutputFormat format);
 // Every format name, comma separated (for help texts).
@@ -155,10 +157,19 @@ void write_triangulation(const std::string& path, const Delaunay2& dt, const Wri
 // distinct non-empty cell, with its input index as property "site"). Triangle's formats hold triangulations only: OutputError.
 void write_cells(const std::string& path, const CellsView& cells, const WriteOptions& options = {});
 
-// A picture: any of a triangulation, cells, the sites.
+// Writes a graph over points (x, y interleaved): `edges` holds two vertex indices per edge.
+// Formats: txt (one "a b" line per edge), edge (Triangle's .edge, numbered from
+// options.first_index), obj (1-based lines), vtu (line cells), geojson (one LineString per
+// edge, properties "a" and "b"), svg. Throws OutputError, also for the other formats.
+void write_graph(const std::string& path, std::span<const double> xy, std::span<const std::uint32_t> edges,
+                 const std::string& title, const WriteOptions& options = {});
+
+// A picture: any of a triangulation, cells, a graph, the sites.
 struct SvgPicture {
   const Delaunay2* triangulation = nullptr;
   const CellsView* cells = nullptr;
+  std::span<const double> graph_points;           // a graph: its points (x, y interleaved)
+  std::span<const std::uint32_t> graph_edges;     // and two point indices per edge
   bool sites = true;
   std::string title;
 };

@@ -69,7 +69,9 @@ void path_to(io_detail::AtomicFile& out, const Canvas& c, char command, double x
 void write_svg(const std::string& path, const SvgPicture& picture) {
   const Delaunay2* dt = picture.triangulation;
   const CellsView* cells = picture.cells;
-  std::span<const double> sites = dt ? dt->points() : cells ? cells->sites : std::span<const double>{};
+  std::span<const double> sites = dt              ? dt->points()
+                                  : cells         ? cells->sites
+                                                  : picture.graph_points;
 
   Bounds bounds;
   bounds.add_all(sites);
@@ -138,6 +140,17 @@ void write_svg(const std::string& path, const SvgPicture& picture) {
         path_to(out, canvas, 'M', xy[2 * a], xy[2 * a + 1]);
         path_to(out, canvas, 'L', xy[2 * b], xy[2 * b + 1]);
       }
+    out.text("\"/>\n");
+  }
+  if (!picture.graph_edges.empty()) {
+    const auto xy = picture.graph_points;
+    const auto e = picture.graph_edges;
+    out.text("<path id=\"graph\" fill=\"none\" stroke=\"#2b5797\" stroke-width=\"").fixed(2 * line, 2)
+        .text("\" stroke-linecap=\"round\" d=\"");
+    for (std::size_t k = 0; k + 1 < e.size(); k += 2) {
+      path_to(out, canvas, 'M', xy[2 * std::size_t{e[k]}], xy[2 * std::size_t{e[k]} + 1]);
+      path_to(out, canvas, 'L', xy[2 * std::size_t{e[k + 1]}], xy[2 * std::size_t{e[k + 1]} + 1]);
+    }
     out.text("\"/>\n");
   }
   if (dt) {

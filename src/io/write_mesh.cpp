@@ -24,7 +24,7 @@ constexpr FormatName kFormats[] = {
     {OutputFormat::node, "node"}, {OutputFormat::ele, "ele"},   {OutputFormat::neigh, "neigh"},
     {OutputFormat::edge, "edge"}, {OutputFormat::off, "off"},   {OutputFormat::ply, "ply"},
     {OutputFormat::ply_binary, "ply-binary"}, {OutputFormat::obj, "obj"}, {OutputFormat::vtu, "vtu"},
-    {OutputFormat::svg, "svg"},   {OutputFormat::geojson, "geojson"},
+    {OutputFormat::svg, "svg"},   {OutputFormat::geojson, "geojson"}, {OutputFormat::txt, "txt"},
 };
 
 OutputFormat resolve(const std::string& path, OutputFormat format) {

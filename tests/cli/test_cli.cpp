@@ -71,7 +71,7 @@ protected:
 };
 
 TEST_F(Cli, HelpOnEverySubcommandListsTheExitCodes) {
-  for (const char* sub : {"", "delaunay ", "voronoi ", "check "}) {
+  for (const char* sub : {"", "delaunay ", "voronoi ", "graph ", "check "}) {
     EXPECT_EQ(run(std::string(sub) + "--help"), 0) << sub;
     EXPECT_NE(out_.find("Exit status"), std::string::npos) << sub;
     EXPECT_NE(out_.find("3  input error"), std::string::npos) << sub;
@@ -198,6 +198,46 @@ struct BadInput {
   const char* location;  // LINE:COL
   const char* words;
 };
+
+// A proximity graph in every graph format; the tree of 160 distinct points has 159 edges, and
+// the kinds nest (each edge list is a subset of the next).
+TEST_F(Cli, GraphWritesEveryOutput) {
+  std::string args = "graph " + kStair + " --stats json";
+  for (const char* ext : {"txt", "edge", "obj", "vtu", "geojson", "svg"}) args += " -o " + path(std::string("out/g.") + ext);
+  ASSERT_EQ(run(args), 0) << err_;
+  EXPECT_NE(out_.find("\"edges\": 159"), std::string::npos) << out_;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"g.edge", "g.geojson", "g.obj", "g.svg", "g.txt", "g.vtu"}));
+  EXPECT_EQ(count_of(slurp(path("out/g.txt")), "\n"), 160u);  // a comment line and 159 edges
+  EXPECT_EQ(count_of(slurp(path("out/g.obj")), "\nl "), 159u);
+  EXPECT_EQ(count_of(slurp(path("out/g.geojson")), "LineString"), 159u);
+  auto edges = [&](const std::string& kind) {
+    EXPECT_EQ(run("graph " + kStair + " --kind " + kind + " -o " + path("out/" + kind + ".txt")), 0) << err_;
+    std::istringstream in(slurp(path("out/" + kind + ".txt")));
+    std::string line;
+    std::vector<std::pair<int, int>> e;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') {
+        int a = 0, b = 0;
+        std::istringstream(line) >> a >> b;
+        e.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    std::sort(e.begin(), e.end());
+    return e;
+  };
+  const auto nng = edges("nng"), emst = edges("emst"), rng = edges("rng"), gabriel = edges("gabriel"),
+             dt = edges("delaunay");
+  EXPECT_TRUE(std::includes(emst.begin(), emst.end(), nng.begin(), nng.end()));
+  EXPECT_TRUE(std::includes(rng.begin(), rng.end(), emst.begin(), emst.end()));
+  EXPECT_TRUE(std::includes(gabriel.begin(), gabriel.end(), rng.begin(), rng.end()));
+  EXPECT_TRUE(std::includes(dt.begin(), dt.end(), gabriel.begin(), gabriel.end()));
+  EXPECT_EQ(dt.size(), 462u);  // as tessera delaunay reports for this sample
+  EXPECT_EQ(run("graph " + kStair + " --kind knn -k 4 --stats json"), 0);
+  EXPECT_EQ(run("graph " + kStair + " --kind knn -k 0"), 2);
+  EXPECT_EQ(run("graph " + kStair + " --kind mst"), 2);
+  EXPECT_EQ(run("graph " + kStair + " -o " + path("out/g.ply")), 2);  // a ply holds no graph
+  expect_one_error_line("tessera graph: usage error: " + path("out/g.ply"));
+  EXPECT_EQ(run("delaunay " + kStair + " -o " + path("out/t.txt")), 2);  // a txt holds graphs only
+}
 
 TEST_F(Cli, EveryBadInputExits3AtItsLineAndColumnWithoutOutput) {
   const BadInput cases[] = {

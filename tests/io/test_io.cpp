@@ -527,6 +527,26 @@ TEST(WriteCells, MeshesHoldDistinctCells) {
   EXPECT_THROW(write_cells(dir / "c.ele", c.view()), OutputError);
 }
 
+TEST(WriteGraph, FormatsAndErrors) {
+  TempDir dir;
+  const std::vector<double> xy = {0, 0, 1, 0, 0, 1};
+  const std::vector<std::uint32_t> edges = {0, 1, 0, 2};
+  write_graph(dir / "g.txt", xy, edges, "two edges");
+  EXPECT_EQ(slurp(dir / "g.txt"), "# two edges: 2 edges, a b per line\n0 1\n0 2\n");
+  WriteOptions one_based;
+  one_based.first_index = 1;
+  write_graph(dir / "g.edge", xy, edges, "two edges", one_based);
+  EXPECT_EQ(slurp(dir / "g.edge").substr(0, 20), "2 0\n1 1 2\n2 1 3\n# tw");
+  write_graph(dir / "g.vtu", xy, edges, "two edges");
+  EXPECT_NE(slurp(dir / "g.vtu").find("NumberOfCells=\"2\""), std::string::npos);
+  // An endpoint beyond the points and a format without lines are errors, and no file is left.
+  EXPECT_THROW(write_graph(dir / "bad.txt", xy, std::vector<std::uint32_t>{0, 3}, "bad"), OutputError);
+  EXPECT_THROW(write_graph(dir / "bad.ply", xy, edges, "bad"), OutputError);
+  const Delaunay2 dt(xy);
+  EXPECT_THROW(write_triangulation(dir / "bad.txt", dt), OutputError);
+  EXPECT_EQ(dir.files(), (std::vector<std::string>{"g.edge", "g.txt", "g.vtu"}));
+}
+
 TEST(WriteFormats, ByExtensionOrName) {
   EXPECT_EQ(output_format_for("a.OFF"), OutputFormat::off);
   EXPECT_EQ(output_format_for("a.json"), OutputFormat::geojson);
