@@ -38,6 +38,26 @@ struct CloserTo {
   }
 };
 
+// The vertices a search has met: a short list scanned linearly (the usual few dozen cost
+// less so than hashing and allocating), a hash set once it grows.
+class SeenVertices {
+public:
+  bool insert(std::uint32_t v) {
+    if (few_.size() < kFew) {
+      if (std::find(few_.begin(), few_.end(), v) != few_.end()) return false;
+      few_.push_back(v);
+      return true;
+    }
+    if (many_.empty()) many_.insert(few_.begin(), few_.end());
+    return many_.insert(v).second;
+  }
+
+private:
+  static constexpr std::size_t kFew = 64;
+  std::vector<std::uint32_t> few_;
+  std::unordered_set<std::uint32_t> many_;
+};
+
 }  // namespace
 
 std::uint32_t Delaunay2::walk(const double* p, std::uint32_t hint) const {
@@ -195,11 +215,23 @@ std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::
   const std::uint32_t first = nearest_vertex(x, y, hint);
   struct Entry {
     std::uint32_t vertex, slot;
+    double distance2;  // in double: decides when clearly apart, else the exact order does
   };
-  auto worse = [&](const Entry& a, const Entry& b) { return better(b.vertex, a.vertex); };
+  auto entry = [&](std::uint32_t v, std::uint32_t slot) {
+    const double dx = P(v)[0] - x, dy = P(v)[1] - y;
+    return Entry{v, slot, dx * dx + dy * dy};
+  };
+  auto worse = [&](const Entry& a, const Entry& b) {
+    // Within 2^-40 relative of each other, or outside [2^-900, 2^900] where the doubles may
+    // be inaccurate, the exact comparison decides: the order is the exact one either way.
+    const double lo = std::min(a.distance2, b.distance2), hi = std::max(a.distance2, b.distance2);
+    if (lo > 0x1p-900 && hi < 0x1p900 && hi - lo > 0x1p-40 * hi) return a.distance2 > b.distance2;
+    return better(b.vertex, a.vertex);
+  };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> frontier(worse);
-  std::unordered_set<std::uint32_t> seen = {first};
-  frontier.push({first, vertex_cell_[first]});
+  SeenVertices seen;
+  seen.insert(first);
+  frontier.push(entry(first, vertex_cell_[first]));
   // Vertices come out by distance, but one tied with the k-th may be found after it:
   // go on while the next is as near as the farthest taken, then order ties by id.
   while (!frontier.empty() &&
@@ -209,7 +241,7 @@ std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::
     frontier.pop();
     out.push_back(e.vertex);
     for_each_neighbour(tri_, adj_, e.vertex, e.slot, [&](std::uint32_t u, std::uint32_t slot) {
-      if (seen.insert(u).second) frontier.push({u, slot});
+      if (seen.insert(u)) frontier.push(entry(u, slot));
     });
   }
   std::sort(out.begin(), out.end(), better);
