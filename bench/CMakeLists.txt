@@ -28,6 +28,9 @@ endif()
 add_executable(bench_voronoi2 bench_voronoi2.cpp)
 target_link_libraries(bench_voronoi2 PRIVATE tessera benchmark::benchmark tessera_options)
 
+add_executable(bench_interpolate bench_interpolate.cpp)
+target_link_libraries(bench_interpolate PRIVATE tessera benchmark::benchmark tessera_options)
+
 add_executable(bench_proximity bench_proximity.cpp)
 target_link_libraries(bench_proximity PRIVATE tessera benchmark::benchmark tessera_options)
 

@@ -24,6 +24,8 @@ add_library(tessera
   voronoi/clip_cells.cpp
   voronoi/vertex_stars.cpp
   voronoi/voronoi2.cpp
+  interp/interpolate.cpp
+  interp/natural_neighbor.cpp
   io/atomic_file.cpp
   io/read_geojson.cpp
   io/read_node.cpp

@@ -37,6 +37,7 @@ tessera_test(test_voronoi2 voronoi/test_voronoi2.cpp)
 tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 
 tessera_test(test_proximity proximity/test_proximity.cpp)
+tessera_test(test_interpolate interp/test_interpolate.cpp)
 
 tessera_test(test_io io/test_io.cpp)
 

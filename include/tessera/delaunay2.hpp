@@ -132,6 +132,10 @@ public:
   // adj[3t+i] = (t' << 2) | j: the neighbour t' across edge i, whose edge j is the same
   // edge (a shift, not 3t'+j, so that walking needs no division).
   std::span<const std::uint32_t> raw_adjacency() const noexcept { return adj_; }
+  // The raw slot where a walk from slot `start` (kNone: near the last change) ends: a
+  // triangle containing (x, y), closed, or an infinite one whose hull edge (x, y) is strictly
+  // beyond. Checks the query as locate() does; dimension 2 only (else kNone).
+  std::uint32_t locate_slot(double x, double y, std::uint32_t start = kNone) const;
 
 private:
   friend struct Delaunay2Builder;

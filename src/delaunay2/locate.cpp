@@ -1,6 +1,7 @@
 // Queries on a Delaunay2: point location, nearest and k nearest vertices, all decided by
 // exact predicates (orient2d, compare_distance2d).
 #include <algorithm>
+#include <array>
 #include <queue>
 #include <unordered_set>
 
@@ -80,6 +81,16 @@ void Delaunay2::check_query(double x, double y) const {
   if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
   if (auto issue = find_range_issue(std::span<const double>(probe, count), 2))
     throw InputError("query point: " + issue->message);
+}
+
+std::uint32_t Delaunay2::locate_slot(double x, double y, std::uint32_t start) const {
+  check_query(x, y);
+  if (dimension_ < 2) return kNone;
+  if (start >= tri_.size() / 3 || tri_[3 * std::size_t{start}] == kFree) start = walk_start_;
+  if (start >= tri_.size() / 3 || tri_[3 * std::size_t{start}] == kFree) return walk(std::array{x, y}.data(), kNone);
+  const double p[2] = {x, y};
+  std::uint64_t random = 0x9e3779b97f4a7c15ull;
+  return visibility_walk(tri_.data(), adj_.data(), points_.data(), p, start, random);
 }
 
 Location2 Delaunay2::locate(double x, double y, std::uint32_t hint) const {
