@@ -44,7 +44,8 @@ void add_output_options(CLI::App& app, OutputOptions& output, const std::string&
         std::vector<std::string> names = {"auto"};
         for (OutputFormat f : {OutputFormat::node, OutputFormat::ele, OutputFormat::neigh, OutputFormat::edge,
                                OutputFormat::off, OutputFormat::ply, OutputFormat::ply_binary, OutputFormat::obj,
-                               OutputFormat::vtu, OutputFormat::svg, OutputFormat::geojson, OutputFormat::txt})
+                               OutputFormat::vtu, OutputFormat::svg, OutputFormat::geojson, OutputFormat::txt, OutputFormat::asc,
+                               OutputFormat::png})
           names.emplace_back(output_format_name(f));
         return names;
       }()));
@@ -60,7 +61,7 @@ std::vector<OutputFormat> output_formats(const OutputOptions& output) {
       formats.push_back(*format);
     } else {
       throw UsageError(path + ": no output format for this extension (use one of .node .ele .neigh .edge .off "
-                              ".ply .obj .vtu .svg .geojson .txt, or --format)");
+                              ".ply .obj .vtu .svg .geojson .txt .asc .png, or --format)");
     }
   }
   return formats;

@@ -46,6 +46,7 @@ Command add_delaunay(CLI::App& parent);
 Command add_voronoi(CLI::App& parent);
 Command add_check(CLI::App& parent);
 Command add_graph(CLI::App& parent);
+Command add_interpolate(CLI::App& parent);
 
 struct InputOptions {
   std::string path;

@@ -37,6 +37,7 @@ add_library(tessera
   io/write_geojson.cpp
   io/write_graph.cpp
   io/write_mesh.cpp
+  io/write_raster.cpp
 )
 add_library(Tessera::tessera ALIAS tessera)
 target_include_directories(tessera PUBLIC
@@ -46,6 +47,9 @@ target_include_directories(tessera PUBLIC
 target_include_directories(tessera PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(tessera PUBLIC cxx_std_20)
 target_link_libraries(tessera PRIVATE $<BUILD_INTERFACE:tessera_options>)
+# libpng (Debian libpng-dev) writes the raster pictures (io/write_raster.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(tessera PRIVATE PNG::PNG)
 set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Expansion arithmetic relies on every a*b+c being rounded twice: a fused multiply-add
 # would silently break two_sum / two_product (DESIGN.md, "The exact kernel").

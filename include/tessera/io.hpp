@@ -30,6 +30,7 @@
 //                         or one per input point's Voronoi cell (property "site"); of
 //                         LineStrings for graphs.
 //   txt                   graphs only: one "a b" line per edge (0-based point indices).
+//   asc png               rasters only (write_raster): ESRI ASCII grid, PNG picture.
 // Mesh vertices are the input points, so vertex ids equal input indices (merged duplicates
 // appear as unused vertices); heights given in WriteOptions::z become the z coordinate.
 //
@@ -50,6 +51,7 @@
 namespace tessera {
 
 class Delaunay2;
+struct Interpolated;
 
 // An output file could not be created or written.
 class OutputError : public Error {
@@ -114,12 +116,12 @@ TriangleSet parse_ele(std::string_view text, const std::string& name, std::size_
 // Writing
 
 enum class OutputFormat {
-  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson, txt
+  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson, txt, asc, png
 };
 
 // The format a file name's extension implies; nullopt for an extension with no format.
 std::optional<OutputFormat> output_format_for(std::string_view path);
-// A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson txt.
+// A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson txt asc png.
 std::optional<OutputFormat> parse_output_format(std::string_view name);
 std::string_view output_format_name(OutputFormat format);
 // Every format name, comma separated (for help texts).
@@ -163,6 +165,24 @@ void write_cells(const std::string& path, const CellsView& cells, const WriteOpt
 // edge, properties "a" and "b"), svg. Throws OutputError, also for the other formats.
 void write_graph(const std::string& path, std::span<const double> xy, std::span<const std::uint32_t> edges,
                  const std::string& title, const WriteOptions& options = {});
+
+// A grid of values (an interpolated surface): ncols x nrows square cells of side `cell`,
+// the lower left corner at (x, y); values row by row from the top (north) row, NaN where
+// there is no value.
+struct RasterView {
+  std::size_t ncols = 0, nrows = 0;
+  double x = 0.0, y = 0.0, cell = 1.0;
+  std::span<const double> values;
+};
+// Writes a raster: asc (ESRI ASCII grid, NODATA_value -9999) or png (8-bit colour, a
+// perceptual blue-to-yellow scale from the smallest to the largest value, transparent where
+// NaN). Throws OutputError, also for other formats.
+void write_raster(const std::string& path, const RasterView& raster, const WriteOptions& options = {});
+
+// Interpolated values at query points (interpolate.hpp) as text: a comment line, then
+// "x y value dx dy" per query ("nan" outside the hull). Throws OutputError.
+void write_interpolated(const std::string& path, std::span<const double> queries,
+                        std::span<const Interpolated> values);
 
 // A picture: any of a triangulation, cells, a graph, the sites.
 struct SvgPicture {

@@ -71,7 +71,7 @@ protected:
 };
 
 TEST_F(Cli, HelpOnEverySubcommandListsTheExitCodes) {
-  for (const char* sub : {"", "delaunay ", "voronoi ", "graph ", "check "}) {
+  for (const char* sub : {"", "delaunay ", "voronoi ", "graph ", "interpolate ", "check "}) {
     EXPECT_EQ(run(std::string(sub) + "--help"), 0) << sub;
     EXPECT_NE(out_.find("Exit status"), std::string::npos) << sub;
     EXPECT_NE(out_.find("3  input error"), std::string::npos) << sub;
@@ -237,6 +237,58 @@ TEST_F(Cli, GraphWritesEveryOutput) {
   EXPECT_EQ(run("graph " + kStair + " -o " + path("out/g.ply")), 2);  // a ply holds no graph
   expect_one_error_line("tessera graph: usage error: " + path("out/g.ply"));
   EXPECT_EQ(run("delaunay " + kStair + " -o " + path("out/t.txt")), 2);  // a txt holds graphs only
+}
+
+// Values of the plane 1 + 2x + 3y at the corners and inside of the unit square: both
+// methods reproduce it at every raster cell and query point inside the hull.
+TEST_F(Cli, InterpolateRastersAndPoints) {
+  std::string data;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) {
+      const double x = i / 20.0 + (i % 3 == 1 ? 0.01 : 0.0), y = j / 20.0;
+      if (x > 1) continue;
+      data += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(1 + 2 * x + 3 * y) + "\n";
+    }
+  const std::string input = write("plane.xyz", data);
+  for (const char* method : {"natural", "linear"}) {
+    ASSERT_EQ(run("interpolate " + input + " --method " + method + " --columns 40 -o " + path("out/p.asc") + " -o " +
+                  path("out/p.png") + " --stats json"),
+              0)
+        << err_;
+    const std::string grid = slurp(path("out/p.asc"));
+    ASSERT_EQ(grid.rfind("ncols 40\nnrows 40\n", 0), 0u) << grid.substr(0, 80);
+    std::istringstream in(grid);
+    std::string word;
+    double xll = 0, yll = 0, cell = 0, v = 0;
+    in >> word >> word >> word >> word >> word >> xll >> word >> yll >> word >> cell >> word >> word;
+    for (int r = 0; r < 40; ++r)
+      for (int c = 0; c < 40; ++c) {
+        in >> v;
+        const double x = xll + (c + 0.5) * cell, y = yll + (40 - r - 0.5) * cell;
+        ASSERT_NEAR(v, 1 + 2 * x + 3 * y, 1e-5) << method << " " << r << " " << c;  // the input has 6 digits
+      }
+    EXPECT_EQ(slurp(path("out/p.png")).substr(1, 3), "PNG");
+  }
+  const std::string queries = write("q.xy", "0.5 0.5\n0.25 0.75\n3 3\n");
+  ASSERT_EQ(run("interpolate " + input + " --at " + queries + " -o " + path("out/v.txt")), 0) << err_;
+  std::istringstream values(slurp(path("out/v.txt")));
+  std::string line;
+  std::getline(values, line);  // the comment
+  double x = 0, y = 0, value = 0, dx = 0, dy = 0;
+  values >> x >> y >> value >> dx >> dy;
+  EXPECT_NEAR(value, 3.5, 1e-6);
+  EXPECT_NEAR(dx, 2.0, 1e-4);
+  EXPECT_NEAR(dy, 3.0, 1e-4);
+  std::getline(values, line);
+  std::getline(values, line);
+  std::getline(values, line);
+  EXPECT_EQ(line, "3 3 nan nan nan");
+  // Usage: a raster only as .asc/.png, values at points only as .txt; inputs need values.
+  EXPECT_EQ(run("interpolate " + input + " -o " + path("out/p.txt")), 2);
+  EXPECT_EQ(run("interpolate " + input + " --at " + queries + " -o " + path("out/p.png")), 2);
+  EXPECT_EQ(run("interpolate " + input + " --bounds 1 0 0 1 -o " + path("out/p.asc")), 2);
+  EXPECT_EQ(run("interpolate " + kStair + " -o " + path("out/s.asc")), 3);  // x y only: no values
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"p.asc", "p.png", "v.txt"}));
 }
 
 TEST_F(Cli, EveryBadInputExits3AtItsLineAndColumnWithoutOutput) {

@@ -547,6 +547,28 @@ TEST(WriteGraph, FormatsAndErrors) {
   EXPECT_EQ(dir.files(), (std::vector<std::string>{"g.edge", "g.txt", "g.vtu"}));
 }
 
+TEST(WriteRaster, AsciiGridAndPng) {
+  TempDir dir;
+  const std::vector<double> values = {1, 2, NAN, 4, 5, 6};
+  RasterView raster;
+  raster.ncols = 3;
+  raster.nrows = 2;
+  raster.x = 10;
+  raster.y = 20;
+  raster.cell = 0.5;
+  raster.values = values;
+  write_raster(dir / "r.asc", raster);
+  EXPECT_EQ(slurp(dir / "r.asc"),
+            "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 0.5\nNODATA_value -9999\n1 2 -9999\n4 5 6\n");
+  write_raster(dir / "r.png", raster);
+  EXPECT_EQ(slurp(dir / "r.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  RasterView wrong = raster;
+  wrong.ncols = 4;
+  EXPECT_THROW(write_raster(dir / "bad.asc", wrong), OutputError);
+  EXPECT_THROW(write_raster(dir / "bad.svg", raster), OutputError);
+  EXPECT_EQ(dir.files(), (std::vector<std::string>{"r.asc", "r.png"}));
+}
+
 TEST(WriteFormats, ByExtensionOrName) {
   EXPECT_EQ(output_format_for("a.OFF"), OutputFormat::off);
   EXPECT_EQ(output_format_for("a.json"), OutputFormat::geojson);
