@@ -14,6 +14,10 @@ add_library(tessera
   delaunay2/lawson_flip.cpp
   delaunay2/lifting_map.cpp
   delaunay2/validate.cpp
+  delaunay3/delaunay3.cpp
+  delaunay3/insert.cpp
+  delaunay3/locate.cpp
+  delaunay3/validate.cpp
   proximity/delaunay_graph.cpp
   proximity/edges.cpp
   proximity/euclidean_mst.cpp

@@ -35,6 +35,7 @@ tessera_test(test_delaunay2 delaunay2/test_delaunay2.cpp)
 tessera_test(test_delaunay2_algorithms delaunay2/test_algorithms.cpp)
 tessera_test(test_voronoi2 voronoi/test_voronoi2.cpp)
 tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
+tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
 
 tessera_test(test_proximity proximity/test_proximity.cpp)
 tessera_test(test_interpolate interp/test_interpolate.cpp)
@@ -45,6 +46,9 @@ tessera_test(test_io io/test_io.cpp)
 add_executable(test_delaunay2_adversarial delaunay2/test_adversarial.cpp)
 target_link_libraries(test_delaunay2_adversarial PRIVATE tessera_test_support)
 gtest_discover_tests(test_delaunay2_adversarial DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial)
+add_executable(test_delaunay3_adversarial delaunay3/test_adversarial.cpp)
+target_link_libraries(test_delaunay3_adversarial PRIVATE tessera_test_support)
+gtest_discover_tests(test_delaunay3_adversarial DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial)
 
 # End-to-end tests of the `tessera` command: the built binary run on files.
 tessera_test(test_cli cli/test_cli.cpp)

@@ -1,0 +1,173 @@
+// The Delaunay triangulation of points in space.
+//
+// Exact: every decision is an exact predicate, and in-sphere zeros are resolved by the
+// kernel's lexicographic symbolic perturbation, so the tetrahedralisation of a point set is
+// unique (whatever the input order, the labels, or the duplicates).
+//
+// Index conventions (one picture, used by every 3D algorithm):
+//
+//                 v3                tetrahedron t has vertices tet[4t..4t+3], positively
+//                /|\                oriented: orient3d(v0, v1, v2, v3) > 0 (predicates.hpp:
+//               / | \               v3 below the plane of v0, v1, v2 seen counter-clockwise
+//              /  |  \              from above; CGAL's Orientation_3 has the opposite sign).
+//             /   v2  \             Facet i of t is the triangle opposite vertex i; listed as
+//            /  .    . \            kFacetVertex[i] it is counter-clockwise seen from outside
+//          v0 ---------- v1         t:  0: (v1 v3 v2)  1: (v0 v2 v3)  2: (v0 v3 v1)  3: (v0 v1 v2).
+//
+// Replacing vertex i of a positively oriented tetrahedron by a point p gives a positively
+// oriented one iff p is strictly on the side of facet i where vertex i is: the walk and the
+// insertion use nothing else.
+//
+// Internally the hull is closed by one infinite vertex, as in CGAL: every hull triangle has an
+// infinite tetrahedron beyond it, whose vertex list is positively oriented when the infinite
+// vertex is replaced by any point strictly beyond that hull triangle. Insertion outside the
+// hull is then no special case. The public arrays list finite tetrahedra only.
+//
+// Vertex ids are input indices. A point equal to an earlier one is merged onto the first
+// occurrence: vertex_of_input()[i] names the vertex that represents input point i.
+//
+// Degenerate dimensions are valid results: all points on one plane give the 2D Delaunay
+// triangulation of that plane (dimension 2; triangles()), on one line the vertices in order
+// along it (dimension 1; chain()), all equal one vertex (dimension 0).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tessera/delaunay2.hpp"  // kNone, Validation
+
+namespace tessera {
+
+// Where a query point lies (Delaunay3::locate).
+enum class Location3Kind {
+  none,          // the triangulation has no vertex
+  on_vertex,     // vertices[0] is the vertex at the point
+  on_edge,       // on the open edge vertices[0] - vertices[1]
+  on_facet,      // inside the triangle vertices[0..2] (dimension 3: a facet; 2: a triangle)
+  in_cell,       // inside the tetrahedron vertices[0..3], positively oriented
+  outside_hull,  // dimension 3: strictly beyond the hull triangle vertices[0..2] (outward
+                 // oriented); lower dimensions: off the plane, line or point, or beyond the
+                 // planar hull edge vertices[0] -> vertices[1] / the chain's ends
+};
+struct Location3 {
+  Location3Kind kind = Location3Kind::none;
+  std::uint32_t vertices[4] = {kNone, kNone, kNone, kNone};
+};
+
+struct Delaunay3Options {
+  std::uint64_t seed = 0;  // for the biased randomised insertion order
+};
+
+class Delaunay3 {
+public:
+  Delaunay3() = default;
+  // Builds the triangulation of interleaved coordinates x0, y0, z0, x1, ...
+  // Throws InputError if a coordinate is not finite or the data leave the kernel's range.
+  explicit Delaunay3(std::span<const double> xyz, const Delaunay3Options& options = {});
+
+  // Number of input points, and of distinct ones (the vertices).
+  std::size_t input_size() const noexcept { return points_.size() / 3; }
+  std::size_t vertex_count() const noexcept { return vertex_count_; }
+  // -1 without points, 0 if all points coincide, 1 if collinear, 2 if coplanar, else 3.
+  int dimension() const noexcept { return dimension_; }
+  std::span<const double> points() const noexcept { return points_; }
+  std::span<const std::uint32_t> vertex_of_input() const noexcept { return vertex_of_input_; }
+
+  // Dimension 3: finite tetrahedra, positively oriented, four vertex ids each.
+  std::vector<std::uint32_t> tetrahedra() const;
+  // Per finite tetrahedron, the finite tetrahedron across facet i (index into
+  // tetrahedra()/4), or kNone across a hull triangle.
+  std::vector<std::uint32_t> neighbors() const;
+  // Dimension 3: the hull triangles, counter-clockwise seen from outside (outward normals).
+  std::vector<std::uint32_t> hull() const;
+  // Dimension 2: the Delaunay triangles of the plane, all counter-clockwise in the
+  // projection onto the coordinate plane normal to axis plane_axis(), taken in cyclic
+  // order: (y, z) for axis 0, (z, x) for axis 1, (x, y) for axis 2.
+  std::vector<std::uint32_t> triangles() const;
+  int plane_axis() const noexcept { return plane_axis_; }
+  // Dimension <= 1: the vertices in order along their line (dimension 0: the one vertex).
+  std::span<const std::uint32_t> chain() const noexcept { return chain_; }
+  // Finite tetrahedra (dimension 3) or triangles (dimension 2).
+  std::size_t tetrahedron_count() const noexcept { return dimension_ == 3 ? finite_cells_ : 0; }
+  std::size_t triangle_count() const noexcept { return dimension_ == 2 ? finite_cells_ : 0; }
+
+  // ---- Dynamic operations. Ids stay input indices: an inserted point gets the next one.
+  // Insertion is exact and keeps the triangulation the unique (perturbed) Delaunay
+  // triangulation of the points. Throws InputError for coordinates that are not finite or
+  // leave the kernel's range together with the existing points. (Removal: not yet.)
+
+  // Inserts one point; returns its id. A point equal to a vertex is merged onto it.
+  std::uint32_t insert(double x, double y, double z);
+  // Inserts many (interleaved x, y, z), in a spatial order; returns the id of the first.
+  std::uint32_t insert(std::span<const double> xyz);
+
+  // Cells pack their index in 30 bits (about 6.7 cells per point for uniform data; inputs
+  // with more than 2^30 cells throw Error).
+  static constexpr std::size_t kMaxPoints = (std::size_t{1} << 27) - 8;
+
+  // ---- Queries (exact). `hint` (a vertex id near the query) is accepted as in Delaunay2
+  // but not used yet: no vertex-to-cell map is kept, and the walk starts at the last change.
+  Location3 locate(double x, double y, double z, std::uint32_t hint = kNone) const;
+  // The vertex nearest to (x, y, z); among equidistant ones, the smallest id. kNone if empty.
+  std::uint32_t nearest_vertex(double x, double y, double z, std::uint32_t hint = kNone) const;
+  // The k vertices nearest to (x, y, z), nearest first (ties: smaller id first).
+  std::vector<std::uint32_t> nearest_vertices(double x, double y, double z, std::size_t k) const;
+
+  // Raw storage, all cells including infinite and free ones: for the algorithms and
+  // validators of the library. tet[4t] == kFree marks a free slot. In dimension 2 every
+  // finite cell has the extra vertex kApex, a point off the plane (apex()): the planar
+  // triangulation is its link (see delaunay3.cpp).
+  static constexpr std::uint32_t kInfinite = 0xFFFFFFFEu;
+  static constexpr std::uint32_t kFree = 0xFFFFFFFDu;
+  static constexpr std::uint32_t kApex = 0xFFFFFFFCu;
+  std::span<const std::uint32_t> raw_tetrahedra() const noexcept { return tet_; }
+  // adj[4t+i] = (t' << 2) | j: the neighbour t' across facet i, whose facet j is the same
+  // triangle.
+  std::span<const std::uint32_t> raw_adjacency() const noexcept { return adj_; }
+  const double* apex() const noexcept { return apex_; }
+  // Coordinates of a vertex id, the apex included.
+  const double* point(std::uint32_t v) const noexcept {
+    return v == kApex ? apex_ : points_.data() + 3 * std::size_t{v};
+  }
+
+  static constexpr std::uint8_t kFacetVertex[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+
+private:
+  friend struct Delaunay3Builder;
+  // Rebuilds everything from all the points (a change of dimension).
+  void rebuild();
+  void check_query(const double* p) const;
+  // A walk for queries from near `hint`: a cell containing p (closed) or an infinite cell
+  // whose hull triangle p is strictly beyond.
+  std::uint32_t walk(const double* p, std::uint32_t hint) const;
+  // A cell having vertex v (dimensions 2 and 3).
+  std::uint32_t cell_with_vertex(std::uint32_t v) const;
+  void track_magnitudes(std::span<const double> xyz);
+  double smallest_magnitude_ = 0.0, largest_magnitude_ = 0.0;
+
+  std::vector<double> points_;
+  std::vector<std::uint32_t> vertex_of_input_;
+  std::vector<std::uint32_t> tet_;
+  std::vector<std::uint32_t> adj_;
+  std::vector<std::uint32_t> chain_;  // dimension <= 1: the vertices along the line
+  // Insertion state: recycled cell slots, and the marks of the cavity search, two bits per
+  // cell (in the cavity; tested and not in conflict), packed: 1 byte per 4 cells.
+  std::vector<std::uint32_t> free_slots_;
+  std::vector<std::uint64_t> cell_marks_;
+  double apex_[3] = {0.0, 0.0, 0.0};
+  std::uint32_t walk_start_ = 0;  // a live cell near the last change
+  std::size_t vertex_count_ = 0;
+  std::size_t finite_cells_ = 0;
+  int dimension_ = -1;
+  int plane_axis_ = -1;
+  bool apex_below_ = true;  // along plane_axis_ (dimension 2)
+};
+
+// Checks a triangulation exactly: orientation of every finite cell, neighbour symmetry,
+// the empty-sphere property across every interior facet (local Delaunay everywhere
+// implies global, Delaunay's lemma), a convex hull, the Euler relation, and that every
+// input point is a vertex or merged onto an identical one.
+Validation validate(const Delaunay3& dt);
+
+}  // namespace tessera

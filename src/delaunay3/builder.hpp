@@ -1,0 +1,176 @@
+// Incremental construction of a Delaunay3: spatial order, visibility walk, Bowyer-Watson
+// cavity (seed 001: the conflict zone of a new point is the set of tetrahedra whose
+// circumsphere contains it; it is star-shaped from the point, so joining its boundary
+// triangles to the point keeps the triangulation Delaunay).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "tessera/delaunay3.hpp"
+#include "tessera/predicates.hpp"
+
+namespace tessera {
+
+// The builder works on explicit state (the target's arrays and its own scratch), so that
+// several of them can later work on one triangulation.
+//
+// Bulk construction numbers vertices in insertion order, with their coordinates copied in
+// that order: consecutive insertions then touch neighbouring memory, which is what makes a
+// spatial order pay off beyond the cache sizes. The result is renumbered to input indices
+// at the end (the perturbation is lexicographic, so numbering is free). After construction
+// the same machinery serves dynamic insertion, with input indices and the object's own
+// coordinates.
+struct Delaunay3Builder {
+  static constexpr std::uint32_t kInfinite = Delaunay3::kInfinite;
+  static constexpr std::uint32_t kFree = Delaunay3::kFree;
+  static constexpr std::uint32_t kApex = Delaunay3::kApex;
+
+  // Bulk construction of every point of xyz, in the given order (copied with it, so the
+  // order may be freed after); dimension 2 (target.apex_ set) or 3.
+  Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
+                   std::span<const std::uint32_t> insertion_order);
+  // Dynamic use on an existing triangulation of dimension 2 or 3.
+  explicit Delaunay3Builder(Delaunay3& target);
+
+  // Fills dt's cells, numbered by insertion rank. `first` holds the positions in the
+  // insertion order of an affinely independent start (three in dimension 2). The copy of
+  // the coordinates is released at the end.
+  void build(std::span<const std::uint32_t> first);
+  // Then back to input indices, with the insertion order (the caller may free it during
+  // the build and compute it again: peak memory), whose storage becomes vertex_of_input.
+  void renumber(std::vector<std::uint32_t>& insertion_order);
+
+  const double* point(std::uint32_t v) const {
+    return v == kApex ? apex_ : coords_ + 3 * std::size_t{v};
+  }
+  const std::uint32_t* cell(std::uint32_t t) const { return &dt.tet_[4 * std::size_t{t}]; }
+  static int infinite_index(const std::uint32_t* c) {
+    return c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : c[3] == kInfinite ? 3 : -1;
+  }
+
+  // Cell containing p (closed), or an infinite cell whose hull triangle p is strictly
+  // beyond; walks from `start` across facets that separate it from p.
+  std::uint32_t locate(const double* p, std::uint32_t start);
+  // Whether p is in the circumsphere of t. For an infinite cell: strictly beyond its hull
+  // triangle, or in its plane and inside its circumcircle, which the in-sphere test of the
+  // finite cell across it decides exactly with the same perturbation (the limit of the
+  // sphere as the infinite vertex recedes).
+  bool in_conflict(std::uint32_t t, const double* p) const {
+    const std::uint32_t* c = cell(t);
+    if (infinite_index(c) < 0) [[likely]] return finite_conflict(t, p);
+    return infinite_conflict(t, p);
+  }
+  bool infinite_conflict(std::uint32_t t, const double* p) const;
+  bool finite_conflict(std::uint32_t t, const double* p) const {
+    const std::uint32_t* c = cell(t);
+    return insphere_sos(point(c[0]), point(c[1]), point(c[2]), point(c[3]), p) > 0;
+  }
+  // Inserts vertex v; returns a cell incident to it (the next walk's start).
+  std::uint32_t insert(std::uint32_t v, std::uint32_t hint);
+
+  std::uint32_t new_cell();
+  void link(std::uint32_t h, std::uint32_t g) {
+    dt.adj_[(h >> 2) * std::size_t{4} + (h & 3)] = g;
+    dt.adj_[(g >> 2) * std::size_t{4} + (g & 3)] = h;
+  }
+  // Point v equals vertex w: v is merged onto w (renumber() then makes the smallest input
+  // index of each class its vertex).
+  void merge_duplicate(std::uint32_t v, std::uint32_t w);
+
+  Delaunay3& dt;
+  bool bulk_ = false;  // vertices numbered by insertion rank (else by input index)
+  std::size_t points_ = 0;
+  std::unique_ptr<double[]> xyz_;               // bulk: coordinates in insertion order
+  const double* coords_ = nullptr;              // xyz_, or dt.points_ when dynamic
+  double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
+  // Cavity marks, two bits per cell.
+  static constexpr std::uint32_t kInCavity = 1, kRejected = 2;
+  std::uint32_t mark(std::uint32_t t) const {
+    return static_cast<std::uint32_t>(dt.cell_marks_[t >> 5] >> (2 * (t & 31))) & 3;
+  }
+  void set_mark(std::uint32_t t, std::uint32_t m) {
+    dt.cell_marks_[t >> 5] |= std::uint64_t{m} << (2 * (t & 31));
+  }
+  void clear_mark(std::uint32_t t) { dt.cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31))); }
+  // Duplicates, bulk: (rank, rank of the vertex it was merged onto), in the order found;
+  // vertex_of_input is made from them at the end (not held during the build: memory).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> merged_onto_;
+  std::ptrdiff_t finite_delta_ = 0;  // finite cells made minus destroyed
+  std::size_t merged_ = 0;           // insertions that met an equal vertex
+  std::vector<std::uint32_t> cavity_;
+  struct BoundaryFacet {
+    std::uint32_t cell, facet, outside;  // facet of a cavity cell, and the cell beyond
+  };
+  std::vector<BoundaryFacet> boundary_;
+  std::vector<std::uint32_t> stack_;
+  std::vector<std::uint32_t> rejected_;  // cells tested and found not in conflict
+  // The cavity's boundary edges, to link the new cells around them: an open-addressing
+  // table keyed by the edge's two vertices, valid for the insertion whose stamp it holds.
+  // Each edge is met twice; the slot collects both half-facets (count as an index, so that
+  // the first and second meeting take no branch), then one pass links them.
+  struct EdgeSlot {
+    std::uint64_t key;
+    std::uint32_t half_facet[2];
+    std::uint32_t stamp, count;
+  };
+  std::vector<EdgeSlot> edges_;
+  std::vector<std::uint32_t> touched_;  // the slots used by this insertion
+  std::uint32_t stamp_ = 0;
+  // Cells in use; the arrays grow in chunks (the insertion loop would otherwise resize
+  // them cell by cell) and are trimmed to this when the builder is done.
+  std::size_t used_cells_ = 0;
+  void trim();
+  ~Delaunay3Builder() { trim(); }
+  Delaunay3Builder(const Delaunay3Builder&) = delete;
+  Delaunay3Builder& operator=(const Delaunay3Builder&) = delete;
+  std::uint64_t walk_random_ = 0x2545f4914f6cdd1dull;
+};
+
+// The walk of locate(), shared with the queries: from cell t across facets whose plane
+// separates it from p (visibility walk; terminates in a Delaunay triangulation,
+// Edelsbrunner's acyclicity theorem).
+template <class Point>
+std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* adj, Point point,
+                               const double* p, std::uint32_t t, std::uint64_t& random) {
+  constexpr std::uint32_t kInf = Delaunay3::kInfinite;
+  auto infinite = [&](std::uint32_t s) {
+    const std::uint32_t* c = tet + 4 * std::size_t{s};
+    return c[0] == kInf || c[1] == kInf || c[2] == kInf || c[3] == kInf;
+  };
+  if (infinite(t)) {
+    const std::uint32_t* c = tet + 4 * std::size_t{t};
+    const std::uint32_t i = c[0] == kInf ? 0 : c[1] == kInf ? 1 : c[2] == kInf ? 2 : 3;
+    t = adj[4 * std::size_t{t} + i] >> 2;
+  }
+  std::uint32_t previous = kNone;
+  for (;;) {
+    const std::uint32_t* c = tet + 4 * std::size_t{t};
+    const double* q[4] = {point(c[0]), point(c[1]), point(c[2]), point(c[3])};
+    // Random first facet (stochastic walk, Devillers, Pion and Teillaud): cheap insurance.
+    random ^= random << 13;
+    random ^= random >> 7;
+    random ^= random << 17;
+    const std::uint32_t first = static_cast<std::uint32_t>(random & 3);
+    bool moved = false;
+    for (std::uint32_t k = 0; k < 4; ++k) {
+      const std::uint32_t i = (first + k) & 3;
+      const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;
+      if (n == previous) continue;  // p is on this side of the facet we came through
+      const double* r[4] = {q[0], q[1], q[2], q[3]};
+      r[i] = p;
+      if (orient3d(r[0], r[1], r[2], r[3]) < 0) {
+        previous = t;
+        t = n;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) return t;
+    if (infinite(t)) return t;
+  }
+}
+
+}  // namespace tessera

@@ -1,0 +1,295 @@
+// Delaunay3: construction entry points (input check, insertion order, degenerate
+// dimensions), the flat arrays of finite cells, and insertion after construction.
+//
+// Coplanar input (dimension 2) is triangulated in space, as the cone of one extra vertex,
+// the apex, off the plane over the planar triangulation. Why that gives the planar Delaunay
+// triangulation, exactly: the sphere through a, b, c and the apex meets the plane in the
+// circumcircle of a, b, c, so insphere(a, b, c, apex, p) for p in the plane has the sign of
+// the in-circle test of p in the plane itself, which no projection onto a coordinate plane
+// preserves. When it is zero the perturbation decides by the cofactors of the lifted column
+// in lexicographic order; the apex's cofactor is orient3d(a, b, c, p) = 0, and the others
+// depend on the apex only through its side of the plane, so the decision is a perturbed
+// in-circle test of the plane, independent of where the apex is. Every finite cell of the
+// three-dimensional triangulation of the points and the apex has the apex as a vertex
+// (the points are coplanar), and its facet opposite the apex is a planar Delaunay triangle.
+// The apex lies on a coordinate axis through a point of the plane, at a magnitude of the
+// data, so it adds nothing to the range of the coordinates. Insertion of coplanar points
+// continues the same cone; a point off the plane rebuilds in dimension 3.
+#include "tessera/delaunay3.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "builder.hpp"
+#include "tessera/error.hpp"
+#include "tessera/predicates.hpp"
+#include "tessera/range.hpp"
+#include "tessera/spatial_sort.hpp"
+
+namespace tessera {
+namespace {
+
+constexpr std::uint32_t kInf = Delaunay3::kInfinite;
+
+bool same_point(const double* a, const double* b) {
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
+// The orientation of a, b, c projected onto the coordinate plane normal to `axis`, its
+// other two axes in cyclic order (so that orient3d with a point below, along `axis`, has
+// the same sign).
+int orient_projected(const double* a, const double* b, const double* c, int axis) {
+  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+  const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
+  return orient2d(pa, pb, pc);
+}
+
+bool collinear(const double* a, const double* b, const double* c) {
+  return orient_projected(a, b, c, 0) == 0 && orient_projected(a, b, c, 1) == 0 &&
+         orient_projected(a, b, c, 2) == 0;
+}
+
+bool is_finite_cell(const std::uint32_t* c) {
+  return c[0] < Delaunay3::kFree && c[1] < Delaunay3::kFree && c[2] < Delaunay3::kFree &&
+         c[3] < Delaunay3::kFree;
+}
+
+}  // namespace
+
+void Delaunay3::track_magnitudes(std::span<const double> xyz) {
+  for (const double x : xyz) {
+    const double m = std::abs(x);
+    if (m == 0.0) continue;
+    if (smallest_magnitude_ == 0.0 || m < smallest_magnitude_) smallest_magnitude_ = m;
+    largest_magnitude_ = std::max(largest_magnitude_, m);
+  }
+}
+
+Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& options) {
+  if (xyz.size() % 3 != 0)
+    throw InputError("3D points need a multiple of 3 coordinates, got " +
+                     std::to_string(xyz.size()));
+  if (xyz.size() / 3 > kMaxPoints)
+    throw InputError("too many points: " + std::to_string(xyz.size() / 3) + " (at most " +
+                     std::to_string(kMaxPoints) + ")");
+  check_range(xyz, 3);
+  track_magnitudes(xyz);
+  const std::size_t n = xyz.size() / 3;
+  if (n == 0) return;
+
+  std::vector<std::uint32_t> order = brio_order_3d(xyz, options.seed);
+  auto at = [&](std::size_t k) { return &xyz[3 * std::size_t{order[k]}]; };
+  // The first affinely independent points in insertion order.
+  const double* a = at(0);
+  std::size_t ib = 1;
+  while (ib < n && same_point(at(ib), a)) ++ib;
+  std::size_t ic = ib + 1;
+  if (ib < n)
+    while (ic < n && collinear(a, at(ib), at(ic))) ++ic;
+  std::size_t id = ic + 1;
+  if (ic < n)
+    while (id < n && orient3d(a, at(ib), at(ic), at(id)) == 0) ++id;
+
+  if (ic >= n) {
+    // Dimension 0 or 1: the distinct points in lexicographic order, duplicates merged onto
+    // the first index. On one line this is the order along the line.
+    points_.assign(xyz.begin(), xyz.end());
+    vertex_of_input_.resize(n);
+    std::iota(vertex_of_input_.begin(), vertex_of_input_.end(), 0u);
+    std::vector<std::uint32_t> sorted(n);
+    std::iota(sorted.begin(), sorted.end(), 0u);
+    std::sort(sorted.begin(), sorted.end(), [&](std::uint32_t i, std::uint32_t j) {
+      const double* p = point(i);
+      const double* q = point(j);
+      if (p[0] != q[0]) return p[0] < q[0];
+      if (p[1] != q[1]) return p[1] < q[1];
+      if (p[2] != q[2]) return p[2] < q[2];
+      return i < j;
+    });
+    for (const std::uint32_t v : sorted) {
+      if (!chain_.empty() && same_point(point(chain_.back()), point(v)))
+        vertex_of_input_[v] = chain_.back();
+      else
+        chain_.push_back(v);
+    }
+    vertex_count_ = chain_.size();
+    dimension_ = ib >= n ? 0 : 1;
+    return;
+  }
+
+  std::vector<std::uint32_t> first = {0, static_cast<std::uint32_t>(ib), static_cast<std::uint32_t>(ic)};
+  if (id < n) {
+    dimension_ = 3;
+    first.push_back(static_cast<std::uint32_t>(id));
+  } else {
+    dimension_ = 2;
+    // The coordinate plane onto which the plane projects best (any with a nonzero exact
+    // projected orientation would do).
+    double best = -1.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (orient_projected(a, at(ib), at(ic), axis) == 0) continue;
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      const double area = std::abs((at(ib)[u] - a[u]) * (at(ic)[w] - a[w]) -
+                                   (at(ib)[w] - a[w]) * (at(ic)[u] - a[u]));
+      if (area > best) {
+        best = area;
+        plane_axis_ = axis;
+      }
+    }
+    // Below a along the axis (above if a is at -largest there), at a magnitude of the data:
+    // off the plane, since the plane is a graph over the coordinate plane.
+    std::copy(a, a + 3, apex_);
+    const double largest = largest_magnitude_;
+    apex_[plane_axis_] = a[plane_axis_] > -largest ? -largest : largest;
+    apex_below_ = apex_[plane_axis_] < a[plane_axis_];
+  }
+  {
+    // The builder keeps its own copy of the coordinates in insertion order, and the order
+    // itself is computed again after the build rather than held through it: this keeps
+    // the peak memory lower (the object's own copy of the points is made at the end).
+    Delaunay3Builder builder(*this, xyz, order);
+    order = {};
+    builder.build(first);
+    order = brio_order_3d(xyz, options.seed);
+    builder.renumber(order);
+  }
+  // The cavity marks serve insertions only: made again by the first one (dynamic use).
+  cell_marks_ = {};
+  points_.assign(xyz.begin(), xyz.end());
+  vertex_count_ = 0;
+  for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
+  finite_cells_ = 0;
+  for (std::size_t t = 0; t < tet_.size() / 4; ++t) finite_cells_ += is_finite_cell(&tet_[4 * t]);
+}
+
+std::vector<std::uint32_t> Delaunay3::tetrahedra() const {
+  std::vector<std::uint32_t> out;
+  if (dimension_ != 3) return out;
+  out.reserve(4 * finite_cells_);
+  for (std::size_t t = 0; t < tet_.size() / 4; ++t)
+    if (is_finite_cell(&tet_[4 * t])) out.insert(out.end(), &tet_[4 * t], &tet_[4 * t] + 4);
+  return out;
+}
+
+std::vector<std::uint32_t> Delaunay3::neighbors() const {
+  std::vector<std::uint32_t> out;
+  if (dimension_ != 3) return out;
+  // Slot -> index among finite cells.
+  std::vector<std::uint32_t> finite_index(tet_.size() / 4, kNone);
+  std::uint32_t count = 0;
+  for (std::size_t t = 0; t < tet_.size() / 4; ++t)
+    if (is_finite_cell(&tet_[4 * t])) finite_index[t] = count++;
+  out.reserve(4 * std::size_t{count});
+  for (std::size_t t = 0; t < tet_.size() / 4; ++t)
+    if (finite_index[t] != kNone)
+      for (int i = 0; i < 4; ++i) out.push_back(finite_index[adj_[4 * t + i] >> 2]);
+  return out;
+}
+
+std::vector<std::uint32_t> Delaunay3::hull() const {
+  std::vector<std::uint32_t> out;
+  if (dimension_ != 3) return out;
+  // The hull triangle of an infinite cell is a facet of the finite cell across it, listed
+  // counter-clockwise seen from outside that cell, hence from outside the hull.
+  for (std::size_t t = 0; t < tet_.size() / 4; ++t) {
+    const std::uint32_t* c = &tet_[4 * t];
+    if (c[0] == kFree) continue;
+    for (int i = 0; i < 4; ++i)
+      if (c[i] == kInf) {
+        const std::uint32_t h = adj_[4 * t + i];
+        const std::uint32_t* d = &tet_[4 * std::size_t{h >> 2}];
+        for (const std::uint8_t k : kFacetVertex[h & 3]) out.push_back(d[k]);
+      }
+  }
+  return out;
+}
+
+std::vector<std::uint32_t> Delaunay3::triangles() const {
+  std::vector<std::uint32_t> out;
+  if (dimension_ != 2) return out;
+  out.reserve(3 * finite_cells_);
+  // Facet i opposite the apex is counter-clockwise seen from the apex's other side: from
+  // above the plane (projected: counter-clockwise) when the apex is below it on the axis.
+  for (std::size_t t = 0; t < tet_.size() / 4; ++t) {
+    const std::uint32_t* c = &tet_[4 * t];
+    if (!is_finite_cell(c)) continue;
+    int i = 0;
+    while (c[i] != kApex) ++i;
+    const std::uint8_t* f = kFacetVertex[i];
+    const std::uint32_t a = c[f[0]], b = c[f[1]], d = c[f[2]];
+    if (apex_below_) out.insert(out.end(), {a, b, d});
+    else out.insert(out.end(), {a, d, b});
+  }
+  return out;
+}
+
+void Delaunay3::rebuild() {
+  const std::vector<double> xyz = points_;
+  *this = Delaunay3(xyz);
+}
+
+std::uint32_t Delaunay3::insert(double x, double y, double z) {
+  const double xyz[3] = {x, y, z};
+  return insert(std::span<const double>(xyz, 3));
+}
+
+std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
+  if (xyz.size() % 3 != 0)
+    throw InputError("3D points need a multiple of 3 coordinates, got " +
+                     std::to_string(xyz.size()));
+  if (input_size() + xyz.size() / 3 > kMaxPoints) throw InputError("too many points");
+  {
+    std::vector<double> probe(xyz.begin(), xyz.end());
+    if (smallest_magnitude_ != 0.0) probe.push_back(smallest_magnitude_);
+    if (largest_magnitude_ != 0.0) probe.push_back(largest_magnitude_);
+    if (auto issue = find_range_issue(probe, 3)) {
+      if (issue->index < xyz.size())
+        throw InputError(issue->message + " (new point " + std::to_string(issue->index / 3) + ")");
+      throw InputError(issue->message + " (new points against the existing ones)");
+    }
+  }
+  const auto first = static_cast<std::uint32_t>(input_size());
+  const std::size_t count = xyz.size() / 3;
+  if (count == 0) return first;
+  track_magnitudes(xyz);
+  points_.insert(points_.end(), xyz.begin(), xyz.end());
+  for (std::size_t k = 0; k < count; ++k) vertex_of_input_.push_back(first + static_cast<std::uint32_t>(k));
+  bool rebuild_needed = dimension_ < 2;
+  if (dimension_ == 2) {
+    // Off the plane of a planar triangle: the dimension grows.
+    std::size_t t = 0;
+    while (!is_finite_cell(&tet_[4 * t])) ++t;
+    const std::uint32_t* c = &tet_[4 * t];
+    const double* q[3];
+    int m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (c[i] != kApex) q[m++] = point(c[i]);
+    for (std::size_t k = 0; k < count && !rebuild_needed; ++k)
+      rebuild_needed = orient3d(q[0], q[1], q[2], &xyz[3 * k]) != 0;
+  }
+  if (rebuild_needed) {
+    rebuild();
+    return first;
+  }
+  cell_marks_.resize((tet_.size() / 4 + 31) / 32, 0);
+  Delaunay3Builder builder(*this);
+  std::uint32_t hint = walk_start_;
+  if (hint >= tet_.size() / 4 || tet_[4 * std::size_t{hint}] == kFree) {
+    hint = 0;
+    while (tet_[4 * std::size_t{hint}] == kFree) ++hint;
+  }
+  if (count == 1) {
+    hint = builder.insert(first, hint);
+  } else {
+    for (const std::uint32_t k : brio_order_3d(xyz)) hint = builder.insert(first + k, hint);
+  }
+  walk_start_ = hint;
+  finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_cells_) + builder.finite_delta_);
+  vertex_count_ += count - builder.merged_;
+  // Slots freed by this insertion stay in the free list; mark them for the exports.
+  for (const std::uint32_t f : free_slots_) tet_[4 * std::size_t{f}] = kFree;
+  return first;
+}
+
+}  // namespace tessera

@@ -1,0 +1,323 @@
+// Bowyer-Watson insertion with a visibility walk; see builder.hpp.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+#include "builder.hpp"
+#include "kernel/huge_pages.hpp"
+#include "tessera/error.hpp"
+
+namespace tessera {
+namespace {
+
+bool same_point(const double* a, const double* b) {
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
+// Cells pack their index in 30 bits of an adjacency entry.
+constexpr std::size_t kMaxCells = std::size_t{1} << 30;
+
+// kOthers[f][q] for the three positions j != f: {j, and the two positions other than f, j}.
+constexpr auto kOthers = [] {
+  std::array<std::array<std::array<std::uint8_t, 3>, 3>, 4> table{};
+  for (std::uint8_t f = 0; f < 4; ++f) {
+    std::uint8_t q = 0;
+    for (std::uint8_t j = 0; j < 4; ++j) {
+      if (j == f) continue;
+      std::uint8_t m = 1;
+      table[f][q][0] = j;
+      for (std::uint8_t r = 0; r < 4; ++r)
+        if (r != f && r != j) table[f][q][m++] = r;
+      ++q;
+    }
+  }
+  return table;
+}();
+
+}  // namespace
+
+bool Delaunay3Builder::infinite_conflict(std::uint32_t t, const double* p) const {
+  const std::uint32_t* c = cell(t);
+  const int i = infinite_index(c);
+  // Positively oriented with p in place of the infinite vertex iff p is strictly beyond
+  // the hull triangle.
+  const double* r[4];
+  for (int k = 0; k < 4; ++k) r[k] = k == i ? p : point(c[k]);
+  const int o = orient3d(r[0], r[1], r[2], r[3]);
+  if (o != 0) return o > 0;
+  // In the hull triangle's plane: the sphere through it and any point inside meets the
+  // plane in its circumcircle, and the perturbed in-sphere sign of p does not depend on
+  // that fourth point (its cofactor is the zero orientation of the plane), so the finite
+  // cell across decides, consistently with its own test.
+  return finite_conflict(dt.adj_[4 * std::size_t{t} + static_cast<std::size_t>(i)] >> 2, p);
+}
+
+std::uint32_t Delaunay3Builder::locate(const double* p, std::uint32_t t) {
+  return visibility_walk3(
+      dt.tet_.data(), dt.adj_.data(), [this](std::uint32_t v) { return point(v); }, p, t,
+      walk_random_);
+}
+
+std::uint32_t Delaunay3Builder::new_cell() {
+  if (!dt.free_slots_.empty()) {
+    const std::uint32_t t = dt.free_slots_.back();
+    dt.free_slots_.pop_back();
+    return t;
+  }
+  const std::size_t t = used_cells_++;
+  if (4 * used_cells_ > dt.tet_.size()) {
+    if (t >= kMaxCells) throw Error("Delaunay3: more than 2^30 cells");
+    const std::size_t cells = std::min(kMaxCells, used_cells_ + 4096);
+    dt.tet_.resize(4 * cells);
+    dt.adj_.resize(4 * cells, kNone);
+    dt.cell_marks_.resize((cells + 31) / 32, 0);
+  }
+  return static_cast<std::uint32_t>(t);
+}
+
+void Delaunay3Builder::trim() {
+  dt.tet_.resize(4 * used_cells_);
+  dt.adj_.resize(4 * used_cells_);
+  dt.cell_marks_.resize((used_cells_ + 31) / 32);
+}
+
+Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
+                                   std::span<const std::uint32_t> insertion_order)
+    : dt(target), bulk_(true), points_(insertion_order.size()) {
+  const std::size_t n = insertion_order.size();
+  xyz_.reset(new double[3 * n]);  // uninitialised: every entry is written below
+  detail::advise_huge_pages(xyz_.get(), 3 * n * sizeof(double));
+  // Data far from unit scale (1e-200, 1e+200) would defeat the floating-point filters
+  // (underflow, overflow) and send every predicate down the exact path. Scaling every
+  // coordinate by one power of two is exact within the kernel's range and changes the
+  // sign of no predicate, so the copy is brought near 1.
+  double largest = 0.0;
+  for (const double x : xyz) largest = std::max(largest, std::abs(x));
+  const int shift =
+      largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
+  auto scaled = [shift](double x) { return shift == 0 ? x : std::ldexp(x, shift); };
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* q = &xyz[3 * std::size_t{insertion_order[k]}];
+    for (int j = 0; j < 3; ++j) xyz_[3 * k + static_cast<std::size_t>(j)] = scaled(q[j]);
+  }
+  for (int j = 0; j < 3; ++j) apex_[j] = scaled(dt.apex_[j]);
+  coords_ = xyz_.get();
+}
+
+Delaunay3Builder::Delaunay3Builder(Delaunay3& target)
+    : dt(target), coords_(target.points_.data()), used_cells_(target.tet_.size() / 4) {
+  std::copy(target.apex_, target.apex_ + 3, apex_);
+}
+
+void Delaunay3Builder::merge_duplicate(std::uint32_t v, std::uint32_t w) {
+  ++merged_;
+  // Dynamic: v is the newest input, w its vertex. Bulk: which comes first in the input is
+  // settled at the end. The points are equal and the perturbation is lexicographic, so
+  // which of them is the vertex changes no predicate.
+  if (bulk_) merged_onto_.push_back({v, w});
+  else dt.vertex_of_input_[v] = w;
+}
+
+std::uint32_t Delaunay3Builder::insert(std::uint32_t v, std::uint32_t hint) {
+  const double* p = point(v);
+  const std::uint32_t t0 = locate(p, hint);
+  const std::uint32_t* c0 = cell(t0);
+  if (infinite_index(c0) < 0)
+    for (int i = 0; i < 4; ++i)
+      if (same_point(point(c0[i]), p)) {
+        merge_duplicate(v, c0[i]);
+        return t0;
+      }
+  assert(in_conflict(t0, p));
+
+  // Depth-first search of the conflict zone (connected: it is star-shaped from p). Cells
+  // found not in conflict are marked too, so that each is tested once.
+  std::uint32_t* adj = dt.adj_.data();
+  cavity_.clear();
+  boundary_.clear();
+  stack_.clear();
+  set_mark(t0, kInCavity);
+  cavity_.push_back(t0);
+  stack_.push_back(t0);
+  std::vector<std::uint32_t>& rejected = rejected_;
+  rejected.clear();
+  while (!stack_.empty()) {
+    const std::uint32_t t = stack_.back();
+    stack_.pop_back();
+    for (std::uint32_t i = 0; i < 4; ++i) {
+      const std::uint32_t h = adj[4 * std::size_t{t} + i];
+      const std::uint32_t n = h >> 2;
+      const std::uint32_t m = mark(n);
+      if (m == kInCavity) continue;
+      if (m == 0) {
+        if (in_conflict(n, p)) {
+          set_mark(n, kInCavity);
+          cavity_.push_back(n);
+          stack_.push_back(n);
+          continue;
+        }
+        set_mark(n, kRejected);
+        rejected.push_back(n);
+      }
+      boundary_.push_back({t, i, h});
+    }
+  }
+  for (const std::uint32_t t : rejected) clear_mark(t);
+
+  // The boundary is a triangulated sphere around p: each of its edges is in two boundary
+  // triangles, and the new cells on those meet across the facet spanned by the edge and p.
+  const std::size_t k = boundary_.size();
+  // 3k/2 edges in a table of at least 1024 and 4k slots: sparse (few probes), in the L1
+  // cache for typical cavities; slots of earlier insertions are told by their stamp.
+  std::size_t capacity = std::max<std::size_t>(edges_.size(), 1024);
+  while (capacity < 4 * k) capacity *= 2;
+  if (edges_.size() < capacity) {
+    edges_.assign(capacity, EdgeSlot{0, {0, 0}, 0, 0});
+    stamp_ = 0;
+  }
+  if (++stamp_ == 0) {
+    for (EdgeSlot& e : edges_) e.stamp = 0;
+    stamp_ = 1;
+  }
+  const std::size_t mask = capacity - 1;
+  const int shift = 64 - std::countr_zero(capacity);
+  touched_.resize(3 * k);
+  std::size_t touched = 0;
+  std::uint32_t last = kNone;
+  // The new cells take slots freed by earlier insertions: the cavity's own cells are read
+  // here, and freed after.
+  for (const BoundaryFacet& b : boundary_) {
+    const std::uint32_t t = new_cell();
+    std::uint32_t* c = &dt.tet_[4 * std::size_t{t}];
+    std::copy(cell(b.cell), cell(b.cell) + 4, c);
+    c[b.facet] = v;
+    finite_delta_ += infinite_index(c) < 0;
+    link(t << 2 | b.facet, b.outside);
+    for (int q = 0; q < 3; ++q) {
+      // Facet j of the new cell holds p and the edge of the two vertices other than j.
+      const std::uint32_t j = kOthers[b.facet][q][0];
+      const std::uint32_t e0 = c[kOthers[b.facet][q][1]];
+      const std::uint32_t e1 = c[kOthers[b.facet][q][2]];
+      const std::uint64_t key = e0 < e1 ? (std::uint64_t{e0} << 32 | e1) : (std::uint64_t{e1} << 32 | e0);
+      std::size_t s = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> shift);
+      while (edges_[s].stamp == stamp_ && edges_[s].key != key) s = (s + 1) & mask;
+      EdgeSlot& slot = edges_[s];
+      const std::uint32_t count = slot.stamp == stamp_ ? slot.count : 0;
+      slot.key = key;
+      slot.stamp = stamp_;
+      slot.half_facet[count & 1] = t << 2 | j;
+      slot.count = count + 1;
+      touched_[touched] = static_cast<std::uint32_t>(s);
+      touched += count == 0;
+    }
+    last = t;
+  }
+  for (std::size_t e = 0; e < touched; ++e) {
+    const EdgeSlot& slot = edges_[touched_[e]];
+    assert(slot.count == 2);
+    link(slot.half_facet[0], slot.half_facet[1]);
+  }
+  for (const std::uint32_t t : cavity_) {
+    clear_mark(t);
+    finite_delta_ -= infinite_index(cell(t)) < 0;
+    dt.free_slots_.push_back(t);
+  }
+  return last;
+}
+
+void Delaunay3Builder::build(std::span<const std::uint32_t> first) {
+  const std::uint32_t n32 = static_cast<std::uint32_t>(points_);
+  const std::size_t n = n32;
+  // About 6.7 n cells for uniform points (and fewer for most inputs): reserved once so that
+  // the insertion loop allocates nothing.
+  const std::size_t expected = n + n / 8 * 53 + 64;
+  dt.tet_.reserve(4 * expected);
+  dt.adj_.reserve(4 * expected);
+  dt.cell_marks_.reserve(expected / 32 + 1);
+  detail::advise_huge_pages(dt.tet_);
+  detail::advise_huge_pages(dt.adj_);
+  cavity_.reserve(256);
+  boundary_.reserve(512);
+  stack_.reserve(256);
+  rejected_.reserve(256);
+
+  std::uint32_t v[4] = {first[0], first[1], first[2], first.size() > 3 ? first[3] : kApex};
+  if (orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) < 0) std::swap(v[0], v[1]);
+  assert(orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) > 0);
+  std::uint32_t cells[5];
+  cells[0] = new_cell();
+  std::copy(v, v + 4, &dt.tet_[4 * std::size_t{cells[0]}]);
+  ++finite_delta_;
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    // Beyond facet i: its triangle reversed (counter-clockwise seen from inside), then the
+    // infinite vertex.
+    const std::uint8_t* f = Delaunay3::kFacetVertex[i];
+    const std::uint32_t t = new_cell();
+    std::uint32_t* c = &dt.tet_[4 * std::size_t{t}];
+    c[0] = v[f[0]];
+    c[1] = v[f[2]];
+    c[2] = v[f[1]];
+    c[3] = kInfinite;
+    cells[i + 1] = t;
+  }
+  // Link facets with equal vertex sets.
+  for (int a = 0; a < 5; ++a)
+    for (std::uint32_t i = 0; i < 4; ++i)
+      for (int b = a + 1; b < 5; ++b)
+        for (std::uint32_t j = 0; j < 4; ++j) {
+          const std::uint32_t* ca = cell(cells[a]);
+          const std::uint32_t* cb = cell(cells[b]);
+          std::uint32_t fa[3], fb[3], ka = 0, kb = 0;
+          for (std::uint32_t q = 0; q < 4; ++q) {
+            if (q != i) fa[ka++] = ca[q];
+            if (q != j) fb[kb++] = cb[q];
+          }
+          std::sort(fa, fa + 3);
+          std::sort(fb, fb + 3);
+          if (std::equal(fa, fa + 3, fb)) link(cells[a] << 2 | i, cells[b] << 2 | j);
+        }
+
+  std::uint32_t hint = cells[0];
+  for (std::uint32_t r = 0; r < n32; ++r)
+    if (std::find(first.begin(), first.end(), r) == first.end()) hint = insert(r, hint);
+  dt.walk_start_ = hint;
+  // Free slots are skipped by the exports; mark them.
+  for (const std::uint32_t f : dt.free_slots_) dt.tet_[4 * std::size_t{f}] = kFree;
+
+  trim();
+  xyz_.reset();
+  coords_ = nullptr;
+}
+
+void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order) {
+  for (std::uint32_t& u : dt.tet_)
+    if (u < kApex) u = order[u];
+  // Merged points in input indices: each names the vertex it met, the first of its class
+  // inserted (r).
+  for (auto& [from, to] : merged_onto_) {
+    from = order[from];
+    to = order[to];
+  }
+  // The order's storage becomes vertex_of_input (peak memory).
+  auto& rep = dt.vertex_of_input_;
+  rep = std::move(order);
+  std::iota(rep.begin(), rep.end(), 0u);
+  if (merged_onto_.empty()) return;
+  // r collects the smallest input index of its class (m), then each member follows r to m.
+  for (const auto& [from, to] : merged_onto_) rep[from] = to;
+  for (const auto& [from, to] : merged_onto_) rep[to] = std::min(rep[to], from);
+  bool renamed = false;
+  for (const auto& [from, to] : merged_onto_) {
+    rep[from] = rep[rep[from]];
+    renamed |= rep[to] != to;
+  }
+  // Classes whose vertex is not their first input: the cells take that input's index.
+  if (renamed)
+    for (std::uint32_t& u : dt.tet_)
+      if (u < kApex) u = rep[u];
+}
+
+}  // namespace tessera

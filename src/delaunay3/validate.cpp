@@ -1,0 +1,252 @@
+// Exact validation of a Delaunay3 (see delaunay3.hpp).
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tessera/delaunay3.hpp"
+#include "tessera/predicates.hpp"
+
+namespace tessera {
+namespace {
+
+constexpr std::uint32_t kInf = Delaunay3::kInfinite;
+constexpr std::uint32_t kApex = Delaunay3::kApex;
+constexpr std::uint32_t kFree = Delaunay3::kFree;
+
+bool same_point(const double* a, const double* b) {
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
+// p strictly inside the segment ab, for p on the line of ab (a != b).
+bool strictly_between(const double* a, const double* b, const double* p) {
+  const int k = a[0] != b[0] ? 0 : a[1] != b[1] ? 1 : 2;
+  return (a[k] < p[k] && p[k] < b[k]) || (b[k] < p[k] && p[k] < a[k]);
+}
+
+// Edge (i, j), i < j, of a cell: one bit each.
+constexpr std::uint8_t kEdgeIndex[4][4] = {{0, 0, 1, 2}, {0, 0, 3, 4}, {0, 0, 0, 5}, {0, 0, 0, 0}};
+
+bool collinear(const double* a, const double* b, const double* c) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+    const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
+    if (orient2d(pa, pb, pc) != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Validation validate(const Delaunay3& dt) {
+  Validation result;
+  auto problem = [&](const std::string& what) {
+    if (result.problems.size() < 20) result.problems.push_back(what);
+  };
+  const std::size_t n = dt.input_size();
+  // Data far from unit scale defeat the predicates' floating-point filters (underflow,
+  // overflow); a power-of-two scaling is exact and changes no sign, as in the builder.
+  double largest = 0.0;
+  for (const double x : dt.points()) largest = std::max(largest, std::abs(x));
+  for (int k = 0; k < 3; ++k) largest = std::max(largest, std::abs(dt.apex()[k]));
+  const int shift = largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
+  std::vector<double> scaled;
+  double apex[3];
+  if (shift != 0) {
+    scaled.resize(dt.points().size());
+    for (std::size_t k = 0; k < scaled.size(); ++k) scaled[k] = std::ldexp(dt.points()[k], shift);
+    for (int k = 0; k < 3; ++k) apex[k] = std::ldexp(dt.apex()[k], shift);
+  }
+  const auto P = [&](std::uint32_t v) {
+    if (shift == 0) return dt.point(v);
+    return v == kApex ? static_cast<const double*>(apex) : scaled.data() + 3 * std::size_t{v};
+  };
+  const auto vertex_of_input = dt.vertex_of_input();
+
+  // Every input point is a vertex or merged onto an equal earlier vertex that is its own.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t r = vertex_of_input[i];
+    if (r >= n || vertex_of_input[r] != r || !same_point(P(r), P(static_cast<std::uint32_t>(i))) || r > i)
+      problem("input point " + std::to_string(i) + " is merged onto " + std::to_string(r) +
+              ", which is not an equal earlier vertex");
+  }
+
+  std::vector<std::uint8_t> used(n, 0);
+  if (dt.dimension() < 2) {
+    const auto chain = dt.chain();
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      if (chain[k] >= n) {
+        problem("chain holds an unknown vertex");
+        continue;
+      }
+      used[chain[k]] = 1;
+      if (k + 2 < chain.size()) {
+        const double *a = P(chain[k]), *b = P(chain[k + 1]), *c = P(chain[k + 2]);
+        if (!collinear(a, b, c)) problem("chain vertices " + std::to_string(chain[k]) + ".. are not collinear");
+        else if (!strictly_between(a, c, b)) problem("chain is not in order at vertex " + std::to_string(chain[k + 1]));
+      }
+    }
+    if (dt.dimension() == 0 && chain.size() != 1) problem("dimension 0 with other than one vertex");
+    if (dt.dimension() == 1 && chain.size() < 2) problem("dimension 1 with fewer than two vertices");
+    if (!dt.raw_tetrahedra().empty()) problem("a degenerate triangulation has cells");
+  } else {
+    const auto tet = dt.raw_tetrahedra();
+    const auto adj = dt.raw_adjacency();
+    const std::size_t slots = tet.size() / 4;
+    const bool planar = dt.dimension() == 2;
+    std::size_t finite = 0, infinite = 0, live = 0, edges = 0;
+    std::vector<std::uint8_t> edge_seen(slots, 0);  // per cell, its 6 edges
+    const double* plane[3] = {nullptr, nullptr, nullptr};
+    for (std::size_t t = 0; t < slots; ++t) {
+      const std::uint32_t* c = &tet[4 * t];
+      if (c[0] == kFree) continue;
+      ++live;
+      const std::string name = "cell " + std::to_string(t);
+      int infinite_at = -1, apexes = 0;
+      bool bad = false;
+      for (int i = 0; i < 4; ++i) {
+        for (int j = i + 1; j < 4; ++j) bad |= c[i] == c[j];
+        if (c[i] == kInf) infinite_at = i;
+        else if (c[i] == kApex) ++apexes;
+        else if (c[i] >= n || vertex_of_input[c[i]] != c[i]) bad = true;
+        else used[c[i]] = 1;
+      }
+      if (bad || (!planar && apexes > 0) || (planar && infinite_at < 0 && apexes != 1)) {
+        problem(name + " repeats a vertex, or uses a merged, unknown or misplaced one");
+        continue;
+      }
+      bool linked = true;
+      for (std::uint32_t i = 0; i < 4; ++i) {
+        // Neighbour symmetry: the same triangle, with the opposite orientation.
+        const std::uint32_t h = adj[4 * t + i];
+        const std::size_t u = h >> 2;
+        const std::uint32_t j = h & 3;
+        if (u >= slots || tet[4 * u] == kFree ||
+            adj[4 * u + j] != (static_cast<std::uint32_t>(t) << 2 | i)) {
+          problem(name + ": neighbour across facet " + std::to_string(i) + " is not mutual");
+          linked = false;
+          continue;
+        }
+        const std::uint8_t* f = Delaunay3::kFacetVertex[i];
+        const std::uint8_t* g = Delaunay3::kFacetVertex[j];
+        const std::uint32_t mine[3] = {c[f[0]], c[f[1]], c[f[2]]};
+        const std::uint32_t theirs[3] = {tet[4 * u + g[2]], tet[4 * u + g[1]], tet[4 * u + g[0]]};
+        bool same = false;
+        for (int r = 0; r < 3 && !same; ++r)
+          same = mine[0] == theirs[r] && mine[1] == theirs[(r + 1) % 3] && mine[2] == theirs[(r + 2) % 3];
+        if (!same) {
+          problem(name + ": neighbour across facet " + std::to_string(i) + " does not share it reversed");
+          linked = false;
+        }
+      }
+      if (!linked) continue;
+
+      // Edges, each counted once: turning around it from the first cell met marks it in
+      // every cell of its ring, and checks that the ring closes.
+      for (std::uint32_t i = 0; i < 4; ++i)
+        for (std::uint32_t j = i + 1; j < 4; ++j) {
+          if (edge_seen[t] & (1u << kEdgeIndex[i][j])) continue;
+          ++edges;
+          const std::uint32_t a = c[i], b = c[j];
+          std::size_t s = t, steps = 0;
+          std::uint32_t across = 0;  // a facet of s containing a and b
+          while (across == i || across == j) ++across;
+          edge_seen[t] |= static_cast<std::uint8_t>(1u << kEdgeIndex[i][j]);
+          do {
+            const std::uint32_t h = adj[4 * s + across];
+            if ((h >> 2) >= slots || tet[4 * std::size_t{h >> 2}] == kFree) break;
+            s = h >> 2;
+            const std::uint32_t came = h & 3;
+            // The other facet of s containing a and b: opposite the vertex that is neither.
+            std::uint32_t next = 0, pa = 4, pb = 4;
+            for (std::uint32_t q = 0; q < 4; ++q) {
+              if (tet[4 * s + q] == a) pa = q;
+              else if (tet[4 * s + q] == b) pb = q;
+              else if (q != came) next = q;
+            }
+            if (pa == 4 || pb == 4 || next == came) break;
+            edge_seen[s] |= static_cast<std::uint8_t>(1u << kEdgeIndex[std::min(pa, pb)][std::max(pa, pb)]);
+            across = next;
+          } while (s != t && ++steps <= slots);
+          if (s != t) problem(name + ": the cells around an edge do not close");
+        }
+
+      if (infinite_at >= 0) {
+        ++infinite;
+        const std::uint32_t i = static_cast<std::uint32_t>(infinite_at);
+        const std::uint32_t h = adj[4 * t + i];
+        if (tet[4 * (h >> 2)] == kInf || tet[4 * (h >> 2) + 1] == kInf ||
+            tet[4 * (h >> 2) + 2] == kInf || tet[4 * (h >> 2) + 3] == kInf)
+          problem(name + ": the cell across its hull triangle is infinite");
+        const std::uint32_t* d = &tet[4 * std::size_t{h >> 2}];
+        // Convexity of the hull at each edge of this hull triangle: the third vertex x of
+        // the next hull triangle is not strictly beyond this one's plane; in the plane it
+        // is outside the circumcircle (perturbed), as the insertion's conflict test says.
+        for (std::uint32_t k = 0; k < 4; ++k) {
+          if (k == i) continue;
+          const std::uint32_t g = adj[4 * t + k];
+          const std::uint32_t x = tet[4 * std::size_t{g >> 2} + (g & 3)];
+          if (x == kInf) {
+            problem(name + ": two infinite cells share a finite triangle");
+            continue;
+          }
+          const double* r[4];
+          for (std::uint32_t q = 0; q < 4; ++q) r[q] = q == i ? P(x) : P(c[q]);
+          const int o = orient3d(r[0], r[1], r[2], r[3]);
+          if (o > 0 || (o == 0 && insphere_sos(P(d[0]), P(d[1]), P(d[2]), P(d[3]), P(x)) >= 0))
+            problem("hull is not convex (or not Delaunay in its plane) at the hull triangle of " + name +
+                    ", vertex " + std::to_string(x));
+        }
+        continue;
+      }
+      ++finite;
+      if (orient3d(P(c[0]), P(c[1]), P(c[2]), P(c[3])) <= 0) problem(name + " is not positively oriented");
+      if (planar) {
+        // Every vertex on the plane of the first triangle.
+        const double* q[3];
+        int m = 0;
+        for (int i = 0; i < 4; ++i)
+          if (c[i] != kApex) q[m++] = P(c[i]);
+        if (plane[0] == nullptr) std::copy(q, q + 3, plane);
+        for (const double* x : q)
+          if (orient3d(plane[0], plane[1], plane[2], x) != 0) problem(name + " is off the plane");
+      }
+      // Empty sphere: the vertex across each facet is outside (perturbed), so every facet
+      // is locally Delaunay; by Delaunay's lemma the triangulation is Delaunay.
+      for (std::uint32_t i = 0; i < 4; ++i) {
+        const std::uint32_t h = adj[4 * t + i];
+        const std::uint32_t q = tet[4 * std::size_t{h >> 2} + (h & 3)];
+        if (q == kInf || (h >> 2) < t) continue;  // each interior facet once
+        if (insphere_sos(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(q)) >= 0)
+          problem(name + ": vertex " + std::to_string(q) + " across facet " + std::to_string(i) +
+                  " is not outside its circumsphere");
+      }
+    }
+    // The cells close the space with the infinite vertex into a triangulated 3-sphere:
+    // V - E + F - C = 0 with F = 2C (each facet in two cells), so E = V + C.
+    std::size_t vertices = 0;
+    for (std::size_t i = 0; i < n; ++i) vertices += vertex_of_input[i] == i;
+    const std::size_t v_all = vertices + 1 + (planar ? 1 : 0);
+    if (edges != v_all + live) {
+      std::ostringstream out;
+      out << "Euler: " << edges << " edges, but V + C = " << v_all << " + " << live;
+      problem(out.str());
+    }
+    // The hull (dimension 3) is a triangulated sphere: its triangles number 2k - 4 for k
+    // hull vertices, which the Euler relation above implies; the finite count is checked
+    // against the object's own.
+    if (finite != dt.tetrahedron_count() + dt.triangle_count())
+      problem("the cell count disagrees with the storage");
+    if (infinite < 4) problem("fewer than 4 hull triangles");
+  }
+  std::size_t own = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    own += vertex_of_input[i] == i;
+    if (vertex_of_input[i] == i && !used[i]) problem("vertex " + std::to_string(i) + " is missing");
+  }
+  if (own != dt.vertex_count())
+    problem("vertex_count() is " + std::to_string(dt.vertex_count()) + " but " +
+            std::to_string(own) + " inputs are their own vertex");
+  return result;
+}
+
+}  // namespace tessera
