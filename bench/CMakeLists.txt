@@ -34,6 +34,9 @@ target_link_libraries(bench_interpolate PRIVATE tessera benchmark::benchmark tes
 add_executable(bench_proximity bench_proximity.cpp)
 target_link_libraries(bench_proximity PRIVATE tessera benchmark::benchmark tessera_options)
 
+add_executable(optimality_experiments optimality_experiments.cpp)
+target_link_libraries(optimality_experiments PRIVATE tessera tessera_options)
+
 add_executable(memory_delaunay2 memory_delaunay2.cpp)
 target_link_libraries(memory_delaunay2 PRIVATE tessera tessera_options)
 

@@ -47,6 +47,7 @@ Command add_voronoi(CLI::App& parent);
 Command add_check(CLI::App& parent);
 Command add_graph(CLI::App& parent);
 Command add_interpolate(CLI::App& parent);
+Command add_quality(CLI::App& parent);
 
 struct InputOptions {
   std::string path;

@@ -24,6 +24,7 @@ add_library(tessera
   proximity/gabriel.cpp
   proximity/nearest_neighbors.cpp
   proximity/relative_neighborhood.cpp
+  quality/quality.cpp
   voronoi/circumcentre.cpp
   voronoi/clip_cells.cpp
   voronoi/vertex_stars.cpp

@@ -39,6 +39,7 @@ tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
 
 tessera_test(test_proximity proximity/test_proximity.cpp)
 tessera_test(test_interpolate interp/test_interpolate.cpp)
+tessera_test(test_quality quality/test_quality.cpp)
 
 tessera_test(test_io io/test_io.cpp)
 

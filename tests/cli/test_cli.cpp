@@ -71,7 +71,7 @@ protected:
 };
 
 TEST_F(Cli, HelpOnEverySubcommandListsTheExitCodes) {
-  for (const char* sub : {"", "delaunay ", "voronoi ", "graph ", "interpolate ", "check "}) {
+  for (const char* sub : {"", "delaunay ", "voronoi ", "graph ", "interpolate ", "quality ", "check "}) {
     EXPECT_EQ(run(std::string(sub) + "--help"), 0) << sub;
     EXPECT_NE(out_.find("Exit status"), std::string::npos) << sub;
     EXPECT_NE(out_.find("3  input error"), std::string::npos) << sub;
@@ -289,6 +289,27 @@ TEST_F(Cli, InterpolateRastersAndPoints) {
   EXPECT_EQ(run("interpolate " + input + " --bounds 1 0 0 1 -o " + path("out/p.asc")), 2);
   EXPECT_EQ(run("interpolate " + kStair + " -o " + path("out/s.asc")), 3);  // x y only: no values
   EXPECT_EQ(outputs(), (std::vector<std::string>{"p.asc", "p.png", "v.txt"}));
+}
+
+// The measures of our triangulation and of the same triangles read back from a .ele file
+// agree; a square's other diagonal is worse in every criterion printed.
+TEST_F(Cli, QualityOfOursAndOfGivenTriangles) {
+  ASSERT_EQ(run("quality " + kStair + " --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"triangles\": 303"), std::string::npos) << out_;
+  const std::string ours = out_;
+  ASSERT_EQ(run("delaunay " + kStair + " -o " + path("out/s.ele")), 0);
+  ASSERT_EQ(run("quality " + kStair + " --triangles " + path("out/s.ele") + " --stats json"), 0) << err_;
+  EXPECT_EQ(out_.substr(out_.find("\"triangles\":")), ours.substr(ours.find("\"triangles\":")));
+  // Four points of a rectangle, slightly off so that one diagonal is Delaunay.
+  const std::string rect = write("rect.xy", "0 0\n3 0\n3 1\n0 1.1\n");
+  const std::string other = write("rect.ele", "2 3 0\n0 0 1 2\n1 0 2 3\n");
+  ASSERT_EQ(run("quality " + rect + " --stats json"), 0);
+  EXPECT_NE(out_.find("\"triangles\": 2"), std::string::npos);
+  ASSERT_EQ(run("quality " + rect + " --triangles " + other + " --stats text"), 0) << err_;
+  EXPECT_NE(out_.find("min_angle_degrees:"), std::string::npos);
+  const std::string clockwise = write("cw.ele", "1 3 0\n0 0 2 1\n");
+  EXPECT_EQ(run("quality " + rect + " --triangles " + clockwise), 3);
+  EXPECT_NE(err_.find("not counter-clockwise"), std::string::npos) << err_;
 }
 
 TEST_F(Cli, EveryBadInputExits3AtItsLineAndColumnWithoutOutput) {

@@ -1,0 +1,133 @@
+// The optimality of the Delaunay triangulation (seed 003), as experiments: on random point
+// sets, the Delaunay triangulation is at least as good as every triangulation reached from it
+// by random edge flips, for each criterion the seeds prove; the CRA functional fails below
+// alpha = 1 on the thesis' own quadrilateral (Example 2). Also the measures on known shapes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "random.hpp"
+#include "tessera/delaunay2.hpp"
+#include "tessera/error.hpp"
+#include "tessera/predicates.hpp"
+#include "tessera/quality.hpp"
+
+namespace tessera::test {
+namespace {
+
+// Flips a random flippable edge (its quadrilateral strictly convex) of the triangles.
+bool random_flip(std::span<const double> xy, std::vector<std::uint32_t>& tri, Random& rng) {
+  auto p = [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::size_t, int>> half_edges;
+  for (std::size_t t = 0; t < tri.size() / 3; ++t)
+    for (int i = 0; i < 3; ++i) half_edges[{tri[3 * t + (i + 1) % 3], tri[3 * t + (i + 2) % 3]}] = {t, i};
+  std::vector<std::pair<std::size_t, int>> interior;
+  for (const auto& [edge, where] : half_edges)
+    if (edge.first < edge.second && half_edges.count({edge.second, edge.first})) interior.push_back(where);
+  for (int attempt = 0; attempt < 100 && !interior.empty(); ++attempt) {
+    const auto [t, i] = interior[rng.next() % interior.size()];
+    const std::uint32_t a = tri[3 * t + i], b = tri[3 * t + (i + 1) % 3], c = tri[3 * t + (i + 2) % 3];
+    const auto [u, j] = half_edges.at({c, b});
+    const std::uint32_t w = tri[3 * u + j];
+    // Triangles (a, b, c) and (w, c, b): the quadrilateral a b w c; flip bc to aw.
+    if (orient2d(p(a), p(b), p(w)) <= 0 || orient2d(p(a), p(w), p(c)) <= 0) continue;
+    tri[3 * t] = a, tri[3 * t + 1] = b, tri[3 * t + 2] = w;
+    tri[3 * u] = a, tri[3 * u + 1] = w, tri[3 * u + 2] = c;
+    return true;
+  }
+  return false;
+}
+
+TEST(Quality, DelaunayBeatsEveryFlippedTriangulation) {
+  constexpr double kSlack = 1e-12;  // the measures are computed in double
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Random rng(seed);
+    std::vector<double> xy;
+    for (int i = 0; i < 40; ++i) {
+      xy.push_back(rng.uniform());
+      xy.push_back(rng.uniform());
+    }
+    const Delaunay2 dt(xy);
+    const auto dt_tri = dt.triangles();
+    const TriangulationQuality best = triangulation_quality(xy, dt_tri);
+    std::vector<double> z(xy.size() / 2);
+    for (double& h : z) h = rng.uniform();
+    std::vector<std::uint32_t> tri = dt_tri;
+    for (int step = 0; step < 30; ++step) {
+      ASSERT_TRUE(random_flip(xy, tri, rng));
+      const TriangulationQuality q = triangulation_quality(xy, tri);
+      EXPECT_GE(best.min_angle, q.min_angle - kSlack);
+      EXPECT_GE(compare_lexicographic(best.angles, q.angles), 0);
+      EXPECT_LE(compare_lexicographic(best.circumradii, q.circumradii), 0);
+      EXPECT_LE(best.sum_circumradii, q.sum_circumradii * (1 + kSlack));
+      EXPECT_GE(best.sum_inradii, q.sum_inradii * (1 - kSlack));
+      EXPECT_LE(best.harmonic_index, q.harmonic_index * (1 + kSlack));
+      EXPECT_LE(best.rajan, q.rajan * (1 + kSlack));
+      EXPECT_GE(best.voronoi_functional, q.voronoi_functional - kSlack * std::abs(q.voronoi_functional));
+      EXPECT_LE(best.cra1, q.cra1 * (1 + kSlack));
+      EXPECT_LE(best.cra2, q.cra2 * (1 + kSlack));
+      EXPECT_LE(best.max_enclosing_radius, q.max_enclosing_radius * (1 + kSlack));
+      for (const double a : {1.0, 2.0, 3.0})
+        EXPECT_LE(circumradius_power_sum(xy, dt_tri, a), circumradius_power_sum(xy, tri, a) * (1 + kSlack));
+      EXPECT_LE(roughness(xy, dt_tri, z), roughness(xy, tri, z) * (1 + kSlack));
+      EXPECT_NEAR(q.area, best.area, 1e-12);  // flips keep the domain
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 12 * 30);
+}
+
+// Seed 003, Example 2: a = d = c = 1, b = 2.91, p = |BD| = 1.9369. t_BD = {ABD, BCD} is the
+// Delaunay triangulation, yet the CRA functional prefers t_AC for small alpha.
+TEST(Quality, CraFailsBelowOneOnTheThesisExample) {
+  const double p = 1.9369, b = 2.91;
+  const double cx = (b * b - 1 + p * p) / (2 * p);
+  const std::vector<double> xy = {p / 2, std::sqrt(1 - p * p / 4),  // A
+                                  0, 0,                             // B
+                                  cx, -std::sqrt(b * b - cx * cx),  // C
+                                  p, 0};                            // D
+  const std::vector<std::uint32_t> t_bd = {0, 1, 3, 1, 2, 3}, t_ac = {0, 1, 2, 0, 2, 3};
+  const Delaunay2 dt(xy);
+  std::vector<std::uint32_t> ours = dt.triangles();
+  EXPECT_EQ(ours.size(), 6u);
+  const TriangulationQuality q_bd = triangulation_quality(xy, t_bd);
+  EXPECT_EQ(compare_lexicographic(triangulation_quality(dt).angles, q_bd.angles), 0);  // DT is t_BD
+  // The thesis' table: R_A = 2.0059, S_A = 0.2414 (triangle ABD), to the 4 digits its p has.
+  EXPECT_NEAR(triangulation_quality(xy, std::vector<std::uint32_t>{0, 1, 3}).circumradii[0], 2.0059, 1e-3);
+  EXPECT_NEAR(triangulation_quality(xy, std::vector<std::uint32_t>{0, 1, 3}).area, 0.2414, 1e-4);
+  auto F = [&](double alpha) { return cra_functional(xy, t_ac, alpha) - cra_functional(xy, t_bd, alpha); };
+  EXPECT_LT(F(0.05), 0.0);  // the Delaunay triangulation is not the minimum
+  for (const double alpha : {1.0, 1.5, 2.0, 3.0}) EXPECT_GT(F(alpha), 0.0) << alpha;
+}
+
+TEST(Quality, KnownShapes) {
+  // An equilateral triangle of side 2: angles 60, R = 2/sqrt(3), inradius 1/sqrt(3),
+  // harmonic index 12 / sqrt(3), Voronoi functional Area * (12 - 16/3), D = 0.
+  const std::vector<double> xy = {0, 0, 2, 0, 1, std::sqrt(3.0)};
+  const std::vector<std::uint32_t> t = {0, 1, 2};
+  const TriangulationQuality q = triangulation_quality(xy, t);
+  EXPECT_NEAR(q.min_angle, 60.0, 1e-12);
+  EXPECT_NEAR(q.max_angle, 60.0, 1e-12);
+  EXPECT_NEAR(q.circumradii[0], 2 / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(q.sum_inradii, 1 / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(q.harmonic_index, 12 / std::sqrt(3.0), 1e-13);
+  EXPECT_NEAR(q.voronoi_functional, std::sqrt(3.0) * (12 - 16.0 / 3), 1e-13);
+  EXPECT_NEAR(q.d_functional, 0.0, 1e-15);
+  EXPECT_NEAR(q.radius_edge_ratios[0], 1 / std::sqrt(3.0), 1e-15);
+  // A right triangle: the enclosing circle is on the hypotenuse, the circumcircle too.
+  const std::vector<double> right = {0, 0, 4, 0, 0, 3};
+  EXPECT_NEAR(triangulation_quality(right, t).max_enclosing_radius, 2.5, 1e-15);
+  EXPECT_NEAR(roughness(right, t, std::vector<double>{0, 4, 3}), 6 * 2.0, 1e-12);  // |grad| = sqrt 2
+  // Errors: clockwise, out of range, wrong heights.
+  EXPECT_THROW(triangulation_quality(xy, std::vector<std::uint32_t>{0, 2, 1}), InputError);
+  EXPECT_THROW(triangulation_quality(xy, std::vector<std::uint32_t>{0, 1, 5}), InputError);
+  EXPECT_THROW(roughness(xy, t, std::vector<double>{1, 2}), InputError);
+  EXPECT_EQ(compare_lexicographic(std::vector<double>{1, 2}, std::vector<double>{1, 3}), -1);
+  EXPECT_EQ(compare_lexicographic(std::vector<double>{1, 2}, std::vector<double>{1, 2 + 1e-15}), 0);
+}
+
+}  // namespace
+}  // namespace tessera::test
