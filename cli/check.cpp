@@ -12,6 +12,7 @@
 
 #include "common.hpp"
 #include "tessera/delaunay2.hpp"
+#include "tessera/delaunay3.hpp"
 #include "tessera/predicates.hpp"
 
 namespace tessera::cli {
@@ -20,6 +21,7 @@ namespace {
 struct CheckOptions {
   InputOptions input;
   std::string triangles;
+  bool tin = false;
 };
 
 // The properties that make counter-clockwise triangles over the points their Delaunay
@@ -133,6 +135,22 @@ int run_check(const CheckOptions& o) {
   Progress progress("tessera check");
   progress.stage("reading " + o.input.path);
   const PointSet points = read_input(o.input);
+  if (points.dimension == 3 && !o.tin) {
+    if (!o.triangles.empty()) throw UsageError("--triangles checks 2D triangles (x y input, or --tin)");
+    progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
+    const Delaunay3 dt3(points.coordinates);
+    progress.stage("validating");
+    const std::vector<std::string> problems = validate(dt3).problems;
+    const std::string what = std::to_string(points.size()) + " points (" + std::to_string(dt3.vertex_count()) +
+                             " distinct), " + std::to_string(dt3.tetrahedron_count()) + " tetrahedra";
+    if (problems.empty()) {
+      std::printf("OK: %s: a valid Delaunay tetrahedralization\n", what.c_str());
+      return exit_ok;
+    }
+    std::printf("INVALID: %s: %zu problem%s\n", what.c_str(), problems.size(), problems.size() == 1 ? "" : "s");
+    for (const std::string& p : problems) std::printf("  %s\n", p.c_str());
+    return exit_invalid;
+  }
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const Delaunay2 dt(points.xy());
 
@@ -171,8 +189,9 @@ Command add_check(CLI::App& parent) {
   app->add_option("--triangles", options->triangles,
                   "Check the triangles of this Triangle .ele file (node numbers from the file's first "
                   "triangle number) instead of Tessera's own triangulation");
+  app->add_flag("--tin", options->tin, "x y z input: check the triangulation by x and y instead of the tetrahedralization");
   app->footer(std::string("Prints OK, or INVALID and the problems found (orientation, overlaps, holes, "
-                          "unused points, empty circles).\n\n") +
+                          "unused points, empty circles; for x y z input empty spheres).\n\n") +
               kExitCodeHelp);
   return {app, [options] { return run_check(*options); }};
 }

@@ -4,6 +4,7 @@
 
 #include "common.hpp"
 #include "tessera/delaunay2.hpp"
+#include "tessera/delaunay3.hpp"
 
 namespace tessera::cli {
 namespace {
@@ -14,7 +15,40 @@ struct DelaunayOptions {
   std::string stats;
   std::uint64_t seed = 0;
   std::string algorithm = "incremental";
+  bool tin = false;  // x y z input: triangulate by x and y, keep z (a TIN)
 };
+
+// x y z points, unless --tin: the Delaunay tetrahedralization.
+int run_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& formats, const PointSet& points,
+                  double read_ms, Progress& progress) {
+  for (std::size_t k = 0; k < formats.size(); ++k)
+    if (formats[k] == OutputFormat::edge || formats[k] == OutputFormat::svg || formats[k] == OutputFormat::geojson)
+      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
+                       " does not hold tetrahedra; write .node .ele .neigh .face .vtu .mesh, or .off .ply .obj "
+                       "for the hull (or --tin for a triangulation by x and y)");
+  if (o.algorithm != "incremental") throw UsageError("--algorithm applies to 2D points (3D: incremental only)");
+  progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
+  const Stopwatch build_clock;
+  const Delaunay3 dt(points.coordinates, Delaunay3Options{o.seed});
+  const double build_ms = build_clock.ms();
+  const Stopwatch write_clock;
+  for (std::size_t k = 0; k < o.output.paths.size(); ++k) {
+    progress.stage("writing " + o.output.paths[k]);
+    WriteOptions options;
+    options.format = formats[k];
+    options.first_index = points.first_index;
+    write_tetrahedralization(o.output.paths[k], dt, options);
+  }
+  const double write_ms = write_clock.ms();
+  Stats stats;
+  stats.add("command", "delaunay").add("input", o.input.path).add("input_points", points.size())
+      .add("vertices", dt.vertex_count()).add("duplicates", points.size() - dt.vertex_count())
+      .add("tetrahedra", dt.tetrahedron_count()).add("hull_triangles", dt.dimension() == 3 ? dt.hull().size() / 3 : 0)
+      .add("triangles", dt.triangle_count()).add("dimension", dt.dimension()).add("input_dimension", 3)
+      .add_ms("read_ms", read_ms).add_ms("build_ms", build_ms).add_ms("write_ms", write_ms).add("outputs", o.output.paths);
+  stats.print(o.stats, o.output.paths);
+  return exit_ok;
+}
 
 Delaunay2Algorithm algorithm_named(const std::string& name) {
   if (name == "lawson_flip") return Delaunay2Algorithm::lawson_flip;
@@ -33,6 +67,11 @@ int run_delaunay(const DelaunayOptions& o) {
   const Stopwatch read_clock;
   const PointSet points = read_input(o.input);
   const double read_ms = read_clock.ms();
+  if (points.dimension == 3 && !o.tin) return run_delaunay3(o, formats, points, read_ms, progress);
+  for (std::size_t k = 0; k < formats.size(); ++k)
+    if (formats[k] == OutputFormat::face || formats[k] == OutputFormat::mesh)
+      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
+                       " holds tetrahedralizations (x y z input without --tin)");
 
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const std::vector<double> xy = points.xy();
@@ -75,6 +114,8 @@ Command add_delaunay(CLI::App& parent) {
   add_output_options(*app, options->output, "the triangulation");
   add_stats_option(*app, options->stats);
   app->add_option("--seed", options->seed, "Seed of the randomised insertion order (the result is the same)");
+  app->add_flag("--tin", options->tin, "x y z input: triangulate by x and y and keep z as heights (a TIN) instead of "
+                                       "tetrahedralizing");
   app->add_option("--algorithm", options->algorithm,
                   "incremental (default), lawson_flip, divide_and_conquer or lifting_map: all give the same "
                   "triangles")
@@ -82,8 +123,9 @@ Command add_delaunay(CLI::App& parent) {
   app->footer(std::string(
                   "Outputs by extension: .node .ele .neigh .edge (Triangle's files, numbered from 0, or as the "
                   "input .node), .off, .ply (--format ply-binary for binary), .obj, .vtu, .svg (a picture), "
-                  ".geojson (one polygon per triangle). 3D input points are triangulated by x and y and keep "
-                  "z in the outputs.\nWithout -o, prints the statistics.\n\n") +
+                  ".geojson (one polygon per triangle).\nx y z input is tetrahedralized: .node .ele .neigh .face "
+                  "(TetGen's), .vtu, .mesh (medit), and .off .ply .obj of the hull; with --tin it is "
+                  "triangulated by x and y and keeps z in the outputs.\nWithout -o, prints the statistics.\n\n") +
               kExitCodeHelp);
   return {app, [options] { return run_delaunay(*options); }};
 }

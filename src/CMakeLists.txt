@@ -43,6 +43,7 @@ add_library(tessera
   io/write_graph.cpp
   io/write_mesh.cpp
   io/write_raster.cpp
+  io/write_tetmesh.cpp
 )
 add_library(Tessera::tessera ALIAS tessera)
 target_include_directories(tessera PUBLIC

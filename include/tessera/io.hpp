@@ -29,6 +29,7 @@
 //   geojson               a FeatureCollection of Polygons: one per triangle (property "triangle")
 //                         or one per input point's Voronoi cell (property "site"); of
 //                         LineStrings for graphs.
+//   face mesh             tetrahedralizations only: TetGen's hull faces, medit's .mesh.
 //   txt                   graphs only: one "a b" line per edge (0-based point indices).
 //   asc png               rasters only (write_raster): ESRI ASCII grid, PNG picture.
 // Mesh vertices are the input points, so vertex ids equal input indices (merged duplicates
@@ -51,6 +52,7 @@
 namespace tessera {
 
 class Delaunay2;
+class Delaunay3;
 struct Interpolated;
 
 // An output file could not be created or written.
@@ -116,12 +118,13 @@ TriangleSet parse_ele(std::string_view text, const std::string& name, std::size_
 // Writing
 
 enum class OutputFormat {
-  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson, txt, asc, png
+  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson, txt, asc, png, face, mesh
 };
 
 // The format a file name's extension implies; nullopt for an extension with no format.
 std::optional<OutputFormat> output_format_for(std::string_view path);
-// A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson txt asc png.
+// A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson txt asc png
+// face mesh.
 std::optional<OutputFormat> parse_output_format(std::string_view name);
 std::string_view output_format_name(OutputFormat format);
 // Every format name, comma separated (for help texts).
@@ -132,6 +135,14 @@ struct WriteOptions {
   std::uint32_t first_index = 0;  // numbering of Triangle's files
   std::span<const double> z;      // empty, or one height per input point
 };
+
+// Writes a Delaunay3: TetGen's node ele neigh face (numbered from options.first_index; -1
+// for no neighbour; .face lists the hull triangles, outward, with boundary marker 1), vtu
+// (tetrahedra), mesh (medit: vertices, tetrahedra, the hull triangles), or the hull surface
+// as off, ply, ply_binary, obj. Tetrahedra are listed as Delaunay3 gives them (orient3d > 0
+// in Shewchuk's sign). For coplanar points (dimension 2) the planar triangles take the place
+// of the hull triangles and there are no tetrahedra. Throws OutputError.
+void write_tetrahedralization(const std::string& path, const Delaunay3& dt, const WriteOptions& options = {});
 
 // Voronoi cells, one per input point (the layout of ClippedCells2 in voronoi2.hpp), as plain
 // arrays so that the writers need nothing from the Voronoi code.

@@ -25,7 +25,8 @@ constexpr FormatName kFormats[] = {
     {OutputFormat::edge, "edge"}, {OutputFormat::off, "off"},   {OutputFormat::ply, "ply"},
     {OutputFormat::ply_binary, "ply-binary"}, {OutputFormat::obj, "obj"}, {OutputFormat::vtu, "vtu"},
     {OutputFormat::svg, "svg"},   {OutputFormat::geojson, "geojson"}, {OutputFormat::txt, "txt"},
-    {OutputFormat::asc, "asc"},   {OutputFormat::png, "png"},
+    {OutputFormat::asc, "asc"},   {OutputFormat::png, "png"},     {OutputFormat::face, "face"},
+    {OutputFormat::mesh, "mesh"},
 };
 
 OutputFormat resolve(const std::string& path, OutputFormat format) {

@@ -130,11 +130,38 @@ TEST_F(Cli, DelaunayWithoutOutputsPrintsStatistics) {
   EXPECT_NE(out_.find("triangles: 303"), std::string::npos) << out_;
 }
 
-TEST_F(Cli, ThreeDimensionalInputKeepsHeights) {
+TEST_F(Cli, TinKeepsHeights) {
   const std::string xyz = write("h.xyz", "0 0 1\n1 0 2\n0 1 3\n1 1 4\n");
-  ASSERT_EQ(run("delaunay " + xyz + " -o " + path("out/h.off") + " --stats json"), 0) << err_;
+  ASSERT_EQ(run("delaunay " + xyz + " --tin -o " + path("out/h.off") + " --stats json"), 0) << err_;
   EXPECT_NE(out_.find("\"input_dimension\": 3"), std::string::npos);
   EXPECT_EQ(slurp(path("out/h.off")).rfind("OFF\n4 2 0\n0 0 1\n1 0 2\n0 1 3\n1 1 4\n", 0), 0u);
+}
+
+// x y z input is tetrahedralized: the unit cube's corners and centre give 12 tetrahedra
+// (each of the 6 faces split in 2, coned to the centre) and 12 hull triangles.
+TEST_F(Cli, ThreeDimensionalInputIsTetrahedralized) {
+  std::string cube;
+  for (int i = 0; i < 8; ++i) cube += std::to_string(i & 1) + " " + std::to_string(i >> 1 & 1) + " " + std::to_string(i >> 2) + "\n";
+  const std::string xyz = write("cube.xyz", cube + "0.5 0.5 0.5\n");
+  std::string args = "delaunay " + xyz + " --stats json";
+  for (const char* ext : {"node", "ele", "neigh", "face", "vtu", "mesh", "off", "ply", "obj"})
+    args += " -o " + path(std::string("out/c.") + ext);
+  ASSERT_EQ(run(args), 0) << err_;
+  EXPECT_NE(out_.find("\"tetrahedra\": 12"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"hull_triangles\": 12"), std::string::npos) << out_;
+  EXPECT_EQ(slurp(path("out/c.ele")).rfind("12 4 0\n", 0), 0u);
+  EXPECT_EQ(slurp(path("out/c.face")).rfind("12 1\n", 0), 0u);
+  EXPECT_EQ(slurp(path("out/c.node")).rfind("9 3 0 0\n", 0), 0u);
+  EXPECT_EQ(count_of(slurp(path("out/c.neigh")), " -1"), 12u);  // one hull face each
+  EXPECT_NE(slurp(path("out/c.mesh")).find("Tetrahedra\n12\n"), std::string::npos);
+  EXPECT_EQ(count_of(slurp(path("out/c.vtu")), "          10\n"), 12u);
+  EXPECT_EQ(slurp(path("out/c.off")).rfind("OFF\n9 12 0\n", 0), 0u);
+  ASSERT_EQ(run("check " + xyz), 0) << out_;
+  EXPECT_NE(out_.find("valid Delaunay tetrahedralization"), std::string::npos);
+  // Formats without tetrahedra, and the 2D ones' counterpart.
+  EXPECT_EQ(run("delaunay " + xyz + " -o " + path("out/c.svg")), 2);
+  EXPECT_EQ(run("delaunay " + kStair + " -o " + path("out/s.face")), 2);
+  EXPECT_EQ(run("delaunay " + xyz + " --algorithm lawson_flip"), 2);
 }
 
 TEST_F(Cli, CheckOwnAndGivenTriangles) {
