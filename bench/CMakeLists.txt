@@ -36,6 +36,8 @@ target_link_libraries(bench_proximity PRIVATE tessera benchmark::benchmark tesse
 
 add_executable(optimality_experiments optimality_experiments.cpp)
 target_link_libraries(optimality_experiments PRIVATE tessera tessera_options)
+# The random flips are the tests' own (tests/support/random_flips.hpp).
+target_include_directories(optimality_experiments PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 add_executable(memory_delaunay2 memory_delaunay2.cpp)
 target_link_libraries(memory_delaunay2 PRIVATE tessera tessera_options)

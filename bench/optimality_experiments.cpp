@@ -6,46 +6,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "random_flips.hpp"
 #include "tessera/delaunay2.hpp"
-#include "tessera/predicates.hpp"
 #include "tessera/quality.hpp"
 
 namespace {
 
-struct Rng {
-  std::uint64_t s;
-  std::uint64_t next() {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return s;
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1p-53; }
-};
-
-// Flips a random flippable interior edge; false if none.
-bool random_flip(const std::vector<double>& xy, std::vector<std::uint32_t>& tri, Rng& rng) {
-  auto p = [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; };
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::size_t, int>> half;
-  for (std::size_t t = 0; t < tri.size() / 3; ++t)
-    for (int i = 0; i < 3; ++i) half[{tri[3 * t + (i + 1) % 3], tri[3 * t + (i + 2) % 3]}] = {t, i};
-  std::vector<std::pair<std::size_t, int>> interior;
-  for (const auto& [e, w] : half)
-    if (e.first < e.second && half.count({e.second, e.first})) interior.push_back(w);
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const auto [t, i] = interior[rng.next() % interior.size()];
-    const std::uint32_t a = tri[3 * t + i], b = tri[3 * t + (i + 1) % 3], c = tri[3 * t + (i + 2) % 3];
-    const auto [u, j] = half.at({c, b});
-    const std::uint32_t w = tri[3 * u + j];
-    if (tessera::orient2d(p(a), p(b), p(w)) <= 0 || tessera::orient2d(p(a), p(w), p(c)) <= 0) continue;
-    tri[3 * t] = a, tri[3 * t + 1] = b, tri[3 * t + 2] = w;
-    tri[3 * u] = a, tri[3 * u + 1] = w, tri[3 * u + 2] = c;
-    return true;
-  }
-  return false;
-}
+using tessera::test::Random;
+using tessera::test::random_flip;
 
 }  // namespace
 
@@ -79,7 +50,7 @@ int main(int argc, char** argv) {
   };
   std::vector<long> worse(criteria.size(), 0), equal(criteria.size(), 0);
   long lex_angles_worse = 0, lex_radii_worse = 0, compared = 0;
-  Rng rng{0x9e3779b97f4a7c15ull};
+  Random rng(2026);
   for (int s = 0; s < sets; ++s) {
     std::vector<double> xy;
     for (int i = 0; i < 2 * n; ++i) xy.push_back(rng.uniform());
