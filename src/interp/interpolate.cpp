@@ -1,5 +1,6 @@
 // interpolate(): linear (the triangle's plane) and natural-neighbour (Sibson) interpolation
 // at many query points, each walk starting where the previous one ended.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -26,14 +27,19 @@ Interpolated linear_at(const Delaunay2& dt, std::span<const double> values, std:
   const auto xy = dt.points();
   auto point = [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; };
   auto value = [&](std::uint32_t v) { return values[v]; };  // a vertex: its own input
-  // Relative to the first corner: the plane f = f0 + g . (p - p0).
+  // Relative to the first corner, scaled by a power of two to about unit size (no overflow
+  // or underflow at 1e+-200): the plane f = f0 + g . (p - p0).
   const double* p0 = point(c[0]);
-  const double ax = point(c[1])[0] - p0[0], ay = point(c[1])[1] - p0[1];
-  const double bx = point(c[2])[0] - p0[0], by = point(c[2])[1] - p0[1];
+  double ax = point(c[1])[0] - p0[0], ay = point(c[1])[1] - p0[1];
+  double bx = point(c[2])[0] - p0[0], by = point(c[2])[1] - p0[1];
+  const double extent = std::max({std::abs(ax), std::abs(ay), std::abs(bx), std::abs(by)});
+  const int shift = -std::ilogb(extent);
+  ax = std::ldexp(ax, shift), ay = std::ldexp(ay, shift), bx = std::ldexp(bx, shift), by = std::ldexp(by, shift);
+  const double qx = std::ldexp(q[0] - p0[0], shift), qy = std::ldexp(q[1] - p0[1], shift);
   const double fa = value(c[1]) - value(c[0]), fb = value(c[2]) - value(c[0]);
   const double det = ax * by - ay * bx;
   const double gx = (fa * by - fb * ay) / det, gy = (fb * ax - fa * bx) / det;
-  return {value(c[0]) + gx * (q[0] - p0[0]) + gy * (q[1] - p0[1]), {gx, gy}};
+  return {value(c[0]) + gx * qx + gy * qy, {std::ldexp(gx, shift), std::ldexp(gy, shift)}};
 }
 
 }  // namespace

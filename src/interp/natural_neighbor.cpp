@@ -97,13 +97,25 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
     }
   }
 
-  // Old circumcentres (of the cavity triangles) and new ones (of (from, to, q)), relative to q.
+  // Everything below is relative to q and scaled by a power of two that brings the cavity
+  // near unit size (exact, and no overflow or underflow for data at 1e+-200); the weights
+  // are ratios of areas, unchanged, and the gradients scale back at the end.
+  double extent = 0.0;
+  for (const BoundaryEdge& e : boundary_)
+    extent = std::max({extent, std::abs(point(e.from)[0] - x), std::abs(point(e.from)[1] - y)});
+  const int shift = extent > 0.0 ? -std::ilogb(extent) : 0;
+  auto rel = [&](std::uint32_t v, double* out) {
+    out[0] = std::ldexp(point(v)[0] - x, shift);
+    out[1] = std::ldexp(point(v)[1] - y, shift);
+  };
+  // Old circumcentres (of the cavity triangles) and new ones (of (from, to, q)).
   centres_.resize(2 * cavity_.size());
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
     const std::uint32_t* d = &tri[3 * std::size_t{cavity_[k]}];
-    const double a[2] = {point(d[0])[0] - x, point(d[0])[1] - y};
-    const double b[2] = {point(d[1])[0] - x, point(d[1])[1] - y};
-    const double e[2] = {point(d[2])[0] - x, point(d[2])[1] - y};
+    double a[2], b[2], e[2];
+    rel(d[0], a);
+    rel(d[1], b);
+    rel(d[2], e);
     // Circumcentre of (a, b, e) = a + circumcentre of (0, b - a, e - a).
     const double ba[2] = {b[0] - a[0], b[1] - a[1]}, ea[2] = {e[0] - a[0], e[1] - a[1]};
     centre_from_origin(ba, ea, &centres_[2 * k]);
@@ -118,8 +130,9 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   std::vector<double>& g = polygon_;  // new circumcentres first, 2 per boundary edge
   g.resize(2 * m);
   for (std::size_t k = 0; k < m; ++k) {
-    const double a[2] = {point(boundary_[k].from)[0] - x, point(boundary_[k].from)[1] - y};
-    const double b[2] = {point(boundary_[k].to)[0] - x, point(boundary_[k].to)[1] - y};
+    double a[2], b[2];
+    rel(boundary_[k].from, a);
+    rel(boundary_[k].to, b);
     centre_from_origin(a, b, &g[2 * k]);
   }
 
@@ -156,7 +169,9 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
     if (with_gradients) {
       // d(area)/dq = l/d (m - q): the new Voronoi edge g0 g1 between q and v.
       const double l = std::hypot(g1[0] - g0[0], g1[1] - g0[1]);
-      const double dist = std::hypot(point(v)[0] - x, point(v)[1] - y);
+      double pv[2];
+      rel(v, pv);
+      const double dist = std::hypot(pv[0], pv[1]);
       const double dx = l / dist * 0.5 * (g0[0] + g1[0]), dy = l / dist * 0.5 * (g0[1] + g1[1]);
       gradients_.push_back(dx);
       gradients_.push_back(dy);
@@ -167,8 +182,9 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   for (std::size_t k = 0; k < m; ++k) {
     const double weight = neighbors_[k].weight / total;
     if (with_gradients) {
-      gradients_[2 * k] = (gradients_[2 * k] - weight * total_dx) / total;
-      gradients_[2 * k + 1] = (gradients_[2 * k + 1] - weight * total_dy) / total;
+      // d/dq in the scaled coordinates is 2^shift times d/dq in the data's.
+      gradients_[2 * k] = std::ldexp((gradients_[2 * k] - weight * total_dx) / total, shift);
+      gradients_[2 * k + 1] = std::ldexp((gradients_[2 * k + 1] - weight * total_dy) / total, shift);
     }
     neighbors_[k].weight = weight;
   }

@@ -170,6 +170,28 @@ TEST(Interpolate, CocircularGrid) {
   EXPECT_TRUE(std::isnan(interpolate(dt, values, outside)[0].value));
 }
 
+// Far from unit scale the constructions are scaled by a power of two: the same values, and
+// gradients in the data's units.
+TEST(Interpolate, TinyAndHugeCoordinates) {
+  for (const double scale : {1e-200, 1e200}) {
+    auto xy = random_points(500, 9);
+    for (double& v : xy) v *= scale;
+    const Delaunay2 dt(xy);
+    std::vector<double> values(xy.size() / 2);
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = plane(xy[2 * i] / scale, xy[2 * i + 1] / scale);
+    auto q = inner_queries(200, 10);
+    for (double& v : q) v *= scale;
+    for (const auto method : {InterpolationMethod::linear, InterpolationMethod::natural_neighbor}) {
+      const auto r = interpolate(dt, values, q, method);
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        ASSERT_NEAR(r[k].value, plane(q[2 * k] / scale, q[2 * k + 1] / scale), 1e-10) << scale << " " << k;
+        ASSERT_NEAR(r[k].gradient[0] * scale, 3.0, 1e-6) << scale << " " << k;
+        ASSERT_NEAR(r[k].gradient[1] * scale, -5.0, 1e-6) << scale << " " << k;
+      }
+    }
+  }
+}
+
 TEST(Interpolate, BadInput) {
   const auto xy = random_points(50, 8);
   const Delaunay2 dt(xy);
