@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
 """tessera's Python module against scipy.spatial (Qhull), same points, one run each.
 
-    PYTHONPATH=build/release/python /usr/bin/python3 bench/python_vs_scipy.py [--n 1000000]
+    PYTHONPATH=build/release/python /usr/bin/python3 bench/python_vs_scipy.py \
+        [--n 1000000] [--n3 1000000] [--grid 50] [--dims 2,3]
 
 Prints a markdown table. Each time is the whole call as a user sees it, including the
 numpy results:
 - Delaunay: the constructor, then .simplices and .neighbors (scipy computes both in its
-  constructor; tessera makes them on first access).
-- Voronoi: tessera with clip= (the cells clipped to the unit square) and .areas, against
-  scipy's unclipped Voronoi (vertices, ridges, regions: it computes no cells or areas).
+  constructor; tessera makes them on first access); 2D (--n points in the unit square) and
+  3D (--n3 points in the unit cube; scipy takes about 45 s at 10^6).
+- Voronoi (2D): tessera with clip= (the cells clipped to the unit square) and .areas,
+  against scipy's unclipped Voronoi (vertices, ridges, regions: it computes no cells or
+  areas).
+- The --grid^3 integer grid in 3D: both times, and the number of zero-volume tetrahedra in
+  each result (exact: integer determinants).
 scipy is used here and in python/tests only, as the reference.
 """
 
@@ -35,11 +40,18 @@ def canonical(simplices):
     return rows[np.lexsort(rows.T[::-1])]
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--n", type=int, default=1_000_000, help="number of points (default 10^6)")
-    parser.add_argument("--seed", type=int, default=1)
-    args = parser.parse_args()
+def zero_volume_count(points, simplices):
+    """The number of tetrahedra of zero volume, exactly, for integer coordinates (int64
+    determinants: exact for coordinates below about 10^5)."""
+    p = points.astype(np.int64)
+    a, b, c, d = (p[simplices[:, i]] for i in range(4))
+    u, v, w = a - d, b - d, c - d
+    det = (u[:, 0] * (v[:, 1] * w[:, 2] - v[:, 2] * w[:, 1]) - u[:, 1] * (v[:, 0] * w[:, 2] - v[:, 2] * w[:, 0])
+           + u[:, 2] * (v[:, 0] * w[:, 1] - v[:, 1] * w[:, 0]))
+    return int(np.count_nonzero(det == 0))
+
+
+def rows_2d(args, notes):
     points = np.random.default_rng(args.seed).random((args.n, 2))
 
     def tessera_delaunay():
@@ -66,10 +78,59 @@ def main():
     t_scipy_v, _ = timed(scipy_voronoi)
     rows.append((f"Voronoi, {args.n:,} points: tessera clipped cells + .areas, scipy unclipped",
                  t_ours_v, t_scipy_v, "faster"))
+    notes.append(f"2D: {len(simplices):,} triangles, scipy {len(scipy_simplices):,}: "
+                 f"{'the same triangles' if same else 'DIFFERENT triangles'}; cell areas sum to {areas.sum():.15g}")
+    return rows
+
+
+def rows_3d(args, notes):
+    points = np.random.default_rng(args.seed).random((args.n3, 3))
+
+    def delaunay(module, p):
+        def run():
+            tri = module.Delaunay(p)
+            return tri.simplices, tri.neighbors
+        return run
+
+    rows = []
+    t_ours, (simplices, _) = timed(delaunay(tessera, points))
+    t_scipy, (scipy_simplices, _) = timed(delaunay(scipy.spatial, points))
+    rows.append((f"Delaunay, {args.n3:,} uniform 3D points (+ .simplices, .neighbors)", t_ours, t_scipy, ">= 10x"))
+    same = np.array_equal(canonical(simplices), canonical(scipy_simplices))
+    notes.append(f"3D: {len(simplices):,} tetrahedra, scipy {len(scipy_simplices):,}: "
+                 f"{'the same tetrahedra' if same else 'DIFFERENT tetrahedra'}")
+    del simplices, scipy_simplices
+
+    k = args.grid
+    x, y, z = np.meshgrid(*(np.arange(k, dtype=float),) * 3, indexing="ij")
+    grid = np.column_stack([x.ravel(), y.ravel(), z.ravel()])
+    t_ours, (simplices, _) = timed(delaunay(tessera, grid))
+    t_scipy, (scipy_simplices, _) = timed(delaunay(scipy.spatial, grid))
+    flat_ours, flat_scipy = zero_volume_count(grid, simplices), zero_volume_count(grid, scipy_simplices)
+    rows.append((f"Delaunay, {k} x {k} x {k} grid: zero-volume tetrahedra tessera {flat_ours:,} of "
+                 f"{len(simplices):,}, scipy {flat_scipy:,} of {len(scipy_simplices):,}",
+                 t_ours, t_scipy, "0 flat, faster"))
+    return rows
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=1_000_000, help="number of 2D points (default 10^6)")
+    parser.add_argument("--n3", type=int, default=1_000_000, help="number of 3D points (default 10^6)")
+    parser.add_argument("--grid", type=int, default=50, help="side of the 3D integer grid (default 50)")
+    parser.add_argument("--dims", default="2,3", help="which rows: 2, 3 or 2,3 (default)")
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args()
+    dims = {int(d) for d in args.dims.split(",")}
+
+    rows, notes = [], []
+    if 2 in dims:
+        rows += rows_2d(args, notes)
+    if 3 in dims:
+        rows += rows_3d(args, notes)
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
-          f"tessera {tessera.__version__}; {len(simplices):,} triangles, scipy {len(scipy_simplices):,}: "
-          f"{'the same triangles' if same else 'DIFFERENT triangles'}; cell areas sum to {areas.sum():.15g}\n")
+          f"tessera {tessera.__version__}; " + "; ".join(notes) + "\n")
     print("| call | tessera | scipy | speed-up | target |")
     print("|---|---:|---:|---:|---|")
     for name, ours, theirs, target in rows:

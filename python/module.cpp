@@ -1,11 +1,12 @@
-// tessera._tessera: the C++ side of the Python module. One class, Triangulation2, holds a
-// Delaunay2 and hands out numpy arrays over the library's own vectors (a capsule keeps the
-// vector alive, no copy); python/tessera/__init__.py builds the scipy-shaped classes on it.
+// tessera._tessera: the C++ side of the Python module. Two classes, Triangulation2 and
+// Triangulation3, hold a Delaunay2 / Delaunay3 and hand out numpy arrays over the library's
+// own vectors (a capsule keeps the vector alive, no copy); python/tessera/__init__.py builds
+// the scipy-shaped classes on them.
 //
 // Every call that touches the triangulation releases the GIL and takes the object's mutex,
 // so Python threads may share an object and build or query different ones in parallel.
 // Index arrays are the library's uint32 vectors seen as int32: kNone (0xFFFFFFFF) reads as
-// -1, scipy's "none", and ids stay below Delaunay2::kMaxPoints < 2^31.
+// -1, scipy's "none", and ids stay below Delaunay2::kMaxPoints, Delaunay3::kMaxPoints < 2^31.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -28,6 +29,7 @@
 #endif
 
 #include "tessera/delaunay2.hpp"
+#include "tessera/delaunay3.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/range.hpp"
@@ -81,29 +83,34 @@ std::string shape_text(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-// The coordinates of an (n, 2) array, checked: ValueError naming the offending entry.
+// The coordinates of an (n, d) array, checked: ValueError naming the offending entry.
 // Points must be finite and within the kernel's range together (Check::points), queries
 // finite (each is checked against the triangulation's points when used); Check::shape
 // leaves the values to the library, which checks them too (see Triangulation2()).
 enum class Check { shape, points, queries };
-std::span<const double> xy_of(const Points& a, const char* name, Check check) {
-  if (a.ndim() != 2 || a.shape(1) != 2)
-    throw py::value_error(std::string(name) + " must have shape (n, 2), got " + shape_text(a));
+std::span<const double> coordinates_of(const Points& a, const char* name, Check check, int d) {
+  if (a.ndim() != 2 || a.shape(1) != d)
+    throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(d) + "), got " +
+                          shape_text(a));
   const std::span<const double> xy(a.data(), static_cast<std::size_t>(a.size()));
+  const auto dim = static_cast<std::size_t>(d);
   std::optional<RangeIssue> issue;
   if (check == Check::points) {
-    issue = find_range_issue(xy, 2);
+    issue = find_range_issue(xy, d);
   } else if (check == Check::queries) {
     for (std::size_t k = 0; k < xy.size() && !issue; ++k)
       if (!std::isfinite(xy[k])) {
-        issue = find_range_issue(xy.subspan(k, 1), 2);
+        issue = find_range_issue(xy.subspan(k, 1), d);
         issue->index = k;
       }
   }
   if (issue)
-    throw py::value_error(std::string(name) + "[" + std::to_string(issue->index / 2) + ", " +
-                          std::to_string(issue->index % 2) + "]: " + issue->message);
+    throw py::value_error(std::string(name) + "[" + std::to_string(issue->index / dim) + ", " +
+                          std::to_string(issue->index % dim) + "]: " + issue->message);
   return xy;
+}
+std::span<const double> xy_of(const Points& a, const char* name, Check check) {
+  return coordinates_of(a, name, check, 2);
 }
 
 Delaunay2Algorithm algorithm_of(const std::string& name) {
@@ -195,6 +202,19 @@ std::pair<Buffer, Buffer> finite_triangles(const Delaunay2& dt) {
   return {std::move(tri), std::move(nbr)};
 }
 
+// scipy's `coplanar` rows for the merged duplicates: [duplicate input index, a simplex of
+// the vertex it merged onto, that vertex].
+std::vector<Index> coplanar_rows(std::span<const Index> vertex_of_input, const std::vector<Index>& vertex_to_simplex) {
+  std::vector<Index> out;
+  for (std::size_t i = 0; i < vertex_of_input.size(); ++i)
+    if (vertex_of_input[i] != kNone && vertex_of_input[i] != i) {
+      out.push_back(static_cast<Index>(i));
+      out.push_back(vertex_to_simplex[vertex_of_input[i]]);
+      out.push_back(vertex_of_input[i]);
+    }
+  return out;
+}
+
 class Triangulation2 {
 public:
   // The library checks the points (one pass, not two): its InputError is then redone here
@@ -267,20 +287,8 @@ public:
     });
     return adopt(std::move(edges), {ssize(edges.size() / 2), 2});
   }
-  // [duplicate input index, a simplex of the vertex it merged onto, that vertex].
   py::array coplanar() {
-    auto rows = locked([&] {
-      const Arrays a = ensure_arrays(true);
-      std::vector<Index> out;
-      const auto voi = dt_.vertex_of_input();
-      for (std::size_t i = 0; i < voi.size(); ++i)
-        if (voi[i] != kNone && voi[i] != i) {
-          out.push_back(static_cast<Index>(i));
-          out.push_back((*a.v2t)[voi[i]]);
-          out.push_back(voi[i]);
-        }
-      return out;
-    });
+    auto rows = locked([&] { return coplanar_rows(dt_.vertex_of_input(), *ensure_arrays(true).v2t); });
     return adopt(std::move(rows), {ssize(rows.size() / 3), 3});
   }
   // scipy's (indptr, indices): the Delaunay neighbours of vertex k are
@@ -641,11 +649,507 @@ private:
   std::shared_ptr<const std::vector<double>> points_;
 };
 
+
+// ---- 3D
+
+bool finite_cell3(const Index* c) {
+  return c[0] < Delaunay3::kFree && c[1] < Delaunay3::kFree && c[2] < Delaunay3::kFree &&
+         c[3] < Delaunay3::kFree;
+}
+
+// The orientation of a, b, c projected onto the coordinate plane normal to `axis`, its other
+// two axes in cyclic order (Delaunay3::triangles()' convention for coplanar input).
+int orient_projected(const double* a, const double* b, const double* c, int axis) {
+  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+  const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
+  return orient2d(pa, pb, pc);
+}
+
+// A Delaunay3's finite cells as simplices with their neighbours (across the facet opposite
+// each vertex, kNone on the hull), in two passes over the raw storage, into huge pages:
+// dimension 3, the tetrahedra as Delaunay3::tetrahedra() lists them (positively oriented);
+// dimension 2, the planar triangles, each cone cell without its apex, counter-clockwise in
+// the projection normal to plane_axis() (as Delaunay3::triangles() lists them); else none.
+struct Simplices3 {
+  Buffer cells, nbr;
+  std::size_t width = 0;  // 4, 3, or 0 (no simplices)
+};
+Simplices3 finite_simplices(const Delaunay3& dt) {
+  Simplices3 out;
+  if (dt.dimension() < 2) return out;
+  const std::size_t w = dt.dimension() == 3 ? 4 : 3;
+  out.width = w;
+  const auto raw = dt.raw_tetrahedra();
+  const auto adj = dt.raw_adjacency();
+  const std::size_t slots = raw.size() / 4;
+  Buffer finite;
+  finite.reserve(slots);
+  advise_huge_pages(finite);
+  finite.resize(slots);
+  Index count = 0;
+  for (std::size_t t = 0; t < slots; ++t) finite[t] = finite_cell3(&raw[4 * t]) ? count++ : kNone;
+  out.cells.reserve(w * count);
+  out.nbr.reserve(w * count);
+  advise_huge_pages(out.cells);
+  advise_huge_pages(out.nbr);
+  out.cells.resize(w * count);
+  out.nbr.resize(w * count);
+  // Dimension 2: which cell vertex is triangle vertex j, per position of the apex. Every
+  // cone cell has the apex on the same side of the plane, so one orientation test decides
+  // for all whether the facet opposite the apex must be reversed.
+  bool reverse = false;
+  if (w == 3)
+    for (std::size_t t = 0; t < slots; ++t)
+      if (finite[t] != kNone) {
+        const Index* c = &raw[4 * t];
+        std::size_t a = 0;
+        while (c[a] != Delaunay3::kApex) ++a;
+        const std::uint8_t* f = Delaunay3::kFacetVertex[a];
+        reverse = orient_projected(dt.point(c[f[0]]), dt.point(c[f[1]]), dt.point(c[f[2]]), dt.plane_axis()) < 0;
+        break;
+      }
+  for (std::size_t t = 0; t < slots; ++t) {
+    const Index f = finite[t];
+    if (f == kNone) continue;
+    const Index* c = &raw[4 * t];
+    if (w == 4) {
+      for (std::size_t i = 0; i < 4; ++i) {
+        out.cells[4 * std::size_t{f} + i] = c[i];
+        out.nbr[4 * std::size_t{f} + i] = finite[adj[4 * t + i] >> 2];
+      }
+      continue;
+    }
+    std::size_t a = 0;
+    while (c[a] != Delaunay3::kApex) ++a;
+    const std::uint8_t* facet = Delaunay3::kFacetVertex[a];
+    const std::size_t k[3] = {facet[0], std::size_t{reverse ? facet[2] : facet[1]},
+                              std::size_t{reverse ? facet[1] : facet[2]}};
+    for (std::size_t j = 0; j < 3; ++j) {
+      out.cells[3 * std::size_t{f} + j] = c[k[j]];
+      // The cell across facet k[j] shares the apex and the planar edge opposite c[k[j]].
+      out.nbr[3 * std::size_t{f} + j] = finite[adj[4 * t + k[j]] >> 2];
+    }
+  }
+  return out;
+}
+
+class Triangulation3 {
+public:
+  // As Triangulation2(): the library checks the points, the error is then redone here to
+  // name the entry.
+  Triangulation3(const Points& points, std::uint64_t seed) {
+    const auto xyz = coordinates_of(points, "points", Check::shape, 3);
+    const Delaunay3Options options{.seed = seed};
+    try {
+      locked([&] { dt_ = Delaunay3(xyz, options); });
+    } catch (const InputError&) {
+      coordinates_of(points, "points", Check::points, 3);
+      throw;
+    }
+  }
+
+  // ---- the arrays of the triangulation (cached until the next change)
+  py::array points() {
+    auto p = locked([&] {
+      if (!points_) points_ = std::make_shared<const std::vector<double>>(dt_.points().begin(), dt_.points().end());
+      return points_;
+    });
+    return share(p, {ssize(p->size() / 3), 3});
+  }
+  // (nsimplex, 4) tetrahedra in dimension 3, (ntriangles, 3) planar triangles in dimension
+  // 2, (0, 4) below.
+  py::array simplices() {
+    auto a = arrays(false);
+    const std::size_t w = a.width ? a.width : 4;
+    return share(a.cells, {ssize(a.cells->size() / w), ssize(w)});
+  }
+  py::array neighbors() {
+    auto a = arrays(false);
+    const std::size_t w = a.width ? a.width : 4;
+    return share(a.nbr, {ssize(a.nbr->size() / w), ssize(w)});
+  }
+  py::array vertex_to_simplex() {
+    auto a = arrays(true);
+    return share(a.v2s, {ssize(a.v2s->size())});
+  }
+  py::array vertex_of_input() {
+    auto v = locked([&] { return std::vector<Index>(dt_.vertex_of_input().begin(), dt_.vertex_of_input().end()); });
+    return adopt(std::move(v), {ssize(v.size())});
+  }
+  // Dimension 3: the hull triangles, (k, 3), counter-clockwise seen from outside (outward
+  // normals). Dimension 2: the planar hull edges, (k, 2), counter-clockwise in the
+  // projection normal to plane_axis(). Below: (0, 3).
+  py::array convex_hull() {
+    std::size_t width = 3;
+    auto facets = locked([&] {
+      if (dt_.dimension() == 3) return dt_.hull();
+      std::vector<Index> out;
+      if (dt_.dimension() != 2) return out;
+      width = 2;
+      const Arrays a = ensure_arrays(false);
+      planar_hull_edges(a, [&](Index u, Index w) {
+        out.push_back(u);
+        out.push_back(w);
+      });
+      return out;
+    });
+    return adopt(std::move(facets), {ssize(facets.size() / width), ssize(width)});
+  }
+  // The hull's vertices in input order; with extreme_only, only the corners of the hull
+  // polytope (no points inside a hull facet or edge: scipy's ConvexHull.vertices).
+  py::array hull(bool extreme_only) {
+    auto h = locked([&] {
+      std::vector<Index> out;
+      const int dim = dt_.dimension();
+      if (dim < 0) return out;
+      if (dim < 2) {
+        const auto chain = dt_.chain();
+        out.push_back(chain.front());
+        if (chain.size() > 1) out.push_back(chain.back());
+        std::sort(out.begin(), out.end());
+        return out;
+      }
+      const std::size_t n = dt_.input_size();
+      if (dim == 2) {
+        const Arrays a = ensure_arrays(false);
+        std::vector<Index> next(n, kNone), prev(n, kNone);
+        planar_hull_edges(a, [&](Index u, Index w) {
+          next[u] = w;
+          prev[w] = u;
+        });
+        for (std::size_t v = 0; v < n; ++v)
+          if (next[v] != kNone &&
+              (!extreme_only || orient_projected(dt_.point(prev[v]), dt_.point(static_cast<Index>(v)),
+                                                 dt_.point(next[v]), dt_.plane_axis()) != 0))
+            out.push_back(static_cast<Index>(v));
+        return out;
+      }
+      const std::vector<Index> tri = dt_.hull();
+      // The hull triangles of each vertex.
+      std::vector<Index> offsets(n + 1, 0);
+      for (const Index v : tri) ++offsets[v + 1];
+      for (std::size_t v = 0; v < n; ++v) offsets[v + 1] += offsets[v];
+      std::vector<Index> of(tri.size()), fill(offsets.begin(), offsets.end() - 1);
+      for (std::size_t k = 0; k < tri.size(); ++k) of[fill[tri[k]]++] = static_cast<Index>(k / 3);
+      auto coplanar = [&](Index s, Index t) {
+        const double* a = dt_.point(tri[3 * std::size_t{s}]);
+        const double* b = dt_.point(tri[3 * std::size_t{s} + 1]);
+        const double* c = dt_.point(tri[3 * std::size_t{s} + 2]);
+        for (std::size_t i = 0; i < 3; ++i)
+          if (orient3d(a, b, c, dt_.point(tri[3 * std::size_t{t} + i])) != 0) return false;
+        return true;
+      };
+      for (std::size_t v = 0; v < n; ++v) {
+        if (offsets[v] == offsets[v + 1]) continue;
+        bool extreme = !extreme_only;
+        // A corner of the polytope iff its hull triangles lie in three or more planes (a
+        // point inside a facet has one, inside an edge two; three facets through a point
+        // of a convex polytope never share a line).
+        const Index first = of[offsets[v]];
+        Index second = kNone;
+        for (Index k = offsets[v] + 1; k < offsets[v + 1] && !extreme; ++k) {
+          const Index t = of[k];
+          if (coplanar(first, t)) continue;
+          if (second == kNone) second = t;
+          else if (!coplanar(second, t)) extreme = true;
+        }
+        if (extreme) out.push_back(static_cast<Index>(v));
+      }
+      return out;
+    });
+    return adopt(std::move(h), {ssize(h.size())});
+  }
+  py::array coplanar() {
+    auto rows = locked([&] { return coplanar_rows(dt_.vertex_of_input(), *ensure_arrays(true).v2s); });
+    return adopt(std::move(rows), {ssize(rows.size() / 3), 3});
+  }
+  // scipy's (indptr, indices): the Delaunay neighbours of vertex k are
+  // indices[indptr[k]:indptr[k + 1]] (none for merged duplicates).
+  py::tuple vertex_neighbor_vertices() {
+    std::vector<Index> indptr, indices;
+    locked([&] {
+      const Arrays a = ensure_star();
+      const std::size_t n = dt_.input_size();
+      indptr.assign(n + 1, 0);
+      if (dt_.dimension() < 2) {
+        const auto chain = dt_.chain();
+        std::vector<Index> before(n, kNone), after(n, kNone);
+        for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+          after[chain[k]] = chain[k + 1];
+          before[chain[k + 1]] = chain[k];
+        }
+        for (std::size_t v = 0; v < n; ++v) {
+          if (before[v] != kNone) indices.push_back(before[v]);
+          if (after[v] != kNone) indices.push_back(after[v]);
+          indptr[v + 1] = static_cast<Index>(indices.size());
+        }
+        return;
+      }
+      // Per vertex, the other vertices of its simplices, each once.
+      const std::size_t w = a.width;
+      const auto& cells = *a.cells;
+      std::vector<Index> mark(n, kNone);
+      indices.reserve(2 * cells.size());
+      for (std::size_t v = 0; v < n; ++v) {
+        for (Index k = (*a.star_offsets)[v]; k < (*a.star_offsets)[v + 1]; ++k) {
+          const Index* c = &cells[w * std::size_t{(*a.star)[k]}];
+          for (std::size_t i = 0; i < w; ++i)
+            if (c[i] != v && mark[c[i]] != v) {
+              mark[c[i]] = static_cast<Index>(v);
+              indices.push_back(c[i]);
+            }
+        }
+        indptr[v + 1] = static_cast<Index>(indices.size());
+      }
+    });
+    const auto n = ssize(indptr.size()), m = ssize(indices.size());
+    return py::make_tuple(adopt(std::move(indptr), {n}), adopt(std::move(indices), {m}));
+  }
+
+  // ---- queries, vectorised over (m, 3) arrays
+  // Dimension 3: a visibility walk over the exported tetrahedra with exact orientations,
+  // from the previous answer, the queries taken in Hilbert order (as Triangulation2 does:
+  // Delaunay3::locate starts every walk at one place, its hint is not used yet). A step
+  // crosses a facet whose plane strictly separates the cell from the query; in a Delaunay
+  // triangulation such a walk cannot cycle (Edelsbrunner's acyclicity theorem, any
+  // dimension), and the step cap only guards against a bug, by falling back on locate.
+  // Dimension 2 (planar triangles): Delaunay3::locate. Either way -1 outside the hull, off
+  // the plane of coplanar input, and when there are no simplices.
+  py::array find_simplex(const Points& xi) {
+    const auto q = coordinates_of(xi, "xi", Check::queries, 3);
+    const std::size_t m = q.size() / 3;
+    std::vector<Index> out(m, kNone);
+    locked([&] {
+      const Arrays a = ensure_arrays(true);
+      if (a.width != 4) {
+        for (std::size_t k = 0; k < m; ++k) out[k] = locate_with_library(q.data() + 3 * k, k);
+        return;
+      }
+      std::vector<Index> order;
+      if (m > 16) {
+        order = hilbert_order_3d(q);
+      } else {
+        order.resize(m);
+        std::iota(order.begin(), order.end(), Index{0});
+      }
+      const auto& cells = *a.cells;
+      const auto& nbr = *a.nbr;
+      const std::size_t cap = cells.size() + 64;
+      Index t = 0;
+      for (const Index k : order) {
+        const double* p = q.data() + 3 * std::size_t{k};
+        check_query(a, p, k);
+        Index at = t;
+        for (std::size_t steps = 0;; ++steps) {
+          if (steps > cap) {
+            at = locate_with_library(p, k);
+            break;
+          }
+          const Index* c = &cells[4 * std::size_t{at}];
+          const double* r[4] = {dt_.point(c[0]), dt_.point(c[1]), dt_.point(c[2]), dt_.point(c[3])};
+          std::size_t i = 0;
+          for (; i < 4; ++i) {
+            const double* saved = r[i];
+            r[i] = p;  // negative: p strictly beyond facet i
+            const int side = orient3d(r[0], r[1], r[2], r[3]);
+            r[i] = saved;
+            if (side < 0) break;
+          }
+          if (i == 4) break;                        // in the closed tetrahedron
+          at = nbr[4 * std::size_t{at} + i];
+          if (at == kNone) break;                   // beyond a hull triangle: outside the hull
+        }
+        out[k] = at;
+        if (at != kNone) t = at;
+      }
+    });
+    return adopt(std::move(out), {ssize(m)});
+  }
+  py::array nearest_vertex(const Points& xi) {
+    const auto q = coordinates_of(xi, "xi", Check::queries, 3);
+    std::vector<Index> out(q.size() / 3, kNone);
+    locked([&] {
+      for (std::size_t k = 0; k < out.size(); ++k)
+        out[k] = query(k, [&] { return dt_.nearest_vertex(q[3 * k], q[3 * k + 1], q[3 * k + 2]); });
+    });
+    return adopt(std::move(out), {ssize(q.size() / 3)});
+  }
+  // (m, k): nearest first, -1 where there are fewer than k vertices.
+  py::array nearest_vertices(const Points& xi, py::ssize_t k) {
+    const auto q = coordinates_of(xi, "xi", Check::queries, 3);
+    if (k < 0) throw py::value_error("k must be >= 0, got " + std::to_string(k));
+    const auto kk = static_cast<std::size_t>(k);
+    std::vector<Index> out(q.size() / 3 * kk, kNone);
+    locked([&] {
+      for (std::size_t j = 0; j < q.size() / 3; ++j) {
+        const std::vector<Index> near = query(j, [&] { return dt_.nearest_vertices(q[3 * j], q[3 * j + 1], q[3 * j + 2], kk); });
+        std::copy(near.begin(), near.end(), out.begin() + static_cast<std::ptrdiff_t>(j * kk));
+      }
+    });
+    return adopt(std::move(out), {ssize(q.size() / 3), k});
+  }
+
+  // ---- changes (insertion only: Delaunay3 has no removal yet)
+  Index insert(const Points& points) {
+    const auto xyz = coordinates_of(points, "points", Check::shape, 3);
+    try {
+      return locked([&] {
+        changed();
+        return dt_.insert(xyz);
+      });
+    } catch (const InputError&) {
+      coordinates_of(points, "points", Check::points, 3);  // the new points alone; else the library's message
+      throw;
+    }
+  }
+
+  std::vector<std::string> validate() {
+    return locked([&] { return tessera::validate(dt_).problems; });
+  }
+  int dimension() {
+    return locked([&] { return dt_.dimension(); });
+  }
+  int plane_axis() {
+    return locked([&] { return dt_.plane_axis(); });
+  }
+  std::size_t npoints() {
+    return locked([&] { return dt_.input_size(); });
+  }
+  std::size_t vertex_count() {
+    return locked([&] { return dt_.vertex_count(); });
+  }
+
+private:
+  struct Arrays {
+    std::shared_ptr<const Buffer> cells, nbr;
+    std::size_t width = 0;
+    // With `complete`: a simplex per vertex and the nonzero magnitudes of the points (for
+    // the range check of queries); with ensure_star(), the simplices of each vertex (CSR).
+    std::shared_ptr<const std::vector<Index>> v2s, star_offsets, star;
+    double smallest = 0.0, largest = 0.0;
+  };
+
+  template <class F>
+  std::invoke_result_t<F&> locked(F&& f) {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> guard(mutex_);
+    return f();
+  }
+  template <class F>
+  static std::invoke_result_t<F&> query(std::size_t k, F&& f) {
+    try {
+      return f();
+    } catch (const InputError& e) {
+      throw py::value_error("xi[" + std::to_string(k) + "]: " + e.what());
+    }
+  }
+  Arrays arrays(bool complete) {
+    return locked([&] { return ensure_arrays(complete); });
+  }
+  Arrays ensure_arrays(bool complete) {
+    if (!arrays_.cells) {
+      Simplices3 s = finite_simplices(dt_);
+      arrays_.width = s.width;
+      arrays_.cells = std::make_shared<const Buffer>(std::move(s.cells));
+      arrays_.nbr = std::make_shared<const Buffer>(std::move(s.nbr));
+    }
+    if (complete && !arrays_.v2s) {
+      const std::size_t w = arrays_.width;
+      const auto& cells = *arrays_.cells;
+      std::vector<Index> v2s(dt_.input_size(), kNone);
+      for (std::size_t k = 0; k < cells.size(); ++k) v2s[cells[k]] = static_cast<Index>(k / w);
+      arrays_.v2s = std::make_shared<const std::vector<Index>>(std::move(v2s));
+      arrays_.smallest = arrays_.largest = 0.0;
+      for (const double x : dt_.points()) {
+        const double mag = std::abs(x);
+        if (mag == 0.0) continue;
+        if (arrays_.smallest == 0.0 || mag < arrays_.smallest) arrays_.smallest = mag;
+        arrays_.largest = std::max(arrays_.largest, mag);
+      }
+    }
+    return arrays_;
+  }
+  // The same with the simplices of each vertex (made on first use: 4 indices per
+  // tetrahedron).
+  Arrays ensure_star() {
+    ensure_arrays(true);
+    if (!arrays_.star) {
+      const std::size_t n = dt_.input_size(), w = arrays_.width;
+      const auto& cells = *arrays_.cells;
+      std::vector<Index> offsets(n + 1, 0);
+      for (const Index v : cells) ++offsets[v + 1];
+      for (std::size_t v = 0; v < n; ++v) offsets[v + 1] += offsets[v];
+      std::vector<Index> star(cells.size()), fill(offsets.begin(), offsets.end() - 1);
+      for (std::size_t k = 0; k < cells.size(); ++k) star[fill[cells[k]]++] = static_cast<Index>(k / w);
+      arrays_.star_offsets = std::make_shared<const std::vector<Index>>(std::move(offsets));
+      arrays_.star = std::make_shared<const std::vector<Index>>(std::move(star));
+    }
+    return arrays_;
+  }
+  // ValueError unless query k is within the kernel's range together with the points.
+  static void check_query(const Arrays& a, const double* p, std::size_t k) {
+    const double probe[5] = {p[0], p[1], p[2], a.smallest, a.largest};
+    if (auto issue = find_range_issue(std::span<const double>(probe, 5), 3))
+      throw py::value_error("xi[" + std::to_string(k) + "]: " + issue->message +
+                            " (together with the triangulation's points)");
+  }
+  // Delaunay3::locate, its answer mapped to a simplex having the vertex, edge, facet or
+  // cell found (searched among the simplices of its first vertex).
+  Index locate_with_library(const double* p, std::size_t k) {
+    const Arrays a = ensure_star();
+    const Location3 at = query(k, [&] { return dt_.locate(p[0], p[1], p[2]); });
+    std::size_t count = 0;
+    switch (at.kind) {
+      case Location3Kind::on_vertex: count = 1; break;
+      case Location3Kind::on_edge: count = 2; break;
+      case Location3Kind::on_facet: count = 3; break;
+      case Location3Kind::in_cell: count = 4; break;
+      default: break;
+    }
+    return count > 0 && a.width > 0 ? simplex_with(a, at.vertices, count) : kNone;
+  }
+  void changed() {
+    arrays_ = {};
+    points_.reset();
+  }
+  // Dimension 2: f(u, w) for each planar hull edge, counter-clockwise (as convex_hull()).
+  template <class F>
+  static void planar_hull_edges(const Arrays& a, F&& f) {
+    const auto& cells = *a.cells;
+    const auto& nbr = *a.nbr;
+    for (std::size_t t = 0; t < cells.size() / 3; ++t)
+      for (std::size_t j = 0; j < 3; ++j)
+        if (nbr[3 * t + j] == kNone) f(cells[3 * t + (j + 1) % 3], cells[3 * t + (j + 2) % 3]);
+  }
+  // A simplex having the `count` given vertices, among those of the first.
+  static Index simplex_with(const Arrays& a, const Index* vertices, std::size_t count) {
+    const std::size_t w = a.width;
+    const auto& cells = *a.cells;
+    const Index v = vertices[0];
+    if (v >= a.v2s->size()) return kNone;
+    for (Index k = (*a.star_offsets)[v]; k < (*a.star_offsets)[v + 1]; ++k) {
+      const Index t = (*a.star)[k];
+      const Index* c = &cells[w * std::size_t{t}];
+      std::size_t found = 1;
+      for (std::size_t i = 1; i < count; ++i)
+        found += std::find(c, c + w, vertices[i]) != c + w;
+      if (found == count) return t;
+    }
+    return kNone;
+  }
+
+  std::mutex mutex_;
+  Delaunay3 dt_;
+  Arrays arrays_;
+  std::shared_ptr<const std::vector<double>> points_;
+};
+
 }  // namespace
 }  // namespace tessera::python
 
 PYBIND11_MODULE(_tessera, m) {
   using tessera::python::Triangulation2;
+  using tessera::python::Triangulation3;
   m.doc() = "Exact Delaunay triangulations and Voronoi diagrams (the C++ core of the tessera package)";
   // The library's input errors are the caller's: ValueError, with the library's message.
   py::register_exception_translator([](std::exception_ptr p) {
@@ -658,6 +1162,7 @@ PYBIND11_MODULE(_tessera, m) {
     }
   });
   m.attr("max_points") = tessera::Delaunay2::kMaxPoints;
+  m.attr("max_points3") = tessera::Delaunay3::kMaxPoints;
   py::class_<Triangulation2>(m, "Triangulation2")
       .def(py::init<const tessera::python::Points&, std::uint64_t, const std::string&>(), py::arg("points"),
            py::arg("seed") = 0, py::arg("algorithm") = "incremental")
@@ -683,4 +1188,24 @@ PYBIND11_MODULE(_tessera, m) {
       .def("voronoi", &Triangulation2::voronoi)
       .def("regions", &Triangulation2::regions)
       .def("clip", &Triangulation2::clip, py::arg("region"));
+  py::class_<Triangulation3>(m, "Triangulation3")
+      .def(py::init<const tessera::python::Points&, std::uint64_t>(), py::arg("points"), py::arg("seed") = 0)
+      .def("points", &Triangulation3::points)
+      .def("simplices", &Triangulation3::simplices)
+      .def("neighbors", &Triangulation3::neighbors)
+      .def("vertex_to_simplex", &Triangulation3::vertex_to_simplex)
+      .def("vertex_of_input", &Triangulation3::vertex_of_input)
+      .def("hull", &Triangulation3::hull, py::arg("extreme_only") = false)
+      .def("convex_hull", &Triangulation3::convex_hull)
+      .def("coplanar", &Triangulation3::coplanar)
+      .def("vertex_neighbor_vertices", &Triangulation3::vertex_neighbor_vertices)
+      .def("find_simplex", &Triangulation3::find_simplex, py::arg("xi"))
+      .def("nearest_vertex", &Triangulation3::nearest_vertex, py::arg("xi"))
+      .def("nearest_vertices", &Triangulation3::nearest_vertices, py::arg("xi"), py::arg("k"))
+      .def("insert", &Triangulation3::insert, py::arg("points"))
+      .def("validate", &Triangulation3::validate)
+      .def("dimension", &Triangulation3::dimension)
+      .def("plane_axis", &Triangulation3::plane_axis)
+      .def("npoints", &Triangulation3::npoints)
+      .def("vertex_count", &Triangulation3::vertex_count);
 }

@@ -15,8 +15,12 @@ The work is done in C++ (``tessera._tessera``) without the GIL; arrays are numpy
 the library's memory where the layout allows, and read-only where they are cached.
 
 Bad input (NaN, infinity, wrong shapes, values outside the exact kernel's range, unknown
-ids) raises ValueError naming the offending entry. This version triangulates 2D points;
-3D input raises NotImplementedError.
+ids) raises ValueError naming the offending entry.
+
+2D and 3D points: ``Delaunay`` and ``ConvexHull`` take (n, 2) or (n, 3) arrays. ``Voronoi``
+is 2D only: the library has no 3D Voronoi diagram (Voronoi3) yet, and (n, 3) input raises
+NotImplementedError. 3D points cannot be removed or moved yet (the library's Delaunay3 has
+insertion only).
 """
 
 import gc
@@ -29,9 +33,9 @@ from . import _tessera
 __all__ = ["Delaunay", "Voronoi", "ConvexHull"]
 __version__ = "0.1.0"
 
-# The C++ triangulation class per dimension of the points. A 3D one (issue 7: Delaunay3)
-# is added here when the library has it; every class below dispatches through this table.
-_TRIANGULATIONS = {2: _tessera.Triangulation2}
+# The C++ triangulation class per dimension of the points; every class below dispatches
+# through this table.
+_TRIANGULATIONS = {2: _tessera.Triangulation2, 3: _tessera.Triangulation3}
 
 
 def _as_array(values, name, ndim=None):
@@ -44,16 +48,22 @@ def _as_array(values, name, ndim=None):
     return a
 
 
-def _triangulation(points, who, **options):
+def _triangulation(points, who, seed=0, algorithm="incremental"):
     """The C++ triangulation of an (n, d) array, for the dimension d."""
     d = points.shape[1]
-    if d in _TRIANGULATIONS:
-        return _TRIANGULATIONS[d](points, **options)
+    if d == 2:
+        return _TRIANGULATIONS[2](points, seed=seed, algorithm=algorithm)
     if d == 3:
-        raise NotImplementedError(
-            f"tessera.{who}: 3D points (shape {points.shape}) are not supported yet; "
-            "this version handles 2D points, shape (n, 2)")
-    raise ValueError(f"tessera.{who}: points must have shape (n, 2), got {points.shape}")
+        if algorithm != "incremental":
+            if algorithm not in _ALGORITHMS:
+                raise ValueError(f"unknown algorithm '{algorithm}' ({', '.join(_ALGORITHMS)})")
+            raise ValueError(f"tessera.{who}: algorithm={algorithm!r} is 2D only; 3D points are "
+                             "triangulated by the incremental algorithm")
+        return _TRIANGULATIONS[3](points, seed=seed)
+    raise ValueError(f"tessera.{who}: points must have shape (n, 2) or (n, 3), got {points.shape}")
+
+
+_ALGORITHMS = ("incremental", "lawson_flip", "divide_and_conquer", "lifting_map")
 
 
 def _check_furthest_site(furthest_site, who):
@@ -62,11 +72,12 @@ def _check_furthest_site(furthest_site, who):
 
 
 class Delaunay:
-    """Delaunay triangulation of points, scipy.spatial.Delaunay's interface.
+    """Delaunay triangulation of points in the plane or in space, scipy.spatial.Delaunay's
+    interface.
 
     Parameters
     ----------
-    points : (npoints, 2) array_like of float
+    points : (npoints, 2) or (npoints, 3) array_like of float
     furthest_site, incremental, qhull_options
         As in scipy. ``incremental`` and ``qhull_options`` are accepted and ignored: points
         can always be added, and there is no Qhull to configure. furthest_site=True raises
@@ -74,26 +85,43 @@ class Delaunay:
     seed : int
         Seed of the randomised insertion order (the result does not depend on it).
     algorithm : str
-        ``"incremental"`` (the fast one), ``"lawson_flip"``, ``"divide_and_conquer"`` or
-        ``"lifting_map"``: all give the identical triangulation.
+        2D: ``"incremental"`` (the fast one), ``"lawson_flip"``, ``"divide_and_conquer"`` or
+        ``"lifting_map"``: all give the identical triangulation. 3D: ``"incremental"`` only.
 
     Attributes
     ----------
-    points : (npoints, 2) float64, the input points (and those added).
-    simplices : (nsimplex, 3) int32, triangles as input indices, counter-clockwise.
-    neighbors : (nsimplex, 3) int32, ``neighbors[i, j]`` is the triangle opposite vertex
-        ``simplices[i, j]``, -1 on the hull.
-    convex_hull : (nfacet, 2) int32, the hull edges, counter-clockwise.
-    vertex_to_simplex : (npoints,) int32, a triangle of each vertex, -1 for points that
-        are not vertices (merged duplicates, removed points, fewer than 3 dimensions).
+    points : (npoints, ndim) float64, the input points (and those added).
+    simplices : (nsimplex, ndim + 1) int32, as input indices: 2D, triangles,
+        counter-clockwise; 3D, tetrahedra, positively oriented in the library's orient3d
+        convention (the last vertex below the plane of the first three seen
+        counter-clockwise from above; numpy: ``det([a - d, b - d, c - d]) > 0``). scipy's
+        simplices have no orientation guarantee: compare sorted rows.
+    neighbors : (nsimplex, ndim + 1) int32, ``neighbors[i, j]`` is the simplex opposite
+        vertex ``simplices[i, j]``, -1 on the hull.
+    convex_hull : (nfacet, ndim) int32, the hull facets: 2D edges, counter-clockwise; 3D
+        triangles, counter-clockwise seen from outside (outward normals).
+    vertex_to_simplex : (npoints,) int32, a simplex of each vertex, -1 for points that
+        are not vertices (merged duplicates, removed points) and when there are no
+        simplices (collinear or coincident points).
     vertex_neighbor_vertices : (indptr, indices), the neighbours of vertex k are
         ``indices[indptr[k]:indptr[k+1]]``.
     coplanar : (ncoplanar, 3) int32, one row per merged duplicate input point:
-        [its index, a triangle of the vertex it merged onto, that vertex].
+        [its index, a simplex of the vertex it merged onto, that vertex].
     vertex_of_input : (npoints,) int32, the vertex representing each input point (itself,
         the first occurrence of a duplicate, -1 once removed).
-    dimension : int, 2, or 1 if the points are collinear, 0 if they coincide, -1 if none.
-    transform : (nsimplex, 3, 2) float64, scipy's barycentric transforms.
+    dimension : int, ndim, or less for degenerate input: 2 coplanar (3D only), 1 collinear,
+        0 all coincident, -1 no points.
+    transform : (nsimplex, ndim + 1, ndim) float64, scipy's barycentric transforms.
+
+    Degenerate 3D input (where scipy raises QH6154 "initial simplex is flat") gives the
+    valid lower-dimensional result. Coplanar points (``dimension == 2``): ``simplices`` is
+    the exact Delaunay triangulation of their plane, an (ntriangle, 3) array (one column
+    fewer), counter-clockwise in the projection onto the coordinate plane normal to
+    ``plane_axis`` (axes in cyclic order: (y, z), (z, x), (x, y)); ``neighbors`` is (ntriangle,
+    3) as in 2D, ``convex_hull`` the planar hull edges (k, 2), and ``find_simplex`` answers
+    triangle indices (-1 off the plane). Collinear or coincident points
+    (``dimension <= 1``): no simplices (shape (0, 4)); ``vertex_neighbor_vertices`` links
+    consecutive points along the line. 3D points cannot be removed or moved yet.
     """
 
     def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
@@ -151,25 +179,35 @@ class Delaunay:
         return self._core.dimension()
 
     @property
+    def plane_axis(self):
+        """3D input with ``dimension == 2``: the axis (0, 1, 2) normal to the coordinate plane
+        in whose projection the planar triangles are counter-clockwise; -1 otherwise."""
+        return self._core.plane_axis() if self.ndim == 3 else -1
+
+    @property
     def transform(self):
-        """scipy's affine maps to barycentric coordinates, (nsimplex, 3, 2): for triangle i,
-        c = transform[i, :2] @ (x - transform[i, 2]) gives the weights of its first two
-        vertices, 1 - c.sum() that of the third (computed in double)."""
+        """scipy's affine maps to barycentric coordinates, (nsimplex, ndim + 1, ndim): for
+        simplex i, c = transform[i, :ndim] @ (x - transform[i, ndim]) gives the weights of
+        its first ndim vertices, 1 - c.sum() that of the last (computed in double). Not
+        defined for coplanar 3D input (planar triangles): ValueError."""
         if "transform" not in self._cache:
-            p, s = self.points, self.simplices
-            last = p[s[:, 2]]
-            m = np.stack([p[s[:, 0]] - last, p[s[:, 1]] - last], axis=2)
-            t = np.empty((len(s), 3, 2))
+            p, s, d = self.points, self.simplices, self.ndim
+            if s.shape[1] != d + 1:
+                raise ValueError(f"transform: the simplices of this {d}D triangulation have "
+                                 f"dimension {s.shape[1] - 1} (degenerate input)")
+            last = p[s[:, d]]
+            m = np.stack([p[s[:, j]] - last for j in range(d)], axis=2)
+            t = np.empty((len(s), d + 1, d))
             if len(s):
-                t[:, :2] = np.linalg.inv(m)
-            t[:, 2] = last
+                t[:, :d] = np.linalg.inv(m)
+            t[:, d] = last
             self._cache["transform"] = t
         return self._cache["transform"]
 
     def find_simplex(self, xi, bruteforce=False, tol=None):
-        """The triangle containing each point of xi (shape (..., 2)), -1 outside the hull.
+        """The simplex containing each point of xi (shape (..., ndim)), -1 outside the hull.
 
-        Exact: a point on an edge or a vertex gets one of the triangles having it.
+        Exact: a point on a facet, an edge or a vertex gets one of the simplices having it.
         ``bruteforce`` and ``tol`` are accepted for scipy's signature and not needed."""
         xi = _as_array(xi, "xi")
         if xi.ndim == 0 or xi.shape[-1] != self.ndim:
@@ -177,7 +215,7 @@ class Delaunay:
         return self._core.find_simplex(xi.reshape(-1, self.ndim)).reshape(xi.shape[:-1])
 
     def add_points(self, points, restart=False):
-        """Inserts points (shape (m, 2)); their ids continue the input indices."""
+        """Inserts points (shape (m, ndim)); their ids continue the input indices."""
         points = _as_array(points, "points", 2)
         if points.shape[1] != self.ndim:
             raise ValueError(f"points must have shape (m, {self.ndim}), got {points.shape}")
@@ -188,15 +226,22 @@ class Delaunay:
 
     # ---- beyond scipy
     def remove(self, i):
-        """Removes input point i (and the duplicates merged onto it); ids stay the same."""
+        """Removes input point i (and the duplicates merged onto it); ids stay the same (2D)."""
+        self._two_dimensional("remove")
         self._change(self._core.remove, _index(i))
 
     def move(self, i, x, y):
-        """Moves input point i to (x, y), keeping its id."""
+        """Moves input point i to (x, y), keeping its id (2D)."""
+        self._two_dimensional("move")
         self._change(self._core.move, _index(i), float(x), float(y))
 
+    def _two_dimensional(self, what):
+        if self.ndim != 2:
+            raise NotImplementedError(f"tessera.Delaunay.{what}: 3D points cannot be removed or moved "
+                                      "yet (the library's Delaunay3 has insertion only)")
+
     def nearest_vertex(self, xi):
-        """The vertex nearest to each point of xi (shape (2,) gives an int, (..., 2) an
+        """The vertex nearest to each point of xi (shape (ndim,) gives an int, (..., ndim) an
         array); among equidistant vertices the smallest id."""
         xi = _as_array(xi, "xi")
         if xi.ndim == 0 or xi.shape[-1] != self.ndim:
@@ -206,7 +251,7 @@ class Delaunay:
 
     def nearest_vertices(self, xi, k):
         """The k vertices nearest to xi, nearest first (ties: smaller id first). For one
-        point (shape (2,)) an array of at most k ids; for (m, 2) an (m, k) array padded
+        point (shape (ndim,)) an array of at most k ids; for (m, ndim) an (m, k) array padded
         with -1 when there are fewer than k vertices."""
         xi = _as_array(xi, "xi")
         if xi.ndim == 0 or xi.shape[-1] != self.ndim:
@@ -218,13 +263,15 @@ class Delaunay:
         return out.reshape(xi.shape[:-1] + (out.shape[1],))
 
     def validate(self):
-        """The library's exact check (orientation, empty circles, convex hull, Euler counts,
-        every input point accounted for): the list of problems, empty when valid."""
+        """The library's exact check (orientation, empty circles or spheres, convex hull,
+        Euler counts, every input point accounted for): the list of problems, empty when
+        valid."""
         return self._core.validate()
 
     def __repr__(self):
+        kind = "tetrahedra" if self.simplices.shape[1] == 4 else "triangles"
         return (f"<tessera.Delaunay: {self.npoints} points, {self._core.vertex_count()} vertices, "
-                f"{self.nsimplex} triangles>")
+                f"{self.nsimplex} {kind}>")
 
     def _cached(self, name, compute):
         if name not in self._cache:
@@ -270,6 +317,11 @@ class Voronoi:
                  *, clip=None):
         _check_furthest_site(furthest_site, "Voronoi")
         points = _as_array(points, "points", 2)
+        if points.shape[1] == 3:
+            raise NotImplementedError(
+                f"tessera.Voronoi: 3D points (shape {points.shape}) are not supported: the library "
+                "has no 3D Voronoi diagram (Voronoi3) yet. tessera.Delaunay and tessera.ConvexHull "
+                "take 3D points; Voronoi takes (n, 2)")
         self.delaunay = _DelaunayView(_triangulation(points, "Voronoi"), points.shape[1])
         self._core = self.delaunay._core
         self.ndim = points.shape[1]
@@ -402,21 +454,30 @@ class _DelaunayView(Delaunay):
 
 
 class ConvexHull:
-    """Convex hull of points, scipy.spatial.ConvexHull's interface (2D).
+    """Convex hull of points, scipy.spatial.ConvexHull's interface (2D and 3D).
 
     Attributes
     ----------
-    points : (npoints, 2) float64
-    vertices : int32, the hull's extreme points counter-clockwise (points in the interior of
-        a hull edge are not vertices, as in scipy).
-    simplices : (nfacet, 2) int32, the hull edges [vertices[k], vertices[k+1]].
-    neighbors : (nfacet, 2) int32, ``neighbors[k, j]`` is the edge opposite ``simplices[k, j]``.
-    equations : (nfacet, 3) float64, outward unit normal and offset: n . x + offset <= 0 inside.
-    volume : float, the area enclosed (scipy's name in 2D).
-    area : float, the perimeter (scipy's name in 2D).
+    points : (npoints, ndim) float64
+    vertices : int32, the hull's extreme points (points inside a hull edge or facet are
+        not vertices, as in scipy): 2D counter-clockwise, 3D in input order.
+    simplices : (nfacet, ndim) int32, the hull facets: 2D the edges
+        [vertices[k], vertices[k+1]]; 3D the hull triangles of the Delaunay triangulation,
+        counter-clockwise seen from outside (outward normals). Unlike scipy's, 3D facets may
+        have points that are not extreme as corners (a grid's faces are triangulated through
+        all their points); ``volume`` and ``area`` are the same.
+    neighbors : (nfacet, ndim) int32, ``neighbors[k, j]`` is the facet opposite ``simplices[k, j]``.
+    equations : (nfacet, ndim + 1) float64, outward unit normal and offset:
+        n . x + offset <= 0 inside.
+    volume : float, the area enclosed in 2D, the volume in 3D (scipy's name).
+    area : float, the perimeter in 2D, the surface area in 3D (scipy's name).
 
-    Collinear points give a hull of two vertices (two opposite edges, volume 0); coincident
-    ones a hull of one vertex.
+    Degenerate input gives a flat hull where scipy raises. 2D: collinear points give a hull
+    of two vertices (two opposite edges, volume 0); coincident ones a hull of one vertex.
+    3D: coplanar points give the planar polygon, its Delaunay triangles as ``simplices``
+    (one side, counter-clockwise in the projection of ``Delaunay.plane_axis``; ``neighbors``
+    -1 across the polygon's boundary), volume 0 and area twice the polygon's (both sides of
+    the flat body); collinear ones the two ends as ``vertices``, no facets, volume and area 0.
     """
 
     def __init__(self, points, incremental=False, qhull_options=None):
@@ -426,6 +487,16 @@ class ConvexHull:
         self.points = self._core.points()
         self.npoints = self.points.shape[0]
         self.vertices = self._core.hull(True)
+        self.coplanar = np.empty((0, 3), dtype=np.int32)
+        if self.ndim == 2:
+            self._two_dimensional()
+        else:
+            self._three_dimensional()
+        self.nsimplex = self.simplices.shape[0]
+        self.min_bound = self.points.min(axis=0) if self.npoints else np.full(self.ndim, np.nan)
+        self.max_bound = self.points.max(axis=0) if self.npoints else np.full(self.ndim, np.nan)
+
+    def _two_dimensional(self):
         v = self.vertices
         m = len(v)
         if m >= 2:
@@ -435,7 +506,6 @@ class ConvexHull:
         k = self.simplices.shape[0]
         facets = np.arange(k, dtype=np.int32)
         self.neighbors = np.stack([np.roll(facets, -1), np.roll(facets, 1)], axis=1)
-        self.coplanar = np.empty((0, 3), dtype=np.int32)
         if m >= 3:  # the shoelace formula, relative to a vertex
             p = self.points[v] - self.points[v[0]]
             q = np.roll(p, -1, axis=0)
@@ -448,12 +518,56 @@ class ConvexHull:
         self.area = float(np.sum(lengths))
         normals = np.stack([d[:, 1], -d[:, 0]], axis=1) / lengths[:, None]
         self.equations = np.concatenate([normals, -np.sum(normals * start, axis=1)[:, None]], axis=1)
-        self.nsimplex = k
-        self.min_bound = self.points.min(axis=0) if self.npoints else np.full(2, np.nan)
-        self.max_bound = self.points.max(axis=0) if self.npoints else np.full(2, np.nan)
+
+    def _three_dimensional(self):
+        dimension = self._core.dimension()
+        p = self.points
+        if dimension == 3:
+            s = self._core.convex_hull()
+            self.neighbors = _facet_neighbors(s, self.npoints)
+        elif dimension == 2:
+            s = self._core.simplices()
+            self.neighbors = self._core.neighbors()
+        else:
+            s = np.empty((0, 3), dtype=np.int32)
+            self.neighbors = np.empty((0, 3), dtype=np.int32)
+        self.simplices = s
+        a, b, c = p[s[:, 0]], p[s[:, 1]], p[s[:, 2]]
+        cross = np.cross(b - a, c - a)
+        doubled = np.sqrt(np.einsum("ij,ij->i", cross, cross))
+        if dimension == 3:
+            # Signed volumes of the cones from an interior point (the centroid of the hull's
+            # vertices) over the outward triangles.
+            o = p[self.vertices].mean(axis=0)
+            self.volume = float(np.einsum("ij,ij->", a - o, np.cross(b - o, c - o)) / 6.0)
+            self.area = float(doubled.sum() / 2.0)
+        else:
+            self.volume = 0.0
+            self.area = float(doubled.sum())  # both sides of the flat polygon
+            # (equations: the planar triangles' normals, towards +plane_axis)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            normals = cross / doubled[:, None]
+        self.equations = np.concatenate([normals, -np.einsum("ij,ij->i", normals, a)[:, None]], axis=1)
 
     def close(self):
         """For scipy's incremental interface: nothing to release."""
 
     def __repr__(self):
         return f"<tessera.ConvexHull: {self.npoints} points, {len(self.vertices)} vertices>"
+
+
+def _facet_neighbors(s, npoints):
+    """neighbors[k, j]: the triangle across the edge of triangle k opposite s[k, j], on a
+    closed consistently oriented surface (each directed edge's reverse is in one other
+    triangle)."""
+    k = len(s)
+    if k == 0:
+        return np.empty((0, 3), dtype=np.int32)
+    s = s.astype(np.int64)
+    # Edge j of triangle k runs from s[k, j+1] to s[k, j+2]; its neighbour has the reverse.
+    u, w = np.roll(s, -1, axis=1), np.roll(s, -2, axis=1)
+    forward = (u * npoints + w).ravel()
+    backward = (w * npoints + u).ravel()
+    order = np.argsort(forward, kind="stable")
+    at = np.searchsorted(forward[order], backward)
+    return (order[at] // 3).astype(np.int32).reshape(k, 3)

@@ -30,10 +30,10 @@ def test_wrong_shapes_and_types(points):
         tessera.Delaunay(points)
 
 
-@pytest.mark.parametrize("cls", [tessera.Delaunay, tessera.Voronoi, tessera.ConvexHull])
-def test_three_dimensions_are_not_available_yet(cls):
+def test_three_dimensional_voronoi_is_not_available_yet():
+    # Delaunay and ConvexHull take 3D points (test_delaunay3.py); Voronoi does not.
     with pytest.raises(NotImplementedError, match="3D"):
-        cls(np.zeros((10, 3)))
+        tessera.Voronoi(np.zeros((10, 3)))
 
 
 def test_queries():
