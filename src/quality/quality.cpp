@@ -20,24 +20,32 @@ struct Triangle {
   double area;
   double circumradius;
   double centroid_to_circumcentre2;
+  // Scale-free, or computed before scaling back so that nothing underflows: the harmonic
+  // index term, the radius-edge ratio, the inradius, the smallest enclosing radius.
+  double harmonic, radius_edge, inradius, enclosing_radius;
 };
 
-Triangle measure(const double* p0, const double* p1, const double* p2) {
-  const double* p[3] = {p0, p1, p2};
+Triangle measure(const double* q0, const double* q1, const double* q2) {
+  // Relative to the first corner and scaled by a power of two to about unit size, so that
+  // angles and ratios come out right at 1e+-200 too; lengths and areas are scaled back.
+  const double d[2][2] = {{q1[0] - q0[0], q1[1] - q0[1]}, {q2[0] - q0[0], q2[1] - q0[1]}};
+  const double extent = std::max({std::abs(d[0][0]), std::abs(d[0][1]), std::abs(d[1][0]), std::abs(d[1][1])});
+  const int shift = -std::ilogb(extent);
+  const double o[2] = {0.0, 0.0};
+  const double s1[2] = {std::ldexp(d[0][0], shift), std::ldexp(d[0][1], shift)};
+  const double s2[2] = {std::ldexp(d[1][0], shift), std::ldexp(d[1][1], shift)};
+  const double* p[3] = {o, s1, s2};
   Triangle t{};
-  double e[3][2];  // side opposite corner i: from p[i+1] to p[i+2]
   for (int i = 0; i < 3; ++i) {
-    e[i][0] = p[(i + 2) % 3][0] - p[(i + 1) % 3][0];
-    e[i][1] = p[(i + 2) % 3][1] - p[(i + 1) % 3][1];
-    t.side2[i] = e[i][0] * e[i][0] + e[i][1] * e[i][1];
-  }
-  for (int i = 0; i < 3; ++i) {
-    // At corner i, between the sides to the other two corners.
+    // The side opposite corner i, from p[i+1] to p[i+2].
+    const double ex = p[(i + 2) % 3][0] - p[(i + 1) % 3][0], ey = p[(i + 2) % 3][1] - p[(i + 1) % 3][1];
+    t.side2[i] = ex * ex + ey * ey;
+    // The angle at corner i, between the sides to the other two corners.
     const double ux = p[(i + 1) % 3][0] - p[i][0], uy = p[(i + 1) % 3][1] - p[i][1];
     const double vx = p[(i + 2) % 3][0] - p[i][0], vy = p[(i + 2) % 3][1] - p[i][1];
     t.angle[i] = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
   }
-  const double ax = p1[0] - p0[0], ay = p1[1] - p0[1], bx = p2[0] - p0[0], by = p2[1] - p0[1];
+  const double ax = s1[0], ay = s1[1], bx = s2[0], by = s2[1];
   const double cross = ax * by - ay * bx;
   t.area = 0.5 * cross;
   const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
@@ -45,6 +53,19 @@ Triangle measure(const double* p0, const double* p1, const double* p2) {
   t.circumradius = std::hypot(cx, cy);
   const double gx = (ax + bx) / 3 - cx, gy = (ay + by) / 3 - cy;
   t.centroid_to_circumcentre2 = gx * gx + gy * gy;
+  const double sum2 = t.side2[0] + t.side2[1] + t.side2[2];
+  const double longest2 = std::max({t.side2[0], t.side2[1], t.side2[2]});
+  t.harmonic = sum2 / t.area;
+  t.radius_edge = t.circumradius / std::sqrt(std::min({t.side2[0], t.side2[1], t.side2[2]}));
+  t.inradius = std::ldexp(t.area / (0.5 * (std::sqrt(t.side2[0]) + std::sqrt(t.side2[1]) + std::sqrt(t.side2[2]))), -shift);
+  // The smallest enclosing circle: the circumcircle, or for an obtuse triangle the circle on
+  // its longest side.
+  t.enclosing_radius = std::ldexp(2 * longest2 > sum2 ? 0.5 * std::sqrt(longest2) : t.circumradius, -shift);
+  // Back to the data's scale (infinite only where the true value is beyond the doubles).
+  for (double& v : t.side2) v = std::ldexp(v, -2 * shift);
+  t.area = std::ldexp(t.area, -2 * shift);
+  t.circumradius = std::ldexp(t.circumradius, -shift);
+  t.centroid_to_circumcentre2 = std::ldexp(t.centroid_to_circumcentre2, -2 * shift);
   return t;
 }
 
@@ -78,22 +99,16 @@ TriangulationQuality triangulation_quality(std::span<const double> xy, std::span
     const double r = t.circumradius;
     for (const double a : t.angle) q.angles.push_back(a * kDegrees);
     q.circumradii.push_back(r);
-    const double shortest = std::sqrt(std::min({t.side2[0], t.side2[1], t.side2[2]}));
-    q.radius_edge_ratios.push_back(r / shortest);
+    q.radius_edge_ratios.push_back(t.radius_edge);
     q.sum_circumradii += r;
-    // Inradius: area / semiperimeter.
-    q.sum_inradii += t.area / (0.5 * (std::sqrt(t.side2[0]) + std::sqrt(t.side2[1]) + std::sqrt(t.side2[2])));
-    q.harmonic_index += s2 / t.area;
+    q.sum_inradii += t.inradius;
+    q.harmonic_index += t.harmonic;
     q.rajan += s2 * t.area;
     q.voronoi_functional += t.area * (s2 - 4 * r * r);
     q.d_functional += t.centroid_to_circumcentre2 * t.area;
     q.cra1 += r * t.area;
     q.cra2 += r * r * t.area;
-    // The smallest enclosing circle: the circumcircle, or for an obtuse triangle the circle
-    // on its longest side.
-    const double longest2 = std::max({t.side2[0], t.side2[1], t.side2[2]});
-    const bool obtuse = 2 * longest2 > s2;
-    q.max_enclosing_radius = std::max(q.max_enclosing_radius, obtuse ? 0.5 * std::sqrt(longest2) : r);
+    q.max_enclosing_radius = std::max(q.max_enclosing_radius, t.enclosing_radius);
     q.area += t.area;
   });
   std::sort(q.angles.begin(), q.angles.end());

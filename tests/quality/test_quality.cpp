@@ -97,6 +97,16 @@ TEST(Quality, KnownShapes) {
   const std::vector<double> right = {0, 0, 4, 0, 0, 3};
   EXPECT_NEAR(triangulation_quality(right, t).max_enclosing_radius, 2.5, 1e-15);
   EXPECT_NEAR(roughness(right, t, std::vector<double>{0, 4, 3}), 6 * 2.0, 1e-12);  // |grad| = sqrt 2
+  // Angles and scale-free measures are the same at 1e-200 and 1e+200.
+  for (const double scale : {1e-200, 1e200}) {
+    std::vector<double> scaled = xy;
+    for (double& v : scaled) v *= scale;
+    const TriangulationQuality s = triangulation_quality(scaled, t);
+    EXPECT_NEAR(s.min_angle, 60.0, 1e-12) << scale;
+    EXPECT_NEAR(s.harmonic_index, 12 / std::sqrt(3.0), 1e-12) << scale;
+    EXPECT_NEAR(s.circumradii[0] / scale, 2 / std::sqrt(3.0), 1e-14) << scale;
+    EXPECT_NEAR(s.radius_edge_ratios[0], 1 / std::sqrt(3.0), 1e-14) << scale;
+  }
   // Errors: clockwise, out of range, wrong heights.
   EXPECT_THROW(triangulation_quality(xy, std::vector<std::uint32_t>{0, 2, 1}), InputError);
   EXPECT_THROW(triangulation_quality(xy, std::vector<std::uint32_t>{0, 1, 5}), InputError);
