@@ -384,8 +384,9 @@ public:
     const auto q = xy_of(xi, "xi", Check::queries);
     std::vector<Index> out(q.size() / 2, kNone);
     locked([&] {
-      Index hint = kNone;
-      for (std::size_t k = 0; k < out.size(); ++k) hint = out[k] = query(k, [&] { return dt_.nearest_vertex(q[2 * k], q[2 * k + 1], hint); });
+      Index hint = kNone;  // in Hilbert order each walk starts near the previous answer
+      for (const std::uint32_t k : hilbert_order_2d(q))
+        hint = out[k] = query(k, [&] { return dt_.nearest_vertex(q[2 * k], q[2 * k + 1], hint); });
     });
     return adopt(std::move(out), {ssize(q.size() / 2)});
   }
@@ -396,8 +397,10 @@ public:
     const auto kk = static_cast<std::size_t>(k);
     std::vector<Index> out(q.size() / 2 * kk, kNone);
     locked([&] {
-      for (std::size_t j = 0; j < q.size() / 2; ++j) {
-        const std::vector<Index> near = query(j, [&] { return dt_.nearest_vertices(q[2 * j], q[2 * j + 1], kk); });
+      Index hint = kNone;
+      for (const std::uint32_t j : hilbert_order_2d(q)) {
+        const std::vector<Index> near = query(j, [&] { return dt_.nearest_vertices(q[2 * j], q[2 * j + 1], kk, hint); });
+        if (!near.empty()) hint = near.front();
         std::copy(near.begin(), near.end(), out.begin() + static_cast<std::ptrdiff_t>(j * kk));
       }
     });
@@ -969,7 +972,8 @@ public:
     const auto q = coordinates_of(xi, "xi", Check::queries, 3);
     std::vector<Index> out(q.size() / 3, kNone);
     locked([&] {
-      for (std::size_t k = 0; k < out.size(); ++k)
+      // In Hilbert order each walk starts near the previous one's end.
+      for (const std::uint32_t k : hilbert_order_3d(q))
         out[k] = query(k, [&] { return dt_.nearest_vertex(q[3 * k], q[3 * k + 1], q[3 * k + 2]); });
     });
     return adopt(std::move(out), {ssize(q.size() / 3)});
@@ -981,7 +985,7 @@ public:
     const auto kk = static_cast<std::size_t>(k);
     std::vector<Index> out(q.size() / 3 * kk, kNone);
     locked([&] {
-      for (std::size_t j = 0; j < q.size() / 3; ++j) {
+      for (const std::uint32_t j : hilbert_order_3d(q)) {
         const std::vector<Index> near = query(j, [&] { return dt_.nearest_vertices(q[3 * j], q[3 * j + 1], q[3 * j + 2], kk); });
         std::copy(near.begin(), near.end(), out.begin() + static_cast<std::ptrdiff_t>(j * kk));
       }

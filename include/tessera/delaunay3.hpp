@@ -31,6 +31,7 @@
 // along it (dimension 1; chain()), all equal one vertex (dimension 0).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -107,7 +108,9 @@ public:
   static constexpr std::size_t kMaxPoints = (std::size_t{1} << 27) - 8;
 
   // ---- Queries (exact). `hint` (a vertex id near the query) is accepted as in Delaunay2
-  // but not used yet: no vertex-to-cell map is kept, and the walk starts at the last change.
+  // but not used: no vertex-to-cell map is kept (it would cost 4 B per point); each walk
+  // starts where the previous query's ended, so queries in a spatially coherent order are
+  // fast.
   Location3 locate(double x, double y, double z, std::uint32_t hint = kNone) const;
   // The vertex nearest to (x, y, z); among equidistant ones, the smallest id. kNone if empty.
   std::uint32_t nearest_vertex(double x, double y, double z, std::uint32_t hint = kNone) const;
@@ -157,6 +160,19 @@ private:
   std::vector<std::uint64_t> cell_marks_;
   double apex_[3] = {0.0, 0.0, 0.0};
   std::uint32_t walk_start_ = 0;  // a live cell near the last change
+  // A cell near the last query's point, where the next query's walk starts (queries in a
+  // coherent order then walk a few steps). Queries may run concurrently: any live cell is a
+  // correct start, so a relaxed atomic is enough.
+  struct LastQuery {
+    std::atomic<std::uint32_t> cell{kNone};
+    LastQuery() = default;
+    LastQuery(const LastQuery& other) : cell(other.cell.load(std::memory_order_relaxed)) {}
+    LastQuery& operator=(const LastQuery& other) {
+      cell.store(other.cell.load(std::memory_order_relaxed), std::memory_order_relaxed);
+      return *this;
+    }
+  };
+  mutable LastQuery last_query_;
   std::size_t vertex_count_ = 0;
   std::size_t finite_cells_ = 0;
   int dimension_ = -1;

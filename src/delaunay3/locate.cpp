@@ -57,22 +57,29 @@ void for_each_neighbour(std::span<const std::uint32_t> tet, std::span<const std:
 }  // namespace
 
 std::uint32_t Delaunay3::walk(const double* p, std::uint32_t hint) const {
-  (void)hint;  // no vertex-to-cell map is kept: the walk starts at the last change
-  std::uint32_t start = walk_start_;
-  if (start >= tet_.size() / 4 || tet_[4 * std::size_t{start}] == kFree) {
+  (void)hint;  // no vertex-to-cell map is kept: the walk starts near the last query
+  auto live = [&](std::uint32_t t) { return t < tet_.size() / 4 && tet_[4 * std::size_t{t}] != kFree; };
+  std::uint32_t start = last_query_.cell.load(std::memory_order_relaxed);
+  if (!live(start)) start = walk_start_;
+  if (!live(start)) {
     start = 0;
     while (tet_[4 * std::size_t{start}] == kFree) ++start;
   }
   std::uint64_t random = 0x9e3779b97f4a7c15ull;
-  return visibility_walk3(
+  const std::uint32_t end = visibility_walk3(
       tet_.data(), adj_.data(), [this](std::uint32_t v) { return point(v); }, p, start, random);
+  last_query_.cell.store(end, std::memory_order_relaxed);
+  return end;
 }
 
 void Delaunay3::check_query(const double* p) const {
-  std::vector<double> probe(p, p + 3);
-  if (smallest_magnitude_ != 0.0) probe.push_back(smallest_magnitude_);
-  if (largest_magnitude_ != 0.0) probe.push_back(largest_magnitude_);
-  if (auto issue = find_range_issue(probe, 3)) throw InputError("query point: " + issue->message);
+  // The query with the smallest and largest magnitudes so far: no allocation per query.
+  double probe[5] = {p[0], p[1], p[2]};
+  std::size_t count = 3;
+  if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
+  if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
+  if (auto issue = find_range_issue(std::span<const double>(probe, count), 3))
+    throw InputError("query point: " + issue->message);
 }
 
 std::uint32_t Delaunay3::cell_with_vertex(std::uint32_t v) const {
