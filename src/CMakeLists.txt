@@ -23,6 +23,7 @@ add_library(tessera
   proximity/euclidean_mst.cpp
   proximity/gabriel.cpp
   proximity/nearest_neighbors.cpp
+  proximity/proximity3.cpp
   proximity/relative_neighborhood.cpp
   quality/quality.cpp
   voronoi/circumcentre.cpp

@@ -173,7 +173,8 @@ void write_cells(const std::string& path, const CellsView& cells, const WriteOpt
 // Writes a graph over points (x, y interleaved): `edges` holds two vertex indices per edge.
 // Formats: txt (one "a b" line per edge), edge (Triangle's .edge, numbered from
 // options.first_index), obj (1-based lines), vtu (line cells), geojson (one LineString per
-// edge, properties "a" and "b"), svg. Throws OutputError, also for the other formats.
+// edge, properties "a" and "b"), svg. options.z, if given, is the third coordinate of obj and
+// vtu (a graph in space; the others show x and y). Throws OutputError, also for the other formats.
 void write_graph(const std::string& path, std::span<const double> xy, std::span<const std::uint32_t> edges,
                  const std::string& title, const WriteOptions& options = {});
 

@@ -24,6 +24,7 @@
 namespace tessera {
 
 class Delaunay2;
+class Delaunay3;
 
 // An undirected edge between vertices a < b.
 struct Edge {
@@ -51,5 +52,15 @@ std::vector<Edge> nearest_neighbor_graph(const Delaunay2& dt);
 std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay2& dt, std::size_t k);
 // The undirected k-nearest-neighbour graph: v -- u for every u among v's k nearest, sorted.
 std::vector<Edge> k_nearest_neighbor_graph(const Delaunay2& dt, std::size_t k);
+
+// The same in space, from a Delaunay3 (closed diametral balls, open lunes of balls).
+std::vector<Edge> delaunay_edges(const Delaunay3& dt);
+std::vector<Edge> gabriel_graph(const Delaunay3& dt);
+std::vector<Edge> relative_neighborhood_graph(const Delaunay3& dt);
+std::vector<Edge> euclidean_mst(const Delaunay3& dt);
+std::vector<std::uint32_t> nearest_neighbors(const Delaunay3& dt);
+std::vector<Edge> nearest_neighbor_graph(const Delaunay3& dt);
+std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay3& dt, std::size_t k);
+std::vector<Edge> k_nearest_neighbor_graph(const Delaunay3& dt, std::size_t k);
 
 }  // namespace tessera

@@ -25,6 +25,8 @@ void write_graph(const std::string& path, std::span<const double> xy, std::span<
     return write_svg(path, picture);
   }
   const std::size_t n = xy.size() / 2, m = edges.size() / 2;
+  if (!options.z.empty() && options.z.size() != n) throw OutputError(path + ": WriteOptions::z needs one value per point");
+  auto z = [&](std::size_t v) { return options.z.empty() ? 0.0 : options.z[v]; };
   auto a = [&](std::size_t k) { return std::int64_t{edges[2 * k]}; };
   auto b = [&](std::size_t k) { return std::int64_t{edges[2 * k + 1]}; };
   switch (format) {
@@ -54,7 +56,7 @@ void write_graph(const std::string& path, std::span<const double> xy, std::span<
     }
     case OutputFormat::obj:
       out.text("# ").text(title).ch('\n');
-      for (std::size_t v = 0; v < n; ++v) out.text("v ").real(xy[2 * v]).ch(' ').real(xy[2 * v + 1]).text(" 0\n");
+      for (std::size_t v = 0; v < n; ++v) out.text("v ").real(xy[2 * v]).ch(' ').real(xy[2 * v + 1]).ch(' ').real(z(v)).ch('\n');
       for (std::size_t k = 0; k < m; ++k) out.text("l ").integer(a(k) + 1).ch(' ').integer(b(k) + 1).ch('\n');
       break;
     case OutputFormat::vtu:
@@ -63,7 +65,7 @@ void write_graph(const std::string& path, std::span<const double> xy, std::span<
                 "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"")
           .integer(static_cast<std::int64_t>(n)).text("\" NumberOfCells=\"").integer(static_cast<std::int64_t>(m))
           .text("\">\n      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-      for (std::size_t v = 0; v < n; ++v) out.text("          ").real(xy[2 * v]).ch(' ').real(xy[2 * v + 1]).text(" 0\n");
+      for (std::size_t v = 0; v < n; ++v) out.text("          ").real(xy[2 * v]).ch(' ').real(xy[2 * v + 1]).ch(' ').real(z(v)).ch('\n');
       out.text("        </DataArray>\n      </Points>\n      <Cells>\n"
                "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
       for (std::size_t k = 0; k < m; ++k) out.text("          ").integer(a(k)).ch(' ').integer(b(k)).ch('\n');

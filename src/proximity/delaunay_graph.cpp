@@ -26,9 +26,13 @@ DelaunayGraph delaunay_graph(const Delaunay2& dt) {
     g.edges[k] = {static_cast<std::uint32_t>(keys[k] >> 32), static_cast<std::uint32_t>(keys[k])};
     g.opposite[k] = {opposite[2 * std::size_t{index[k]}], opposite[2 * std::size_t{index[k]} + 1]};
   }
-  // Adjacency lists: a counting sort by vertex of both directions of the sorted edges keeps
-  // each list increasing.
-  const std::size_t slots = dt.input_size();
+  index_neighbors(g, dt.input_size());
+  return g;
+}
+
+void index_neighbors(DelaunayGraph& g, std::size_t slots) {
+  // A counting sort by vertex of both directions of the sorted edges keeps each list
+  // increasing: v's lower neighbours come from edges (u, v), its higher ones from (v, w).
   g.offsets.assign(slots + 1, 0);
   for (const Edge& e : g.edges) {
     ++g.offsets[e.a + 1];
@@ -37,11 +41,34 @@ DelaunayGraph delaunay_graph(const Delaunay2& dt) {
   for (std::size_t v = 0; v < slots; ++v) g.offsets[v + 1] += g.offsets[v];
   g.neighbors.resize(g.offsets[slots]);
   std::vector<std::uint32_t> fill(g.offsets.begin(), g.offsets.end() - 1);
-  // Edges (u, v) with u < v, sorted: v's entry u arrives in increasing u; u's entries v too.
-  // Lower neighbours of v come from edges (u, v), u < v, higher ones from (v, w): writing
-  // all (u, v) before all (v, w) per vertex needs two passes.
   for (const Edge& e : g.edges) g.neighbors[fill[e.b]++] = e.a;
   for (const Edge& e : g.edges) g.neighbors[fill[e.a]++] = e.b;
+}
+
+DelaunayGraph delaunay_graph(const Delaunay3& dt) {
+  std::vector<std::uint64_t> keys;
+  auto add = [&](std::uint32_t a, std::uint32_t b) { keys.push_back(edge_key(a, b)); };
+  if (dt.dimension() == 3) {
+    const auto tets = dt.tetrahedra();
+    keys.reserve(tets.size() / 4 * 6);
+    for (std::size_t t = 0; t < tets.size(); t += 4)
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) add(tets[t + i], tets[t + j]);
+  } else if (dt.dimension() == 2) {
+    const auto tri = dt.triangles();
+    for (std::size_t t = 0; t < tri.size(); t += 3)
+      for (int i = 0; i < 3; ++i) add(tri[t + i], tri[t + (i + 1) % 3]);
+  } else {
+    const auto chain = dt.chain();
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) add(chain[k], chain[k + 1]);
+  }
+  radix_sort(keys, nullptr, 64);
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  DelaunayGraph g;
+  g.edges.resize(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    g.edges[k] = {static_cast<std::uint32_t>(keys[k] >> 32), static_cast<std::uint32_t>(keys[k])};
+  index_neighbors(g, dt.input_size());
   return g;
 }
 

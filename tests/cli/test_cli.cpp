@@ -264,6 +264,15 @@ TEST_F(Cli, GraphWritesEveryOutput) {
   EXPECT_EQ(run("graph " + kStair + " -o " + path("out/g.ply")), 2);  // a ply holds no graph
   expect_one_error_line("tessera graph: usage error: " + path("out/g.ply"));
   EXPECT_EQ(run("delaunay " + kStair + " -o " + path("out/t.txt")), 2);  // a txt holds graphs only
+  // In space: the unit cube's corners and centre; the tree joins the centre to all eight.
+  std::string cube;
+  for (int i = 0; i < 8; ++i) cube += std::to_string(i & 1) + " " + std::to_string(i >> 1 & 1) + " " + std::to_string(i >> 2) + "\n";
+  const std::string xyz = write("cube.xyz", cube + "0.5 0.5 0.5\n");
+  ASSERT_EQ(run("graph " + xyz + " -o " + path("out/c.txt") + " -o " + path("out/c.obj") + " --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"dimension\": 3"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"edges\": 8"), std::string::npos) << out_;
+  EXPECT_EQ(count_of(slurp(path("out/c.txt")), " 8\n"), 8u);  // every edge ends at point 8
+  EXPECT_NE(slurp(path("out/c.obj")).find("v 0.5 0.5 0.5\n"), std::string::npos);
 }
 
 // Values of the plane 1 + 2x + 3y at the corners and inside of the unit square: both

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "../delaunay3/point_sets3.hpp"
 #include "point_sets.hpp"
+#include "tessera/delaunay3.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/proximity.hpp"
@@ -150,6 +152,76 @@ TEST(Proximity, TinyAndDegenerateInputs) {
   EXPECT_EQ(sorted(euclidean_mst(line)), delaunay_edges(line));
   // 2 is as near to 0 as to 3, and 3 as near to 2 as to 1: the smaller ids win.
   EXPECT_EQ(nearest_neighbor_graph(line), (std::vector<Edge>{{0, 2}, {1, 3}}));
+}
+
+// In space: the same chain on every 3D generator, and each graph against its definition.
+TEST(Proximity3, ChainAndDefinitions) {
+  for (const auto& set : standard_point_sets_3d(60, 43)) {
+    const Delaunay3 dt(set.xyz);
+    auto p = [&](std::uint32_t i) { return &set.xyz[3 * std::size_t{i}]; };
+    const auto dt_edges = delaunay_edges(dt);
+    const auto gg = gabriel_graph(dt);
+    const auto rng = relative_neighborhood_graph(dt);
+    const auto mst = euclidean_mst(dt);
+    const auto nng = nearest_neighbor_graph(dt);
+    EXPECT_TRUE(includes(dt_edges, gg)) << set.name;
+    EXPECT_TRUE(includes(gg, rng)) << set.name;
+    EXPECT_TRUE(includes(rng, sorted(mst))) << set.name;
+    EXPECT_TRUE(includes(sorted(mst), nng)) << set.name;
+    EXPECT_EQ(mst.size() + 1, dt.vertex_count()) << set.name;
+    std::vector<std::uint32_t> v;
+    for (std::uint32_t i = 0; i < dt.input_size(); ++i)
+      if (dt.vertex_of_input()[i] == i) v.push_back(i);
+    std::vector<Edge> gabriel, lune;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (std::size_t j = i + 1; j < v.size(); ++j) {
+        bool in_gabriel = true, in_rng = true;
+        for (const std::uint32_t c : v) {
+          if (c == v[i] || c == v[j]) continue;
+          if (dot_sign3d(p(v[i]), p(v[j]), p(c)) <= 0) in_gabriel = false;
+          if (compare_lengths3d(p(v[i]), p(c), p(v[i]), p(v[j])) < 0 &&
+              compare_lengths3d(p(v[j]), p(c), p(v[i]), p(v[j])) < 0)
+            in_rng = false;
+        }
+        if (in_gabriel) gabriel.push_back({v[i], v[j]});
+        if (in_rng) lune.push_back({v[i], v[j]});
+      }
+    EXPECT_EQ(gg, gabriel) << set.name;
+    EXPECT_EQ(rng, lune) << set.name;
+    const auto nearest = nearest_neighbors(dt);
+    const auto knn = k_nearest_neighbors(dt, 3);
+    for (const std::uint32_t a : v) {
+      std::vector<std::uint32_t> others;
+      for (const std::uint32_t c : v)
+        if (c != a) others.push_back(c);
+      if (others.empty()) continue;
+      std::sort(others.begin(), others.end(), [&](std::uint32_t x, std::uint32_t y) {
+        const int s = compare_distance3d(p(a), p(x), p(y));
+        return s != 0 ? s < 0 : x < y;
+      });
+      EXPECT_EQ(nearest[a], others[0]) << set.name;
+      for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(knn[a * 3 + j], j < others.size() ? others[j] : kNone) << set.name;
+    }
+    // The tree's weight against Prim over all pairs.
+    auto length = [&](std::uint32_t a, std::uint32_t b) {
+      return std::hypot(p(a)[0] - p(b)[0], p(a)[1] - p(b)[1], p(a)[2] - p(b)[2]);  // no overflow at 1e200
+    };
+    double tree = 0.0, prim = 0.0;
+    for (const Edge& e : mst) tree += length(e.a, e.b);
+    std::vector<double> best(v.size(), INFINITY);
+    std::vector<bool> done(v.size(), false);
+    if (!v.empty()) best[0] = 0.0;
+    for (std::size_t round = 0; round < v.size(); ++round) {
+      std::size_t u = v.size();
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (!done[i] && (u == v.size() || best[i] < best[u])) u = i;
+      done[u] = true;
+      prim += best[u];
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (!done[i]) best[i] = std::min(best[i], length(v[u], v[i]));
+    }
+    EXPECT_NEAR(tree, prim, 1e-12 * std::max(prim, 1e-300)) << set.name;
+  }
 }
 
 }  // namespace
