@@ -28,6 +28,7 @@ add_library(tessera
   quality/quality.cpp
   voronoi/circumcentre.cpp
   voronoi/clip_cells.cpp
+  voronoi/largest_empty_circle.cpp
   voronoi/vertex_stars.cpp
   voronoi/voronoi2.cpp
   interp/interpolate.cpp

@@ -34,6 +34,7 @@ set_tests_properties(long_predicates PROPERTIES LABELS long TIMEOUT 3000)
 tessera_test(test_delaunay2 delaunay2/test_delaunay2.cpp)
 tessera_test(test_delaunay2_algorithms delaunay2/test_algorithms.cpp)
 tessera_test(test_voronoi2 voronoi/test_voronoi2.cpp)
+tessera_test(test_largest_empty_circle voronoi/test_largest_empty_circle.cpp)
 tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
 

@@ -188,6 +188,18 @@ int compare_lengths3d(const double* a, const double* b, const double* c, const d
 // when c is outside, on, or inside the circle (sphere) with diameter ab.
 int dot_sign2d(const double* a, const double* b, const double* c) noexcept;
 int dot_sign3d(const double* a, const double* b, const double* c) noexcept;
+// Sign of (b - a) . (d - c).
+int dot_sign2d(const double* a, const double* b, const double* c, const double* d) noexcept;
+
+// For the largest empty circle (voronoi2.hpp), exact although they speak of constructions:
+// the sign of orient2d(p, q, circumcentre of a, b, c) for a counter-clockwise triangle
+// a, b, c; and, on the line from p to q, which of the bisectors of (s, u) and (s, w) it
+// crosses first: the sign of t_u - t_w, where p + t_x (q - p) is equidistant from s and x,
+// for u and w with (q - p) . (x - s) > 0.
+int orient2d_circumcentre(const double* p, const double* q, const double* a, const double* b,
+                          const double* c) noexcept;
+int compare_bisector_crossings(const double* p, const double* q, const double* s, const double* u,
+                               const double* w) noexcept;
 
 // Perturbed forms: never zero unless all points are collinear (2D) or coplanar (3D).
 // ia, ib, ... are the points' priorities, normally their vertex ids.

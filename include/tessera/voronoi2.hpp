@@ -116,4 +116,18 @@ ClippedCells2 clip_cells(const Delaunay2& dt, double xmin, double ymin, double x
 // collinear vertices are refused too).
 ClippedCells2 clip_cells(const Delaunay2& dt, std::span<const double> convex_polygon_xy);
 
+// The largest empty circle: the largest circle with no point inside whose centre lies in the
+// convex hull (seed 000). Its centre is a Voronoi vertex inside the hull, or a point where a
+// Voronoi edge crosses the hull boundary. Which Voronoi vertices lie inside the hull, and in
+// which order the bisectors cross a hull edge, are decided exactly (orient2d_circumcentre,
+// compare_bisector_crossings); the centres and radii are computed in double and the largest
+// radius wins. On a line (dimension 1): the middle of the largest gap. `sites` are the
+// points on the circle that define it: three, or two on the hull boundary.
+struct EmptyCircle {
+  double centre[2] = {0.0, 0.0};
+  double radius = 0.0;
+  std::uint32_t sites[3] = {kNone, kNone, kNone};
+};
+EmptyCircle largest_empty_circle(const Delaunay2& dt);
+
 }  // namespace tessera

@@ -316,7 +316,88 @@ int dot_sign(const double* a, const double* b, const double* c) noexcept {
   return sum.sign();
 }
 
+// The circumcentre predicates of the largest empty circle, written over the coordinates
+// relative to one point. A filter with a generous rounding bound (the expressions have
+// rounding depth at most 7: 2 L u with L = 10), then expansions after the exact rescaling.
+using detail::Expansion;
+
+// Sign of orient2d(p, q, circumcentre(a, b, c)) times orient2d(a, b, c): with b, c, p, q
+// relative to a and D = 2 (b x c), N = (c.y |b|^2 - b.y |c|^2, b.x |c|^2 - c.x |b|^2), the
+// circumcentre is a + N / D and the sign is that of (q - p) x (N - D p).
+template <class Number, class Scaled>
+Number circumcentre_side(const double* p, const double* q, const double* a, const double* b, const double* c,
+                         Scaled&& diff) {
+  const Number bx = diff(b[0], a[0]), by = diff(b[1], a[1]), cx = diff(c[0], a[0]), cy = diff(c[1], a[1]);
+  const Number px = diff(p[0], a[0]), py = diff(p[1], a[1]);
+  const Number ux = diff(q[0], p[0]), uy = diff(q[1], p[1]);
+  const Number b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  const Number d = (bx * cy - by * cx) * 2.0;
+  const Number nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
+  return ux * (ny - d * py) - uy * (nx - d * px);
+}
+
 }  // namespace
+
+int orient2d_circumcentre(const double* p, const double* q, const double* a, const double* b,
+                          const double* c) noexcept {
+  // Magnitudes for the filter: the same expression over absolute values.
+  const auto plain = [](double x, double y) { return x - y; };
+  const double value = circumcentre_side<double>(p, q, a, b, c, plain);
+  const auto absolute = [](double x, double y) { return std::abs(x - y); };
+  const double bx = absolute(b[0], a[0]), by = absolute(b[1], a[1]), cx = absolute(c[0], a[0]), cy = absolute(c[1], a[1]);
+  const double px = absolute(p[0], a[0]), py = absolute(p[1], a[1]), ux = absolute(q[0], p[0]), uy = absolute(q[1], p[1]);
+  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy, d = 2 * (bx * cy + by * cx);
+  const double magnitude = ux * (bx * c2 + cx * b2 + d * py) + uy * (cy * b2 + by * c2 + d * px);
+  const double bound = 20.0 * detail::kUnitRoundoff * magnitude + detail::kUnderflowGuard;
+  if (std::abs(value) > bound) return detail::sign_of(value);
+  const double* pts[] = {p, q, a, b, c};
+  const int shift = detail::scaling_exponent(pts, 5, 2, nullptr, 4);
+  const auto exact = [shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); };
+  return circumcentre_side<Expansion>(p, q, a, b, c, exact).sign();
+}
+
+int compare_bisector_crossings(const double* p, const double* q, const double* s, const double* u,
+                               const double* w) noexcept {
+  // t_x = N_x / (2 D_x), N_x = |x - p|^2 - |s - p|^2, D_x = (q - p) . (x - s), D_u, D_w > 0:
+  // sign(t_u - t_w) = sign(N_u D_w - N_w D_u).
+  auto expression = [&](auto&& diff) {
+    const auto sx = diff(s[0], p[0]), sy = diff(s[1], p[1]);
+    const auto qx = diff(q[0], p[0]), qy = diff(q[1], p[1]);
+    const auto ux = diff(u[0], p[0]), uy = diff(u[1], p[1]), wx = diff(w[0], p[0]), wy = diff(w[1], p[1]);
+    const auto s2 = sx * sx + sy * sy;
+    const auto nu = ux * ux + uy * uy - s2, nw = wx * wx + wy * wy - s2;
+    const auto du = qx * (ux - sx) + qy * (uy - sy), dw = qx * (wx - sx) + qy * (wy - sy);
+    return nu * dw - nw * du;
+  };
+  const double value = expression([](double x, double y) { return x - y; });
+  const double magnitude = [&] {
+    const auto a = [](double x, double y) { return std::abs(x - y); };
+    const double sx = a(s[0], p[0]), sy = a(s[1], p[1]), qx = a(q[0], p[0]), qy = a(q[1], p[1]);
+    const double ux = a(u[0], p[0]), uy = a(u[1], p[1]), wx = a(w[0], p[0]), wy = a(w[1], p[1]);
+    const double s2 = sx * sx + sy * sy;
+    const double nu = ux * ux + uy * uy + s2, nw = wx * wx + wy * wy + s2;
+    const double du = qx * (ux + sx) + qy * (uy + sy), dw = qx * (wx + sx) + qy * (wy + sy);
+    return nu * dw + nw * du;
+  }();
+  const double bound = 20.0 * detail::kUnitRoundoff * magnitude + detail::kUnderflowGuard;
+  if (std::abs(value) > bound) return detail::sign_of(value);
+  const double* pts[] = {p, q, s, u, w};
+  const int shift = detail::scaling_exponent(pts, 5, 2, nullptr, 4);  // N D: degree 4
+  return expression([shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); })
+      .sign();
+}
+
+int dot_sign2d(const double* a, const double* b, const double* c, const double* d) noexcept {
+  // (b - a) . (d - c)
+  const double value = (b[0] - a[0]) * (d[0] - c[0]) + (b[1] - a[1]) * (d[1] - c[1]);
+  const double magnitude = std::abs((b[0] - a[0]) * (d[0] - c[0])) + std::abs((b[1] - a[1]) * (d[1] - c[1]));
+  const double bound = 10.0 * detail::kUnitRoundoff * magnitude + detail::kUnderflowGuard;
+  if (std::abs(value) > bound) return detail::sign_of(value);
+  const double* pts[] = {a, b, c, d};
+  const int shift = detail::scaling_exponent(pts, 4, 2, nullptr, 2);
+  auto e = [shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); };
+  return (e(b[0], a[0]) * e(d[0], c[0]) + e(b[1], a[1]) * e(d[1], c[1])).sign();
+}
 
 int compare_distance2d(const double* p, const double* a, const double* b) noexcept {
   return compare_lengths<2>(p, a, p, b);

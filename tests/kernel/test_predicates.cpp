@@ -195,5 +195,53 @@ TEST(Predicates, CompareLengthsAndDotSignAreExact) {
   EXPECT_EQ(dot_sign2d(p0, p1, out), 1);
 }
 
+// The largest empty circle's predicates against GMP: the side of a circumcentre, and the
+// order of bisector crossings, on small integer points (many exact zeros) at three scales.
+TEST(Predicates, CircumcentreSideAndBisectorCrossingsAreExact) {
+  Random rng(11);
+  int checked = 0, zeros = 0;
+  for (int t = 0; t < 20000; ++t) {
+    const double scale = t % 3 == 0 ? 0x1p-300 : t % 3 == 1 ? 1.0 : 0x1p300;
+    double pt[5][2];
+    for (auto& q : pt)
+      for (double& x : q) x = rng.integer(-3, 3) * scale;
+    if (t % 2)
+      for (auto& q : pt)
+        for (double& x : q)
+          if (x != 0) x = move_ulps(x, rng.integer(-1, 1));
+    const double *p = pt[0], *q = pt[1], *a = pt[2], *b = pt[3], *c = pt[4];
+    // mpq_class results, not gmpxx expression templates (those would outlive their operands).
+    auto r = [](double x) { return mpq_class(x); };
+    // (b - a) . (d - c) with d = pt[4].
+    const mpq_class dot = (r(b[0]) - r(a[0])) * (r(c[0]) - r(q[0])) + (r(b[1]) - r(a[1])) * (r(c[1]) - r(q[1]));
+    ASSERT_EQ(dot_sign2d(a, b, q, c), sgn(dot)) << t;
+    const mpq_class area = (r(b[0]) - r(a[0])) * (r(c[1]) - r(a[1])) - (r(b[1]) - r(a[1])) * (r(c[0]) - r(a[0]));
+    if (sgn(area) > 0) {
+      // The circumcentre, exactly.
+      const mpq_class bx = r(b[0]) - r(a[0]), by = r(b[1]) - r(a[1]), cx = r(c[0]) - r(a[0]), cy = r(c[1]) - r(a[1]);
+      const mpq_class d = 2 * (bx * cy - by * cx);
+      const mpq_class ox = r(a[0]) + (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / d;
+      const mpq_class oy = r(a[1]) + (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / d;
+      const int expected = sgn((r(q[0]) - r(p[0])) * (oy - r(p[1])) - (r(q[1]) - r(p[1])) * (ox - r(p[0])));
+      ASSERT_EQ(orient2d_circumcentre(p, q, a, b, c), expected) << t;
+      zeros += expected == 0;
+      ++checked;
+    }
+    // Crossings of the bisectors of (s, u) and (s, w) with the line p q: s = a, u = b, w = c.
+    auto forward = [&](const double* x) -> mpq_class { return (r(q[0]) - r(p[0])) * (r(x[0]) - r(a[0])) + (r(q[1]) - r(p[1])) * (r(x[1]) - r(a[1])); };
+    if (sgn(forward(b)) > 0 && sgn(forward(c)) > 0) {
+      auto n = [&](const double* x) -> mpq_class {
+        return (r(x[0]) - r(p[0])) * (r(x[0]) - r(p[0])) + (r(x[1]) - r(p[1])) * (r(x[1]) - r(p[1])) -
+               (r(a[0]) - r(p[0])) * (r(a[0]) - r(p[0])) - (r(a[1]) - r(p[1])) * (r(a[1]) - r(p[1]));
+      };
+      const int expected = sgn(n(b) / forward(b) - n(c) / forward(c));
+      ASSERT_EQ(compare_bisector_crossings(p, q, a, b, c), expected) << t;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 8000);
+  EXPECT_GT(zeros, 100);
+}
+
 }  // namespace
 }  // namespace tessera::test
