@@ -25,6 +25,26 @@ std::vector<Edge> sorted(std::vector<Edge> e) {
   return e;
 }
 
+// The weight of a minimum spanning tree of the vertices v by Prim's algorithm over all pairs
+// (lengths in double: ties may give another tree of the same weight).
+template <class Length>
+double prim_weight(const std::vector<std::uint32_t>& v, Length&& length) {
+  std::vector<double> best(v.size(), INFINITY);
+  std::vector<bool> done(v.size(), false);
+  double weight = 0.0;
+  if (!v.empty()) best[0] = 0.0;
+  for (std::size_t round = 0; round < v.size(); ++round) {
+    std::size_t u = v.size();
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!done[i] && (u == v.size() || best[i] < best[u])) u = i;
+    done[u] = true;
+    weight += best[u];
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!done[i]) best[i] = std::min(best[i], length(v[u], v[i]));
+  }
+  return weight;
+}
+
 // The vertices of dt (input indices that represent themselves).
 std::vector<std::uint32_t> vertices(const Delaunay2& dt) {
   std::vector<std::uint32_t> v;
@@ -95,24 +115,12 @@ TEST(Proximity, GraphsMatchTheirDefinitions) {
         EXPECT_EQ(knn[a * 5 + j], j < others.size() ? others[j] : kNone) << set.name << " vertex " << a;
     }
 
-    // Minimum spanning tree weight: Prim over all pairs (lengths in double, the weight to
-    // 1e-12 relative; ties may pick another tree of the same weight).
+    // Minimum spanning tree weight against Prim over all pairs, to 1e-12 relative.
     const auto mst = euclidean_mst(dt);
     auto length = [&](std::uint32_t a, std::uint32_t b) { return std::hypot(p(a)[0] - p(b)[0], p(a)[1] - p(b)[1]); };
-    double tree = 0.0, prim = 0.0;
+    double tree = 0.0;
     for (const Edge& e : mst) tree += length(e.a, e.b);
-    std::vector<double> best(v.size(), INFINITY);
-    std::vector<bool> done(v.size(), false);
-    best[0] = 0.0;
-    for (std::size_t round = 0; round < v.size(); ++round) {
-      std::size_t u = v.size();
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (!done[i] && (u == v.size() || best[i] < best[u])) u = i;
-      done[u] = true;
-      prim += best[u];
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (!done[i]) best[i] = std::min(best[i], length(v[u], v[i]));
-    }
+    const double prim = prim_weight(v, length);
     EXPECT_NEAR(tree, prim, 1e-12 * std::max(prim, 1e-300)) << set.name;
   }
 }
@@ -202,24 +210,12 @@ TEST(Proximity3, ChainAndDefinitions) {
       EXPECT_EQ(nearest[a], others[0]) << set.name;
       for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(knn[a * 3 + j], j < others.size() ? others[j] : kNone) << set.name;
     }
-    // The tree's weight against Prim over all pairs.
     auto length = [&](std::uint32_t a, std::uint32_t b) {
       return std::hypot(p(a)[0] - p(b)[0], p(a)[1] - p(b)[1], p(a)[2] - p(b)[2]);  // no overflow at 1e200
     };
-    double tree = 0.0, prim = 0.0;
+    double tree = 0.0;
     for (const Edge& e : mst) tree += length(e.a, e.b);
-    std::vector<double> best(v.size(), INFINITY);
-    std::vector<bool> done(v.size(), false);
-    if (!v.empty()) best[0] = 0.0;
-    for (std::size_t round = 0; round < v.size(); ++round) {
-      std::size_t u = v.size();
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (!done[i] && (u == v.size() || best[i] < best[u])) u = i;
-      done[u] = true;
-      prim += best[u];
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (!done[i]) best[i] = std::min(best[i], length(v[u], v[i]));
-    }
+    const double prim = prim_weight(v, length);
     EXPECT_NEAR(tree, prim, 1e-12 * std::max(prim, 1e-300)) << set.name;
   }
 }
