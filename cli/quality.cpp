@@ -61,6 +61,7 @@ Command add_quality(CLI::App& parent) {
                   "Measure these triangles (Triangle's .ele, counter-clockwise) instead of tessera's Delaunay "
                   "triangulation");
   app->add_option("--stats", options->stats, "Print as json or text (default)")->check(CLI::IsMember({"json", "text"}));
+  app->add_flag_callback("--json", [o = options.get()] { o->stats = "json"; }, "The same as --stats json");
   app->footer(std::string("Prints the minimum and maximum angle, the angle and radius-edge histograms, and the "
                           "functionals the Delaunay triangulation optimises (seed 003): sums of circumradii and "
                           "inradii, harmonic index, Rajan's weighted squared edge lengths, Voronoi and D functionals, "

@@ -59,6 +59,11 @@ double cra_functional(std::span<const double> xy, std::span<const std::uint32_t>
 // Rippa's roughness of the linear interpolant of z (one value per point): sum Area |grad|^2.
 double roughness(std::span<const double> xy, std::span<const std::uint32_t> triangles, std::span<const double> z);
 
+// In space: the largest smallest-enclosing-sphere radius of the tetrahedra (4 point indices
+// each into xyz, x0, y0, z0, x1, ...), the measure the Delaunay tetrahedralization minimises
+// (Rajan; seed 001). Throws InputError for an index out of range.
+double max_enclosing_radius(std::span<const double> xyz, std::span<const std::uint32_t> tetrahedra);
+
 // Lexicographic comparison of two sequences: -1 if a comes first, 0 if equal, +1 after;
 // values closer than `tolerance` (relative) count as equal.
 int compare_lexicographic(std::span<const double> a, std::span<const double> b, double tolerance = 1e-12);

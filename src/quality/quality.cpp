@@ -3,6 +3,7 @@
 #include "tessera/quality.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -154,6 +155,94 @@ double roughness(std::span<const double> xy, std::span<const std::uint32_t> tria
     sum += 0.5 * det * (gx * gx + gy * gy);
   }
   return sum;
+}
+
+namespace {
+
+// The smallest sphere enclosing points p[0..k) (k <= 4), relative coordinates about unit
+// size: the smallest of the spheres through 2, 3 or 4 of them (diametral, equatorial, or
+// circumscribed) that holds all of them.
+double smallest_enclosing_radius(const std::array<std::array<double, 3>, 4>& p) {
+  auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  };
+  auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  double best = INFINITY;
+  auto consider = [&](const std::array<double, 3>& centre, double radius) {
+    for (const auto& q : p) {
+      const auto d = sub(q, centre);
+      if (std::sqrt(dot(d, d)) > radius * (1 + 1e-12)) return;
+    }
+    best = std::min(best, radius);
+  };
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const std::array<double, 3> m = {(p[i][0] + p[j][0]) / 2, (p[i][1] + p[j][1]) / 2, (p[i][2] + p[j][2]) / 2};
+      const auto d = sub(p[i], m);
+      consider(m, std::sqrt(dot(d, d)));
+    }
+  for (int skip = 0; skip < 4; ++skip) {
+    // The circumcircle of the other three: a + (|u|^2 (v x n) + |v|^2 (n x u)) / (2 |n|^2), n = u x v.
+    int k[3], m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != skip) k[m++] = i;
+    const auto u = sub(p[k[1]], p[k[0]]), v = sub(p[k[2]], p[k[0]]);
+    const auto n = cross(u, v);
+    const double n2 = dot(n, n);
+    if (n2 == 0) continue;
+    const auto a = cross(v, n), b = cross(n, u);
+    const double uu = dot(u, u), vv = dot(v, v);
+    const std::array<double, 3> c = {p[k[0]][0] + (uu * a[0] + vv * b[0]) / (2 * n2),
+                                     p[k[0]][1] + (uu * a[1] + vv * b[1]) / (2 * n2),
+                                     p[k[0]][2] + (uu * a[2] + vv * b[2]) / (2 * n2)};
+    const auto r = sub(p[k[0]], c);
+    consider(c, std::sqrt(dot(r, r)));
+  }
+  {
+    // The circumsphere: solve 2 [u v w]^T x = (|u|^2, |v|^2, |w|^2) by Cramer's rule.
+    const auto u = sub(p[1], p[0]), v = sub(p[2], p[0]), w = sub(p[3], p[0]);
+    const double det = dot(u, cross(v, w));
+    if (det != 0) {
+      const auto vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
+      const double uu = dot(u, u), vv = dot(v, v), ww = dot(w, w);
+      const std::array<double, 3> x = {(uu * vw[0] + vv * wu[0] + ww * uv[0]) / (2 * det),
+                                       (uu * vw[1] + vv * wu[1] + ww * uv[1]) / (2 * det),
+                                       (uu * vw[2] + vv * wu[2] + ww * uv[2]) / (2 * det)};
+      consider({p[0][0] + x[0], p[0][1] + x[1], p[0][2] + x[2]}, std::sqrt(dot(x, x)));
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double max_enclosing_radius(std::span<const double> xyz, std::span<const std::uint32_t> tetrahedra) {
+  const std::size_t n = xyz.size() / 3;
+  double largest = 0.0;
+  for (std::size_t t = 0; t + 3 < tetrahedra.size(); t += 4) {
+    for (int i = 0; i < 4; ++i)
+      if (tetrahedra[t + i] >= n)
+        throw InputError("tetrahedron " + std::to_string(t / 4) + ": vertex " + std::to_string(tetrahedra[t + i]) +
+                         " is not one of the " + std::to_string(n) + " points");
+    // Relative to the first corner, scaled by a power of two to about unit size.
+    const double* o = &xyz[3 * std::size_t{tetrahedra[t]}];
+    double extent = 0.0;
+    std::array<std::array<double, 3>, 4> p{};
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 3; ++k) {
+        p[i][k] = xyz[3 * std::size_t{tetrahedra[t + i]} + k] - o[k];
+        extent = std::max(extent, std::abs(p[i][k]));
+      }
+    if (extent == 0) continue;
+    const int shift = -std::ilogb(extent);
+    for (auto& q : p)
+      for (double& x : q) x = std::ldexp(x, shift);
+    largest = std::max(largest, std::ldexp(smallest_enclosing_radius(p), -shift));
+  }
+  return largest;
 }
 
 int compare_lexicographic(std::span<const double> a, std::span<const double> b, double tolerance) {

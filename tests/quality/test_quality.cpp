@@ -107,6 +107,18 @@ TEST(Quality, KnownShapes) {
     EXPECT_NEAR(s.circumradii[0] / scale, 2 / std::sqrt(3.0), 1e-14) << scale;
     EXPECT_NEAR(s.radius_edge_ratios[0], 1 / std::sqrt(3.0), 1e-14) << scale;
   }
+  // In space: a regular tetrahedron of edge 2 sqrt 2 (alternate corners of a cube of side 2)
+  // needs its circumsphere, radius sqrt 3; a flat "sliver" (a square's corners, one lifted a
+  // little) the sphere on its diagonal; and at 1e200 the same, scaled.
+  const std::vector<double> cube = {1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1};
+  const std::vector<std::uint32_t> tet = {0, 1, 2, 3};
+  EXPECT_NEAR(max_enclosing_radius(cube, tet), std::sqrt(3.0), 1e-14);
+  const std::vector<double> sliver = {0, 0, 0, 1, 0, 0, 1, 1, 1e-3, 0, 1, 0};
+  EXPECT_NEAR(max_enclosing_radius(sliver, tet), std::sqrt(2.0) / 2 * std::sqrt(1 + 1e-6 / 2), 1e-6);
+  std::vector<double> huge = cube;
+  for (double& v : huge) v *= 1e200;
+  EXPECT_NEAR(max_enclosing_radius(huge, tet) / 1e200, std::sqrt(3.0), 1e-13);
+  EXPECT_THROW(max_enclosing_radius(cube, std::vector<std::uint32_t>{0, 1, 2, 7}), InputError);
   // Errors: clockwise, out of range, wrong heights.
   EXPECT_THROW(triangulation_quality(xy, std::vector<std::uint32_t>{0, 2, 1}), InputError);
   EXPECT_THROW(triangulation_quality(xy, std::vector<std::uint32_t>{0, 1, 5}), InputError);
