@@ -32,6 +32,8 @@
 #include "tessera/delaunay3.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
+#include "tessera/proximity.hpp"
+#include "tessera/voronoi2.hpp"
 #include "tessera/range.hpp"
 #include "tessera/spatial_sort.hpp"
 #include "tessera/voronoi2.hpp"
@@ -1151,6 +1153,53 @@ private:
 }  // namespace
 }  // namespace tessera::python
 
+namespace tessera::python {
+
+// A proximity graph of (n, 2) or (n, 3) points as an (m, 2) array of point indices.
+py::array proximity_graph(const Points& points, const std::string& kind, std::size_t k) {
+  const int d = points.ndim() == 2 ? static_cast<int>(points.shape(1)) : 0;
+  if (d != 2 && d != 3) throw py::value_error("points must have shape (n, 2) or (n, 3), got " + shape_text(points));
+  const auto xyz = coordinates_of(points, "points", Check::points, d);
+  if (kind != "emst" && kind != "rng" && kind != "gabriel" && kind != "nng" && kind != "knn" && kind != "delaunay")
+    throw py::value_error("unknown kind '" + kind + "' (emst, rng, gabriel, nng, knn, delaunay)");
+  std::vector<Edge> edges;
+  {
+    py::gil_scoped_release release;
+    auto graph = [&](const auto& dt) {
+      if (kind == "emst") return euclidean_mst(dt);
+      if (kind == "rng") return relative_neighborhood_graph(dt);
+      if (kind == "gabriel") return gabriel_graph(dt);
+      if (kind == "nng") return nearest_neighbor_graph(dt);
+      if (kind == "knn") return k_nearest_neighbor_graph(dt, k);
+      return delaunay_edges(dt);
+    };
+    edges = d == 2 ? graph(Delaunay2(xyz)) : graph(Delaunay3(xyz));
+  }
+  std::vector<Index> flat;
+  flat.reserve(2 * edges.size());
+  for (const Edge& e : edges) {
+    flat.push_back(e.a);
+    flat.push_back(e.b);
+  }
+  return adopt(std::move(flat), {ssize(edges.size()), 2});
+}
+
+// The largest empty circle centred in the hull of (n, 2) points: (centre, radius, sites).
+py::tuple largest_empty_circle(const Points& points) {
+  const auto xy = xy_of(points, "points", Check::points);
+  EmptyCircle c;
+  {
+    py::gil_scoped_release release;
+    c = tessera::largest_empty_circle(Delaunay2(xy));
+  }
+  py::list sites;
+  for (const Index s : c.sites)
+    if (s != kNone) sites.append(s);
+  return py::make_tuple(py::make_tuple(c.centre[0], c.centre[1]), c.radius, sites);
+}
+
+}  // namespace tessera::python
+
 PYBIND11_MODULE(_tessera, m) {
   using tessera::python::Triangulation2;
   using tessera::python::Triangulation3;
@@ -1165,6 +1214,8 @@ PYBIND11_MODULE(_tessera, m) {
       PyErr_SetString(PyExc_RuntimeError, e.what());
     }
   });
+  m.def("proximity_graph", &tessera::python::proximity_graph, py::arg("points"), py::arg("kind"), py::arg("k"));
+  m.def("largest_empty_circle", &tessera::python::largest_empty_circle, py::arg("points"));
   m.attr("max_points") = tessera::Delaunay2::kMaxPoints;
   m.attr("max_points3") = tessera::Delaunay3::kMaxPoints;
   py::class_<Triangulation2>(m, "Triangulation2")

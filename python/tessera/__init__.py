@@ -30,7 +30,7 @@ import numpy as np
 
 from . import _tessera
 
-__all__ = ["Delaunay", "Voronoi", "ConvexHull"]
+__all__ = ["Delaunay", "Voronoi", "ConvexHull", "proximity_graph", "largest_empty_circle"]
 __version__ = "0.1.0"
 
 # The C++ triangulation class per dimension of the points; every class below dispatches
@@ -571,3 +571,23 @@ def _facet_neighbors(s, npoints):
     order = np.argsort(forward, kind="stable")
     at = np.searchsorted(forward[order], backward)
     return (order[at] // 3).astype(np.int32).reshape(k, 3)
+
+
+def proximity_graph(points, kind="emst", k=6):
+    """A proximity graph of (n, 2) or (n, 3) points, as an (m, 2) int32 array of point indices.
+
+    kind: "emst" (Euclidean minimum spanning tree, by increasing length), "rng" (relative
+    neighbourhood graph), "gabriel", "nng" (nearest neighbour), "knn" (the k nearest of each
+    point), or "delaunay" (every Delaunay edge). Every decision is exact; equal lengths are
+    ordered by the smaller index, so NNG <= EMST <= RNG <= Gabriel <= Delaunay always holds.
+    Merged duplicates take no part (they share the index of their first occurrence).
+    """
+    return _tessera.proximity_graph(np.ascontiguousarray(points, dtype=np.float64), kind, int(k))
+
+
+def largest_empty_circle(points):
+    """The largest circle with no point inside whose centre lies in the convex hull of (n, 2)
+    points: (centre, radius, sites), sites being the indices of the points on the circle that
+    define it (three, or two when the centre is on the hull boundary)."""
+    centre, radius, sites = _tessera.largest_empty_circle(np.ascontiguousarray(points, dtype=np.float64))
+    return np.array(centre), radius, list(sites)
