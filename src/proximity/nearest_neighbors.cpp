@@ -1,9 +1,10 @@
 // Nearest and k-nearest neighbours of the vertices. The nearest other vertex of v is a
-// Delaunay neighbour of v (seed 001); the k nearest come from Delaunay2::nearest_vertices
-// at v's own point, which finds v first (distance 0, and the points are distinct).
+// Delaunay neighbour of v (seed 001); the k nearest come from a search of the Delaunay graph
+// (k_nearest.hpp).
 #include <algorithm>
 
 #include "edges.hpp"
+#include "k_nearest.hpp"
 #include "tessera/predicates.hpp"
 
 namespace tessera {
@@ -57,18 +58,9 @@ std::vector<std::uint32_t> nearest_neighbors(const Delaunay2& dt) {
 std::vector<Edge> nearest_neighbor_graph(const Delaunay2& dt) { return undirected(nearest_neighbors(dt), 1); }
 
 std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay2& dt, std::size_t k) {
-  std::vector<std::uint32_t> out(dt.input_size() * k, kNone);
-  if (k == 0) return out;
   const auto xy = dt.points();
-  for (std::uint32_t v = 0; v < dt.input_size(); ++v) {
-    if (dt.removed(v) || dt.vertex_of_input()[v] != v) continue;
-    const std::vector<std::uint32_t> found =
-        dt.nearest_vertices(xy[2 * std::size_t{v}], xy[2 * std::size_t{v} + 1], k + 1, v);
-    std::size_t j = 0;
-    for (const std::uint32_t u : found)
-      if (u != v && j < k) out[v * k + j++] = u;
-  }
-  return out;
+  return detail::k_nearest_over_graph<2>(detail::delaunay_graph(dt), dt.vertex_of_input(),
+                                         [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; }, k);
 }
 
 std::vector<Edge> k_nearest_neighbor_graph(const Delaunay2& dt, std::size_t k) {

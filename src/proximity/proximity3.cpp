@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ball_search.hpp"
+#include "k_nearest.hpp"
 #include "kruskal.hpp"
 #include "tessera/predicates.hpp"
 
@@ -78,17 +79,7 @@ std::vector<Edge> nearest_neighbor_graph(const Delaunay3& dt) {
 }
 
 std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay3& dt, std::size_t k) {
-  std::vector<std::uint32_t> out(dt.input_size() * k, kNone);
-  if (k == 0) return out;
-  const auto point = point_of(dt);
-  for (std::uint32_t v = 0; v < dt.input_size(); ++v) {
-    if (dt.vertex_of_input()[v] != v) continue;
-    const std::vector<std::uint32_t> found = dt.nearest_vertices(point(v)[0], point(v)[1], point(v)[2], k + 1);
-    std::size_t j = 0;
-    for (const std::uint32_t u : found)
-      if (u != v && j < k) out[v * k + j++] = u;
-  }
-  return out;
+  return detail::k_nearest_over_graph<3>(detail::delaunay_graph(dt), dt.vertex_of_input(), point_of(dt), k);
 }
 
 std::vector<Edge> k_nearest_neighbor_graph(const Delaunay3& dt, std::size_t k) {
