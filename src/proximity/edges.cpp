@@ -1,5 +1,6 @@
 #include "edges.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace tessera::detail {
@@ -28,6 +29,18 @@ std::vector<Edge> sorted_edges(std::vector<std::uint64_t> keys) {
   std::vector<Edge> out(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k)
     out[k] = {static_cast<std::uint32_t>(keys[k] >> 32), static_cast<std::uint32_t>(keys[k])};
+  return out;
+}
+
+std::vector<Edge> undirected_edges(const std::vector<std::uint32_t>& from_to, std::size_t k) {
+  std::vector<std::uint64_t> keys;
+  for (std::size_t i = 0; i < from_to.size(); ++i)
+    if (from_to[i] != kNone) keys.push_back(edge_key(static_cast<std::uint32_t>(i / k), from_to[i]));
+  radix_sort(keys, nullptr, 64);
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<Edge> out(keys.size());
+  for (std::size_t j = 0; j < keys.size(); ++j)
+    out[j] = {static_cast<std::uint32_t>(keys[j] >> 32), static_cast<std::uint32_t>(keys[j])};
   return out;
 }
 

@@ -47,5 +47,8 @@ inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
 }
 // Sorts the keys and turns them into edges.
 std::vector<Edge> sorted_edges(std::vector<std::uint64_t> keys);
+// The undirected graph of k neighbours per vertex (from_to[v * k + j], kNone for none):
+// every edge once, sorted.
+std::vector<Edge> undirected_edges(const std::vector<std::uint32_t>& from_to, std::size_t k);
 
 }  // namespace tessera::detail

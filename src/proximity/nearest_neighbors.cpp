@@ -8,21 +8,6 @@
 #include "tessera/predicates.hpp"
 
 namespace tessera {
-namespace {
-
-std::vector<Edge> undirected(const std::vector<std::uint32_t>& from_to, std::size_t k) {
-  std::vector<Edge> out;
-  for (std::size_t i = 0; i < from_to.size(); ++i) {
-    const auto v = static_cast<std::uint32_t>(i / k);
-    const std::uint32_t u = from_to[i];
-    if (u != kNone) out.push_back({std::min(u, v), std::max(u, v)});
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-}  // namespace
 
 std::vector<std::uint32_t> nearest_neighbors(const Delaunay2& dt) {
   const auto xy = dt.points();
@@ -55,7 +40,7 @@ std::vector<std::uint32_t> nearest_neighbors(const Delaunay2& dt) {
   return nearest;
 }
 
-std::vector<Edge> nearest_neighbor_graph(const Delaunay2& dt) { return undirected(nearest_neighbors(dt), 1); }
+std::vector<Edge> nearest_neighbor_graph(const Delaunay2& dt) { return detail::undirected_edges(nearest_neighbors(dt), 1); }
 
 std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay2& dt, std::size_t k) {
   const auto xy = dt.points();
@@ -64,7 +49,7 @@ std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay2& dt, std::size_t 
 }
 
 std::vector<Edge> k_nearest_neighbor_graph(const Delaunay2& dt, std::size_t k) {
-  return k == 0 ? std::vector<Edge>{} : undirected(k_nearest_neighbors(dt, k), k);
+  return k == 0 ? std::vector<Edge>{} : detail::undirected_edges(k_nearest_neighbors(dt, k), k);
 }
 
 }  // namespace tessera

@@ -69,13 +69,7 @@ std::vector<std::uint32_t> nearest_neighbors(const Delaunay3& dt) {
 }
 
 std::vector<Edge> nearest_neighbor_graph(const Delaunay3& dt) {
-  const auto nearest = nearest_neighbors(dt);
-  std::vector<std::uint64_t> keys;
-  for (std::uint32_t v = 0; v < nearest.size(); ++v)
-    if (nearest[v] != kNone) keys.push_back(detail::edge_key(v, nearest[v]));
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  return detail::sorted_edges(std::move(keys));
+  return detail::undirected_edges(nearest_neighbors(dt), 1);
 }
 
 std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay3& dt, std::size_t k) {
@@ -83,13 +77,7 @@ std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay3& dt, std::size_t 
 }
 
 std::vector<Edge> k_nearest_neighbor_graph(const Delaunay3& dt, std::size_t k) {
-  std::vector<std::uint64_t> keys;
-  const auto knn = k_nearest_neighbors(dt, k);
-  for (std::size_t i = 0; i < knn.size(); ++i)
-    if (knn[i] != kNone) keys.push_back(detail::edge_key(static_cast<std::uint32_t>(i / k), knn[i]));
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  return detail::sorted_edges(std::move(keys));
+  return k == 0 ? std::vector<Edge>{} : detail::undirected_edges(k_nearest_neighbors(dt, k), k);
 }
 
 }  // namespace tessera
