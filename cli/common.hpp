@@ -48,6 +48,7 @@ Command add_check(CLI::App& parent);
 Command add_graph(CLI::App& parent);
 Command add_interpolate(CLI::App& parent);
 Command add_quality(CLI::App& parent);
+Command add_empty(CLI::App& parent);
 
 struct InputOptions {
   std::string path;

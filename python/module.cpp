@@ -30,6 +30,7 @@
 
 #include "tessera/delaunay2.hpp"
 #include "tessera/delaunay3.hpp"
+#include "tessera/empty_sphere.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/proximity.hpp"
@@ -1184,18 +1185,36 @@ py::array proximity_graph(const Points& points, const std::string& kind, std::si
   return adopt(std::move(flat), {ssize(edges.size()), 2});
 }
 
-// The largest empty circle centred in the hull of (n, 2) points: (centre, radius, sites).
+// The largest empty circle (or sphere) centred in the hull of (n, 2) (or (n, 3)) points:
+// (centre, radius, sites).
 py::tuple largest_empty_circle(const Points& points) {
-  const auto xy = xy_of(points, "points", Check::points);
-  EmptyCircle c;
-  {
-    py::gil_scoped_release release;
-    c = tessera::largest_empty_circle(Delaunay2(xy));
+  const int d = points.ndim() == 2 ? static_cast<int>(points.shape(1)) : 0;
+  if (d != 2 && d != 3) throw py::value_error("points must have shape (n, 2) or (n, 3), got " + shape_text(points));
+  const auto xyz = coordinates_of(points, "points", Check::points, d);
+  py::list centre, sites;
+  double radius = 0.0;
+  auto result = [&](const double* c, double r, const Index* ids, int count) {
+    for (int k = 0; k < d; ++k) centre.append(c[k]);
+    radius = r;
+    for (int k = 0; k < count; ++k)
+      if (ids[k] != kNone) sites.append(ids[k]);
+  };
+  if (d == 2) {
+    EmptyCircle c;
+    {
+      py::gil_scoped_release release;
+      c = tessera::largest_empty_circle(Delaunay2(xyz));
+    }
+    result(c.centre, c.radius, c.sites, 3);
+  } else {
+    EmptySphere s;
+    {
+      py::gil_scoped_release release;
+      s = tessera::largest_empty_sphere(Delaunay3(xyz));
+    }
+    result(s.centre, s.radius, s.sites, 4);
   }
-  py::list sites;
-  for (const Index s : c.sites)
-    if (s != kNone) sites.append(s);
-  return py::make_tuple(py::make_tuple(c.centre[0], c.centre[1]), c.radius, sites);
+  return py::make_tuple(py::tuple(centre), radius, sites);
 }
 
 }  // namespace tessera::python

@@ -31,6 +31,7 @@ add_library(tessera
   voronoi/largest_empty_circle.cpp
   voronoi/vertex_stars.cpp
   voronoi/voronoi2.cpp
+  voronoi3/largest_empty_sphere.cpp
   interp/interpolate.cpp
   interp/natural_neighbor.cpp
   io/atomic_file.cpp

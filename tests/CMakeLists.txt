@@ -35,6 +35,7 @@ tessera_test(test_delaunay2 delaunay2/test_delaunay2.cpp)
 tessera_test(test_delaunay2_algorithms delaunay2/test_algorithms.cpp)
 tessera_test(test_voronoi2 voronoi/test_voronoi2.cpp)
 tessera_test(test_largest_empty_circle voronoi/test_largest_empty_circle.cpp)
+tessera_test(test_largest_empty_sphere voronoi3/test_largest_empty_sphere.cpp)
 tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
 

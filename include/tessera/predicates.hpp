@@ -200,6 +200,21 @@ int orient2d_circumcentre(const double* p, const double* q, const double* a, con
                           const double* c) noexcept;
 int compare_bisector_crossings(const double* p, const double* q, const double* s, const double* u,
                                const double* w) noexcept;
+// For the largest empty sphere: the sign of orient3d(a, b, c, circumcentre of p, q, r, s);
+// 0 also when p, q, r, s are coplanar (no circumcentre).
+int orient3d_circumcentre(const double* a, const double* b, const double* c, const double* p, const double* q,
+                          const double* r, const double* s) noexcept;
+// The same for many planes and one tetrahedron, whose part of the expression is kept.
+class CircumcentreSide3 {
+public:
+  CircumcentreSide3(const double* p, const double* q, const double* r, const double* s) noexcept;
+  int operator()(const double* a, const double* b, const double* c) const noexcept;
+
+private:
+  const double *p_, *q_, *r_, *s_;
+  int d_sign_;
+  double d_, d_magnitude_, n_[3], n_magnitude_[3];
+};
 
 // Perturbed forms: never zero unless all points are collinear (2D) or coplanar (3D).
 // ia, ib, ... are the points' priorities, normally their vertex ids.

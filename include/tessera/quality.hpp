@@ -59,10 +59,12 @@ double cra_functional(std::span<const double> xy, std::span<const std::uint32_t>
 // Rippa's roughness of the linear interpolant of z (one value per point): sum Area |grad|^2.
 double roughness(std::span<const double> xy, std::span<const std::uint32_t> triangles, std::span<const double> z);
 
-// In space: the largest smallest-enclosing-sphere radius of the tetrahedra (4 point indices
-// each into xyz, x0, y0, z0, x1, ...), the measure the Delaunay tetrahedralization minimises
-// (Rajan; seed 001). Throws InputError for an index out of range.
-double max_enclosing_radius(std::span<const double> xyz, std::span<const std::uint32_t> tetrahedra);
+// In d dimensions (1 to 12; by default 3): the largest smallest-enclosing-ball radius of the
+// simplices (d + 1 point indices each into the coordinates, d per point: x0, y0, z0, x1, ...),
+// the measure the Delaunay triangulation minimises in every dimension (Rajan; seed 001).
+// Throws InputError for an index out of range or another dimension.
+double max_enclosing_radius(std::span<const double> coordinates, std::span<const std::uint32_t> simplices,
+                            int dimension = 3);
 
 // Lexicographic comparison of two sequences: -1 if a comes first, 0 if equal, +1 after;
 // values closer than `tolerance` (relative) count as equal.

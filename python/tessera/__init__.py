@@ -588,6 +588,7 @@ def proximity_graph(points, kind="emst", k=6):
 def largest_empty_circle(points):
     """The largest circle with no point inside whose centre lies in the convex hull of (n, 2)
     points: (centre, radius, sites), sites being the indices of the points on the circle that
-    define it (three, or two when the centre is on the hull boundary)."""
+    define it (three, or two when the centre is on the hull boundary). For (n, 3) points, the
+    largest empty sphere centred in the hull (four sites inside, two or three on the boundary)."""
     centre, radius, sites = _tessera.largest_empty_circle(np.ascontiguousarray(points, dtype=np.float64))
     return np.array(centre), radius, list(sites)

@@ -41,6 +41,22 @@ def test_grid_ties_and_largest_empty_circle():
     assert len(sites) == 2
 
 
+def test_largest_empty_sphere():
+    # The cube's corners: the sphere through all eight, centred in the middle.
+    cube = np.array([(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=float)
+    centre, radius, sites = tessera.largest_empty_circle(cube)
+    assert np.allclose(centre, 0.5, atol=1e-15) and radius == pytest.approx(np.sqrt(0.75), rel=1e-14)
+    assert len(sites) == 4
+    rng = np.random.default_rng(3)
+    points = rng.random((500, 3))
+    centre, radius, sites = tessera.largest_empty_circle(points)
+    distances = np.linalg.norm(points - centre, axis=1)
+    assert distances.min() == pytest.approx(radius, rel=1e-12)
+    assert np.allclose(distances[sites], radius, rtol=1e-9)
+    with pytest.raises(ValueError, match="shape"):
+        tessera.largest_empty_circle(np.zeros((3, 4)))
+
+
 def test_errors():
     with pytest.raises(ValueError, match="kind"):
         tessera.proximity_graph(np.random.default_rng(0).random((10, 2)), "mst")

@@ -1,5 +1,8 @@
 // Exact fallbacks of the 2D and 3D predicates, their symbolic perturbations, and the 2D/3D
 // power tests. All go through the determinant engine of determinant.hpp.
+#include <array>
+#include <cmath>
+
 #include "determinant.hpp"
 #include "tessera/predicates.hpp"
 
@@ -385,6 +388,82 @@ int compare_bisector_crossings(const double* p, const double* q, const double* s
   const int shift = detail::scaling_exponent(pts, 5, 2, nullptr, 4);  // N D: degree 4
   return expression([shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); })
       .sign();
+}
+
+namespace {
+
+// 2 D (n . (a - p)) - n . N, where the circumcentre of p, q, r, s is p + N / (2 D) with
+// D = (q - p) . ((r - p) x (s - p)) and n = (b - a) x (c - a): orient3d(a, b, c, centre) is
+// n . (a - centre) = this / (2 D).
+template <class Number, class Diff>
+Number sphere_centre_side(const double* a, const double* b, const double* c, const double* p, const double* q,
+                          const double* r, const double* s, Diff&& diff) {
+  const Number qx = diff(q[0], p[0]), qy = diff(q[1], p[1]), qz = diff(q[2], p[2]);
+  const Number rx = diff(r[0], p[0]), ry = diff(r[1], p[1]), rz = diff(r[2], p[2]);
+  const Number sx = diff(s[0], p[0]), sy = diff(s[1], p[1]), sz = diff(s[2], p[2]);
+  const Number q2 = qx * qx + qy * qy + qz * qz, r2 = rx * rx + ry * ry + rz * rz, s2 = sx * sx + sy * sy + sz * sz;
+  const Number rs_x = ry * sz - rz * sy, rs_y = rz * sx - rx * sz, rs_z = rx * sy - ry * sx;
+  const Number sq_x = sy * qz - sz * qy, sq_y = sz * qx - sx * qz, sq_z = sx * qy - sy * qx;
+  const Number qr_x = qy * rz - qz * ry, qr_y = qz * rx - qx * rz, qr_z = qx * ry - qy * rx;
+  const Number d = qx * rs_x + qy * rs_y + qz * rs_z;
+  const Number nx = q2 * rs_x + r2 * sq_x + s2 * qr_x, ny = q2 * rs_y + r2 * sq_y + s2 * qr_y,
+               nz = q2 * rs_z + r2 * sq_z + s2 * qr_z;
+  const Number ux = diff(b[0], a[0]), uy = diff(b[1], a[1]), uz = diff(b[2], a[2]);
+  const Number vx = diff(c[0], a[0]), vy = diff(c[1], a[1]), vz = diff(c[2], a[2]);
+  const Number mx = uy * vz - uz * vy, my = uz * vx - ux * vz, mz = ux * vy - uy * vx;
+  const Number ax = diff(a[0], p[0]), ay = diff(a[1], p[1]), az = diff(a[2], p[2]);
+  return d * (mx * ax + my * ay + mz * az) * 2.0 - (mx * nx + my * ny + mz * nz);
+}
+
+}  // namespace
+
+CircumcentreSide3::CircumcentreSide3(const double* p, const double* q, const double* r, const double* s) noexcept
+    : p_(p), q_(q), r_(r), s_(s), d_sign_(-orient3d(p, q, r, s)) {
+  // The tetrahedron's part of sphere_centre_side in double, and over magnitudes (every
+  // subtraction an addition), which bounds its rounding together with the plane's part.
+  const auto tetrahedron = [&](auto&& diff, auto&& minus) {
+    const double qx = diff(q[0], p[0]), qy = diff(q[1], p[1]), qz = diff(q[2], p[2]);
+    const double rx = diff(r[0], p[0]), ry = diff(r[1], p[1]), rz = diff(r[2], p[2]);
+    const double sx = diff(s[0], p[0]), sy = diff(s[1], p[1]), sz = diff(s[2], p[2]);
+    const double q2 = qx * qx + qy * qy + qz * qz, r2 = rx * rx + ry * ry + rz * rz, s2 = sx * sx + sy * sy + sz * sz;
+    const double rs_x = minus(ry * sz, rz * sy), rs_y = minus(rz * sx, rx * sz), rs_z = minus(rx * sy, ry * sx);
+    const double sq_x = minus(sy * qz, sz * qy), sq_y = minus(sz * qx, sx * qz), sq_z = minus(sx * qy, sy * qx);
+    const double qr_x = minus(qy * rz, qz * ry), qr_y = minus(qz * rx, qx * rz), qr_z = minus(qx * ry, qy * rx);
+    return std::array<double, 4>{qx * rs_x + qy * rs_y + qz * rs_z, q2 * rs_x + r2 * sq_x + s2 * qr_x,
+                                 q2 * rs_y + r2 * sq_y + s2 * qr_y, q2 * rs_z + r2 * sq_z + s2 * qr_z};
+  };
+  const auto value = tetrahedron([](double x, double y) { return x - y; }, [](double x, double y) { return x - y; });
+  const auto magnitude =
+      tetrahedron([](double x, double y) { return std::abs(x - y); }, [](double x, double y) { return x + y; });
+  d_ = value[0];
+  d_magnitude_ = magnitude[0];
+  for (int k = 0; k < 3; ++k) n_[k] = value[k + 1], n_magnitude_[k] = magnitude[k + 1];
+}
+
+int CircumcentreSide3::operator()(const double* a, const double* b, const double* c) const noexcept {
+  if (d_sign_ == 0) return 0;
+  const double* p = p_;
+  const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+  const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+  const double mx = uy * vz - uz * vy, my = uz * vx - ux * vz, mz = ux * vy - uy * vx;
+  const double ax = a[0] - p[0], ay = a[1] - p[1], az = a[2] - p[2];
+  const double value = d_ * (mx * ax + my * ay + mz * az) * 2.0 - (mx * n_[0] + my * n_[1] + mz * n_[2]);
+  const double aux = std::abs(ux), auy = std::abs(uy), auz = std::abs(uz);
+  const double avx = std::abs(vx), avy = std::abs(vy), avz = std::abs(vz);
+  const double amx = auy * avz + auz * avy, amy = auz * avx + aux * avz, amz = aux * avy + auy * avx;
+  const double magnitude = d_magnitude_ * (amx * std::abs(ax) + amy * std::abs(ay) + amz * std::abs(az)) * 2.0 +
+                           (amx * n_magnitude_[0] + amy * n_magnitude_[1] + amz * n_magnitude_[2]);
+  const double bound = 64.0 * detail::kUnitRoundoff * magnitude + detail::kUnderflowGuard;
+  if (std::abs(value) > bound) return detail::sign_of(value) * d_sign_;
+  const double* pts[] = {a, b, c, p_, q_, r_, s_};
+  const int shift = detail::scaling_exponent(pts, 7, 3, nullptr, 6);
+  const auto exact = [shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); };
+  return sphere_centre_side<Expansion>(a, b, c, p_, q_, r_, s_, exact).sign() * d_sign_;
+}
+
+int orient3d_circumcentre(const double* a, const double* b, const double* c, const double* p, const double* q,
+                          const double* r, const double* s) noexcept {
+  return CircumcentreSide3(p, q, r, s)(a, b, c);
 }
 
 int dot_sign2d(const double* a, const double* b, const double* c, const double* d) noexcept {

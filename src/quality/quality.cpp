@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "tessera/delaunay2.hpp"
 #include "tessera/error.hpp"
@@ -159,88 +160,113 @@ double roughness(std::span<const double> xy, std::span<const std::uint32_t> tria
 
 namespace {
 
-// The smallest sphere enclosing points p[0..k) (k <= 4), relative coordinates about unit
-// size: the smallest of the spheres through 2, 3 or 4 of them (diametral, equatorial, or
-// circumscribed) that holds all of them.
-double smallest_enclosing_radius(const std::array<std::array<double, 3>, 4>& p) {
-  auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  };
-  auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-  auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  };
-  double best = INFINITY;
-  auto consider = [&](const std::array<double, 3>& centre, double radius) {
-    for (const auto& q : p) {
-      const auto d = sub(q, centre);
-      if (std::sqrt(dot(d, d)) > radius * (1 + 1e-12)) return;
+// The smallest ball enclosing k <= 13 points in d dimensions (relative coordinates of about
+// unit size, point i at p[d*i ..]): the smallest of the balls through some of them, centred
+// in their affine hull, that holds all of them. That ball is the circumscribed ball of its
+// support (the points on its boundary, whose hull holds its centre), so trying every subset
+// finds it; subsets that are affinely dependent have no such ball and are skipped.
+class EnclosingBall {
+public:
+  EnclosingBall(int dimension, int points) : d_(dimension), k_(points) {}
+
+  double radius(const double* p) {
+    double best = INFINITY;
+    for (unsigned subset = 1; subset < (1u << k_); ++subset) {
+      if ((subset & (subset - 1)) == 0) continue;  // one point
+      members_.clear();
+      for (int i = 0; i < k_; ++i)
+        if (subset >> i & 1) members_.push_back(i);
+      if (!circumcentre(p)) continue;
+      double r2 = 0;
+      for (int k = 0; k < d_; ++k) r2 += (centre_[k] - p[d_ * members_[0] + k]) * (centre_[k] - p[d_ * members_[0] + k]);
+      const double r = std::sqrt(r2);
+      if (!(r < best)) continue;
+      bool holds = true;
+      for (int i = 0; i < k_ && holds; ++i) {
+        double q2 = 0;
+        for (int k = 0; k < d_; ++k) q2 += (centre_[k] - p[d_ * i + k]) * (centre_[k] - p[d_ * i + k]);
+        holds = std::sqrt(q2) <= r * (1 + 1e-12);
+      }
+      if (holds) best = r;
     }
-    best = std::min(best, radius);
-  };
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const std::array<double, 3> m = {(p[i][0] + p[j][0]) / 2, (p[i][1] + p[j][1]) / 2, (p[i][2] + p[j][2]) / 2};
-      const auto d = sub(p[i], m);
-      consider(m, std::sqrt(dot(d, d)));
-    }
-  for (int skip = 0; skip < 4; ++skip) {
-    // The circumcircle of the other three: a + (|u|^2 (v x n) + |v|^2 (n x u)) / (2 |n|^2), n = u x v.
-    int k[3], m = 0;
-    for (int i = 0; i < 4; ++i)
-      if (i != skip) k[m++] = i;
-    const auto u = sub(p[k[1]], p[k[0]]), v = sub(p[k[2]], p[k[0]]);
-    const auto n = cross(u, v);
-    const double n2 = dot(n, n);
-    if (n2 == 0) continue;
-    const auto a = cross(v, n), b = cross(n, u);
-    const double uu = dot(u, u), vv = dot(v, v);
-    const std::array<double, 3> c = {p[k[0]][0] + (uu * a[0] + vv * b[0]) / (2 * n2),
-                                     p[k[0]][1] + (uu * a[1] + vv * b[1]) / (2 * n2),
-                                     p[k[0]][2] + (uu * a[2] + vv * b[2]) / (2 * n2)};
-    const auto r = sub(p[k[0]], c);
-    consider(c, std::sqrt(dot(r, r)));
+    return best;
   }
-  {
-    // The circumsphere: solve 2 [u v w]^T x = (|u|^2, |v|^2, |w|^2) by Cramer's rule.
-    const auto u = sub(p[1], p[0]), v = sub(p[2], p[0]), w = sub(p[3], p[0]);
-    const double det = dot(u, cross(v, w));
-    if (det != 0) {
-      const auto vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
-      const double uu = dot(u, u), vv = dot(v, v), ww = dot(w, w);
-      const std::array<double, 3> x = {(uu * vw[0] + vv * wu[0] + ww * uv[0]) / (2 * det),
-                                       (uu * vw[1] + vv * wu[1] + ww * uv[1]) / (2 * det),
-                                       (uu * vw[2] + vv * wu[2] + ww * uv[2]) / (2 * det)};
-      consider({p[0][0] + x[0], p[0][1] + x[1], p[0][2] + x[2]}, std::sqrt(dot(x, x)));
+
+private:
+  // The centre of the members' circumscribed ball in their affine hull:
+  // p0 + sum_j x_j (p_j - p0) with G x = diag(G) / 2, G the Gram matrix of the p_j - p0.
+  bool circumcentre(const double* p) {
+    const int m = static_cast<int>(members_.size()) - 1;
+    const double* o = p + d_ * members_[0];
+    edges_.assign(static_cast<std::size_t>(m * d_), 0.0);
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < d_; ++k) edges_[j * d_ + k] = p[d_ * members_[j + 1] + k] - o[k];
+    gram_.assign(static_cast<std::size_t>(m * (m + 1)), 0.0);  // m rows, right-hand side last
+    double largest = 0;
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < m; ++j) {
+        double g = 0;
+        for (int k = 0; k < d_; ++k) g += edges_[i * d_ + k] * edges_[j * d_ + k];
+        gram_[i * (m + 1) + j] = g;
+      }
+      gram_[i * (m + 1) + m] = 0.5 * gram_[i * (m + 1) + i];
+      largest = std::max(largest, gram_[i * (m + 1) + i]);
     }
+    // Gaussian elimination with partial pivoting; a tiny pivot means affinely dependent.
+    for (int c = 0; c < m; ++c) {
+      int pivot = c;
+      for (int r = c + 1; r < m; ++r)
+        if (std::abs(gram_[r * (m + 1) + c]) > std::abs(gram_[pivot * (m + 1) + c])) pivot = r;
+      if (!(std::abs(gram_[pivot * (m + 1) + c]) > 1e-13 * largest)) return false;
+      for (int k = 0; k <= m; ++k) std::swap(gram_[c * (m + 1) + k], gram_[pivot * (m + 1) + k]);
+      for (int r = c + 1; r < m; ++r) {
+        const double f = gram_[r * (m + 1) + c] / gram_[c * (m + 1) + c];
+        for (int k = c; k <= m; ++k) gram_[r * (m + 1) + k] -= f * gram_[c * (m + 1) + k];
+      }
+    }
+    centre_.assign(o, o + d_);
+    for (int c = m - 1; c >= 0; --c) {
+      double x = gram_[c * (m + 1) + m];
+      for (int k = c + 1; k < m; ++k) x -= gram_[c * (m + 1) + k] * gram_[k * (m + 1) + m];
+      x /= gram_[c * (m + 1) + c];
+      gram_[c * (m + 1) + m] = x;
+      for (int k = 0; k < d_; ++k) centre_[k] += x * edges_[c * d_ + k];
+    }
+    return true;
   }
-  return best;
-}
+
+  int d_, k_;
+  std::vector<int> members_;
+  std::vector<double> edges_, gram_, centre_;
+};
 
 }  // namespace
 
-double max_enclosing_radius(std::span<const double> xyz, std::span<const std::uint32_t> tetrahedra) {
-  const std::size_t n = xyz.size() / 3;
+double max_enclosing_radius(std::span<const double> coordinates, std::span<const std::uint32_t> simplices, int dimension) {
+  if (dimension < 1 || dimension > 12)
+    throw InputError("max_enclosing_radius: the dimension must be 1 to 12, not " + std::to_string(dimension));
+  const auto d = static_cast<std::size_t>(dimension);
+  const std::size_t n = coordinates.size() / d, k = d + 1;
+  EnclosingBall ball(dimension, dimension + 1);
+  std::vector<double> p(k * d);
   double largest = 0.0;
-  for (std::size_t t = 0; t + 3 < tetrahedra.size(); t += 4) {
-    for (int i = 0; i < 4; ++i)
-      if (tetrahedra[t + i] >= n)
-        throw InputError("tetrahedron " + std::to_string(t / 4) + ": vertex " + std::to_string(tetrahedra[t + i]) +
+  for (std::size_t t = 0; t + d < simplices.size(); t += k) {
+    for (std::size_t i = 0; i < k; ++i)
+      if (simplices[t + i] >= n)
+        throw InputError("simplex " + std::to_string(t / k) + ": vertex " + std::to_string(simplices[t + i]) +
                          " is not one of the " + std::to_string(n) + " points");
     // Relative to the first corner, scaled by a power of two to about unit size.
-    const double* o = &xyz[3 * std::size_t{tetrahedra[t]}];
+    const double* o = &coordinates[d * simplices[t]];
     double extent = 0.0;
-    std::array<std::array<double, 3>, 4> p{};
-    for (int i = 0; i < 4; ++i)
-      for (int k = 0; k < 3; ++k) {
-        p[i][k] = xyz[3 * std::size_t{tetrahedra[t + i]} + k] - o[k];
-        extent = std::max(extent, std::abs(p[i][k]));
+    for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t c = 0; c < d; ++c) {
+        p[i * d + c] = coordinates[d * simplices[t + i] + c] - o[c];
+        extent = std::max(extent, std::abs(p[i * d + c]));
       }
     if (extent == 0) continue;
     const int shift = -std::ilogb(extent);
-    for (auto& q : p)
-      for (double& x : q) x = std::ldexp(x, shift);
-    largest = std::max(largest, std::ldexp(smallest_enclosing_radius(p), -shift));
+    for (double& x : p) x = std::ldexp(x, shift);
+    largest = std::max(largest, std::ldexp(ball.radius(p.data()), -shift));
   }
   return largest;
 }

@@ -71,7 +71,7 @@ protected:
 };
 
 TEST_F(Cli, HelpOnEverySubcommandListsTheExitCodes) {
-  for (const char* sub : {"", "delaunay ", "voronoi ", "graph ", "interpolate ", "quality ", "check "}) {
+  for (const char* sub : {"", "delaunay ", "voronoi ", "graph ", "interpolate ", "quality ", "check ", "empty "}) {
     EXPECT_EQ(run(std::string(sub) + "--help"), 0) << sub;
     EXPECT_NE(out_.find("Exit status"), std::string::npos) << sub;
     EXPECT_NE(out_.find("3  input error"), std::string::npos) << sub;
@@ -384,6 +384,22 @@ TEST_F(Cli, OutputErrorsExit4AndKeepOldFiles) {
   fs::create_directories(path("out/adir.svg"));
   EXPECT_EQ(run("delaunay " + kStair + " -o " + path("out/adir.svg")), 4);
   EXPECT_EQ(outputs(), std::vector<std::string>{"adir.svg"});
+}
+
+TEST_F(Cli, EmptyCircleAndSphere) {
+  // The unit square's centre (2D), and the unit cube's (3D); ids as numbered in the input.
+  const std::string square = write("square.xy", "0 0\n1 0\n1 1\n0 1\n");
+  ASSERT_EQ(run("empty " + square + " --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"centre\": [0.5, 0.5]"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"dimension\": 2"), std::string::npos) << out_;
+  std::string cube;
+  for (int i = 0; i < 8; ++i) cube += std::to_string(i & 1) + " " + std::to_string(i >> 1 & 1) + " " + std::to_string(i >> 2) + "\n";
+  ASSERT_EQ(run("empty " + write("cube.xyz", cube)), 0) << err_;
+  EXPECT_NE(out_.find("centre: [0.5, 0.5, 0.5]"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("radius: 0.8660254037844"), std::string::npos) << out_;
+  ASSERT_EQ(run("empty " + path("cube.xyz") + " --tin"), 0) << err_;
+  EXPECT_NE(out_.find("dimension: 2"), std::string::npos) << out_;
+  EXPECT_EQ(run("empty " + write("bad.xy", "0 0\n1 nan\n")), 3);
 }
 
 }  // namespace

@@ -243,5 +243,61 @@ TEST(Predicates, CircumcentreSideAndBisectorCrossingsAreExact) {
   EXPECT_GT(zeros, 100);
 }
 
+// The largest empty sphere's predicate against GMP: the side of a tetrahedron's
+// circumcentre relative to a plane, on small integer points (many zeros) at three scales.
+TEST(Predicates, SphereCentreSideIsExact) {
+  Random rng(12);
+  int checked = 0, zeros = 0;
+  auto r = [](double x) { return mpq_class(x); };
+  for (int t = 0; t < 20000; ++t) {
+    const double scale = t % 3 == 0 ? 0x1p-300 : t % 3 == 1 ? 1.0 : 0x1p300;
+    double pt[7][3];
+    for (auto& q : pt)
+      for (double& x : q) x = rng.integer(-2, 2) * scale;
+    if (t % 2)
+      for (auto& q : pt)
+        for (double& x : q)
+          if (x != 0) x = move_ulps(x, rng.integer(-1, 1));
+    const double *a = pt[0], *b = pt[1], *c = pt[2], *p = pt[3], *q = pt[4], *rr = pt[5], *s = pt[6];
+    mpq_class u[3][3];  // q - p, r - p, s - p
+    for (int k = 0; k < 3; ++k) {
+      u[0][k] = r(q[k]) - r(p[k]);
+      u[1][k] = r(rr[k]) - r(p[k]);
+      u[2][k] = r(s[k]) - r(p[k]);
+    }
+    auto cross = [](const mpq_class* x, const mpq_class* y, int k) -> mpq_class {
+      return x[(k + 1) % 3] * y[(k + 2) % 3] - x[(k + 2) % 3] * y[(k + 1) % 3];
+    };
+    mpq_class d = 0;
+    for (int k = 0; k < 3; ++k) d += u[0][k] * cross(u[1], u[2], k);
+    if (sgn(d) == 0) {
+      ASSERT_EQ(orient3d_circumcentre(a, b, c, p, q, rr, s), 0) << t;
+      continue;
+    }
+    mpq_class len[3];
+    for (int i = 0; i < 3; ++i) len[i] = u[i][0] * u[i][0] + u[i][1] * u[i][1] + u[i][2] * u[i][2];
+    mpq_class centre[3];
+    for (int k = 0; k < 3; ++k) {
+      const mpq_class n = len[0] * cross(u[1], u[2], k) + len[1] * cross(u[2], u[0], k) + len[2] * cross(u[0], u[1], k);
+      centre[k] = r(p[k]) + n / (2 * d);
+    }
+    // orient3d(a, b, c, centre) = det[a - centre; b - centre; c - centre].
+    mpq_class m[3][3];
+    for (int k = 0; k < 3; ++k) {
+      m[0][k] = r(a[k]) - centre[k];
+      m[1][k] = r(b[k]) - centre[k];
+      m[2][k] = r(c[k]) - centre[k];
+    }
+    mpq_class det = 0;
+    for (int k = 0; k < 3; ++k) det += m[0][k] * cross(m[1], m[2], k);
+    const int expected = sgn(det);
+    ASSERT_EQ(orient3d_circumcentre(a, b, c, p, q, rr, s), expected) << t;
+    zeros += expected == 0;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5000);
+  EXPECT_GT(zeros, 100);
+}
+
 }  // namespace
 }  // namespace tessera::test

@@ -127,5 +127,52 @@ TEST(Quality, KnownShapes) {
   EXPECT_EQ(compare_lexicographic(std::vector<double>{1, 2}, std::vector<double>{1, 2 + 1e-15}), 0);
 }
 
+// In d dimensions: the corner simplex {0, e1, ..., ed} needs the ball around its face
+// e1 ... ed (radius sqrt((d - 1) / d), which holds 0); a needle needs the ball on its long
+// edge; the same at 1e200; and in 2D and 3D the same as the dedicated measures.
+TEST(Quality, MaxEnclosingRadiusInDDimensions) {
+  for (int d = 2; d <= 8; ++d) {
+    std::vector<double> corner(static_cast<std::size_t>(d * (d + 1)), 0.0);
+    std::vector<std::uint32_t> simplex;
+    for (int i = 0; i <= d; ++i) simplex.push_back(static_cast<std::uint32_t>(i));
+    for (int i = 1; i <= d; ++i) corner[static_cast<std::size_t>(i * d + i - 1)] = 1.0;
+    EXPECT_NEAR(max_enclosing_radius(corner, simplex, d), std::sqrt((d - 1.0) / d), 1e-14) << d;
+    std::vector<double> needle(static_cast<std::size_t>(d * (d + 1)), 0.0);
+    needle[static_cast<std::size_t>(d)] = 10.0;  // point 1 at 10 e1; the others near 5 e1
+    for (int i = 2; i <= d; ++i) {
+      needle[static_cast<std::size_t>(i * d)] = 5.0;
+      needle[static_cast<std::size_t>(i * d + i - 1)] = 0.1;
+    }
+    EXPECT_NEAR(max_enclosing_radius(needle, simplex, d), 5.0, 1e-14) << d;
+    for (double& v : needle) v *= 1e200;
+    EXPECT_NEAR(max_enclosing_radius(needle, simplex, d) / 1e200, 5.0, 1e-13) << d;
+  }
+  Random rng(5);
+  std::vector<double> xy, xyz;
+  for (int i = 0; i < 300; ++i) xy.push_back(rng.uniform());
+  for (int i = 0; i < 300; ++i) xyz.push_back(rng.uniform());
+  const Delaunay2 dt(xy);
+  EXPECT_NEAR(max_enclosing_radius(xy, dt.triangles(), 2), triangulation_quality(dt).max_enclosing_radius, 1e-14);
+  // 3D: every tetrahedron of 100 random points against its circumsphere or a smaller sphere
+  // through 2 or 3 of its corners (the enclosing radius never exceeds the circumradius).
+  std::vector<std::uint32_t> tets;
+  for (std::uint32_t i = 0; i + 3 < 100; i += 4) tets.insert(tets.end(), {i, i + 1, i + 2, i + 3});
+  for (std::size_t t = 0; t < tets.size(); t += 4) {
+    const std::span<const std::uint32_t> one(&tets[t], 4);
+    const double r = max_enclosing_radius(xyz, one);
+    double longest = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const double* a = &xyz[3 * std::size_t{one[i]}];
+        const double* b = &xyz[3 * std::size_t{one[j]}];
+        longest = std::max(longest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+      }
+    EXPECT_GE(r, longest / 2 * (1 - 1e-14));  // at least half the longest edge
+    EXPECT_LE(r, longest / std::sqrt(8.0 / 3.0) * (1 + 1e-12) + 1e-300);  // Jung's theorem in 3D
+  }
+  EXPECT_THROW(max_enclosing_radius(xy, dt.triangles(), 13), InputError);
+  EXPECT_THROW(max_enclosing_radius(xy, dt.triangles(), 0), InputError);
+}
+
 }  // namespace
 }  // namespace tessera::test
