@@ -1,6 +1,8 @@
 // tessera delaunay INPUT [-o OUT]... : the Delaunay triangulation of the points of INPUT.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <thread>
 
 #include "common.hpp"
 #include "tessera/delaunay2.hpp"
@@ -14,6 +16,7 @@ struct DelaunayOptions {
   OutputOptions output;
   std::string stats;
   std::uint64_t seed = 0;
+  unsigned threads = 0;  // 3D: 0 = one per core
   std::string algorithm = "incremental";
   bool tin = false;  // x y z input: triangulate by x and y, keep z (a TIN)
 };
@@ -29,7 +32,7 @@ int run_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& for
   if (o.algorithm != "incremental") throw UsageError("--algorithm applies to 2D points (3D: incremental only)");
   progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
   const Stopwatch build_clock;
-  const Delaunay3 dt(points.coordinates, Delaunay3Options{o.seed});
+  const Delaunay3 dt(points.coordinates, Delaunay3Options{.seed = o.seed, .threads = o.threads});
   const double build_ms = build_clock.ms();
   const Stopwatch write_clock;
   for (std::size_t k = 0; k < o.output.paths.size(); ++k) {
@@ -45,6 +48,7 @@ int run_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& for
       .add("vertices", dt.vertex_count()).add("duplicates", points.size() - dt.vertex_count())
       .add("tetrahedra", dt.tetrahedron_count()).add("hull_triangles", dt.dimension() == 3 ? dt.hull().size() / 3 : 0)
       .add("triangles", dt.triangle_count()).add("dimension", dt.dimension()).add("input_dimension", 3)
+      .add("threads", static_cast<std::size_t>(o.threads != 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency())))
       .add_ms("read_ms", read_ms).add_ms("build_ms", build_ms).add_ms("write_ms", write_ms).add("outputs", o.output.paths);
   stats.print(o.stats, o.output.paths);
   return exit_ok;
@@ -114,6 +118,9 @@ Command add_delaunay(CLI::App& parent) {
   add_output_options(*app, options->output, "the triangulation");
   add_stats_option(*app, options->stats);
   app->add_option("--seed", options->seed, "Seed of the randomised insertion order (the result is the same)");
+  app->add_option("--threads", options->threads,
+                  "x y z input: threads for the tetrahedralization (default: one per core; the result is the same)")
+      ->check(CLI::Range(1, 63));
   app->add_flag("--tin", options->tin, "x y z input: triangulate by x and y and keep z as heights (a TIN) instead of "
                                        "tetrahedralizing");
   app->add_option("--algorithm", options->algorithm,

@@ -16,6 +16,7 @@ add_library(tessera
   delaunay2/validate.cpp
   delaunay3/delaunay3.cpp
   delaunay3/insert.cpp
+  delaunay3/parallel.cpp
   delaunay3/locate.cpp
   delaunay3/validate.cpp
   proximity/delaunay_graph.cpp
@@ -59,6 +60,9 @@ target_link_libraries(tessera PRIVATE $<BUILD_INTERFACE:tessera_options>)
 # libpng (Debian libpng-dev) writes the raster pictures (io/write_raster.cpp).
 find_package(PNG REQUIRED)
 target_link_libraries(tessera PRIVATE PNG::PNG)
+# OpenMP (GCC's libgomp) runs the parallel rounds of the 3D build (delaunay3/parallel.cpp).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(tessera PRIVATE OpenMP::OpenMP_CXX)
 set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Expansion arithmetic relies on every a*b+c being rounded twice: a fused multiply-add
 # would silently break two_sum / two_product (DESIGN.md, "The exact kernel").

@@ -58,6 +58,9 @@ struct Location3 {
 
 struct Delaunay3Options {
   std::uint64_t seed = 0;  // for the biased randomised insertion order
+  // Threads for the construction; 0: one per core (std::thread::hardware_concurrency),
+  // at most 63. The result is the same whatever the count: the triangulation is unique.
+  unsigned threads = 0;
 };
 
 class Delaunay3 {

@@ -4,6 +4,7 @@
 // triangles to the point keeps the triangulation Delaunay).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -15,7 +16,12 @@
 namespace tessera {
 
 // The builder works on explicit state (the target's arrays and its own scratch), so that
-// several of them can later work on one triangulation.
+// several of them can work on one triangulation: the parallel build runs one per thread
+// (parallel.cpp). A concurrent builder owns every cell it reads or writes: it acquires each
+// one (an atomic byte per cell naming its owner) before reading it, and an insertion that
+// meets a cell another thread holds gives back what it took and is retried later. Before
+// the point of no return (the first write) it holds the walk's cells, the cavity, and the
+// cells around it, so no other thread can see a half-made change.
 //
 // Bulk construction numbers vertices in insertion order, with their coordinates copied in
 // that order: consecutive insertions then touch neighbouring memory, which is what makes a
@@ -34,11 +40,13 @@ struct Delaunay3Builder {
                    std::span<const std::uint32_t> insertion_order);
   // Dynamic use on an existing triangulation of dimension 2 or 3.
   explicit Delaunay3Builder(Delaunay3& target);
+  // A concurrent worker beside `main` (sharing its coordinates), tagged 1..63.
+  Delaunay3Builder(Delaunay3Builder& main, std::uint8_t tag);
 
   // Fills dt's cells, numbered by insertion rank. `first` holds the positions in the
   // insertion order of an affinely independent start (three in dimension 2). The copy of
   // the coordinates is released at the end.
-  void build(std::span<const std::uint32_t> first);
+  void build(std::span<const std::uint32_t> first, unsigned threads = 1);
   // Then back to input indices, with the insertion order (the caller may free it during
   // the build and compute it again: peak memory), whose storage becomes vertex_of_input.
   void renumber(std::vector<std::uint32_t>& insertion_order);
@@ -69,7 +77,16 @@ struct Delaunay3Builder {
     return insphere_sos(point(c[0]), point(c[1]), point(c[2]), point(c[3]), p) > 0;
   }
   // Inserts vertex v; returns a cell incident to it (the next walk's start).
-  std::uint32_t insert(std::uint32_t v, std::uint32_t hint);
+  std::uint32_t insert(std::uint32_t v, std::uint32_t hint) { return insert_impl<false>(v, hint); }
+  // The same for a concurrent worker: kNone when a cell was held by another thread (then
+  // nothing was changed and v is to be inserted later).
+  std::uint32_t insert_concurrent(std::uint32_t v, std::uint32_t hint) { return insert_impl<true>(v, hint); }
+  template <bool Concurrent>
+  std::uint32_t insert_impl(std::uint32_t v, std::uint32_t hint);
+  // Inserts the points of ranks [begin, end) with `threads` workers (parallel.cpp); rounds
+  // smaller than this go one by one.
+  static constexpr std::uint32_t kParallelRound = 8192;
+  std::uint32_t insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads, std::uint32_t hint);
 
   std::uint32_t new_cell();
   void link(std::uint32_t h, std::uint32_t g) {
@@ -81,6 +98,53 @@ struct Delaunay3Builder {
   void merge_duplicate(std::uint32_t v, std::uint32_t w);
 
   Delaunay3& dt;
+  // Concurrent workers: the owner bytes (owner tag in the low 6 bits, the cavity marks in
+  // the top 2 while owned), this worker's tag, the cells it holds, its own free cells (kept
+  // owned, so that nobody else walks into them), and the cells it may take from the shared
+  // reserve [*next_cell_, cell_limit_).
+  std::atomic<std::uint8_t>* owner_ = nullptr;
+  std::uint8_t tag_ = 0;
+  std::vector<std::uint32_t> held_, own_free_;
+  std::atomic<std::size_t>* next_cell_ = nullptr;
+  std::size_t cell_limit_ = 0;
+  static constexpr std::size_t kChunk = 1024;
+  // The worker's slab, lo <= x < hi: cells with all four vertices in it stay held from the
+  // first touch to the end of the round (no other worker's points are near them), so the
+  // worker takes them without a locked instruction after the first time.
+  double slab_lo_ = 0.0, slab_hi_ = 0.0;
+  bool in_slab(const std::uint32_t* c) const {
+    for (int i = 0; i < 4; ++i) {
+      if (c[i] >= kApex) return false;
+      const double x = point(c[i])[0];
+      if (!(x >= slab_lo_ && x < slab_hi_)) return false;
+    }
+    return true;
+  }
+  std::size_t chunk_next_ = 0, chunk_end_ = 0;  // the run of reserve cells being used
+  std::size_t stable_cells_ = 0;  // cells made before the round: safe to try as starts
+  bool worker_ = false;
+  bool acquire(std::uint32_t t) {
+    // A plain load first: most calls meet a cell this worker holds already, and a locked
+    // instruction would wait for every load in flight.
+    std::uint8_t expected = owner_[t].load(std::memory_order_relaxed);
+    if (expected != 0) return (expected & 63) == tag_;
+    if (owner_[t].compare_exchange_strong(expected, tag_, std::memory_order_acquire)) {
+      held_.push_back(t);
+      return true;
+    }
+    return (expected & 63) == tag_;
+  }
+  void release_held() {
+    for (const std::uint32_t t : held_) owner_[t].store(0, std::memory_order_release);
+    held_.clear();
+  }
+  // Gives up an insertion during its cavity search: the marks go (also on cells kept from
+  // earlier insertions), then what it took.
+  void abandon() {
+    for (const std::uint32_t t : cavity_) owner_[t].store(tag_, std::memory_order_relaxed);
+    for (const std::uint32_t t : rejected_) owner_[t].store(tag_, std::memory_order_relaxed);
+    release_held();
+  }
   bool bulk_ = false;  // vertices numbered by insertion rank (else by input index)
   std::size_t points_ = 0;
   std::unique_ptr<double[]> xyz_;               // bulk: coordinates in insertion order
@@ -88,13 +152,22 @@ struct Delaunay3Builder {
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
   // Cavity marks, two bits per cell.
   static constexpr std::uint32_t kInCavity = 1, kRejected = 2;
+  // (A concurrent worker keeps them in the owner bytes of the cells it holds.)
+  template <bool Concurrent = false>
   std::uint32_t mark(std::uint32_t t) const {
+    if constexpr (Concurrent) return owner_[t].load(std::memory_order_relaxed) >> 6;
     return static_cast<std::uint32_t>(dt.cell_marks_[t >> 5] >> (2 * (t & 31))) & 3;
   }
+  template <bool Concurrent = false>
   void set_mark(std::uint32_t t, std::uint32_t m) {
-    dt.cell_marks_[t >> 5] |= std::uint64_t{m} << (2 * (t & 31));
+    if constexpr (Concurrent) owner_[t].store(static_cast<std::uint8_t>(tag_ | m << 6), std::memory_order_relaxed);
+    else dt.cell_marks_[t >> 5] |= std::uint64_t{m} << (2 * (t & 31));
   }
-  void clear_mark(std::uint32_t t) { dt.cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31))); }
+  template <bool Concurrent = false>
+  void clear_mark(std::uint32_t t) {
+    if constexpr (Concurrent) owner_[t].store(tag_, std::memory_order_relaxed);
+    else dt.cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31)));
+  }
   // Duplicates, bulk: (rank, rank of the vertex it was merged onto), in the order found;
   // vertex_of_input is made from them at the end (not held during the build: memory).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> merged_onto_;
@@ -123,7 +196,9 @@ struct Delaunay3Builder {
   // them cell by cell) and are trimmed to this when the builder is done.
   std::size_t used_cells_ = 0;
   void trim();
-  ~Delaunay3Builder() { trim(); }
+  ~Delaunay3Builder() {
+    if (!worker_) trim();
+  }
   Delaunay3Builder(const Delaunay3Builder&) = delete;
   Delaunay3Builder& operator=(const Delaunay3Builder&) = delete;
   std::uint64_t walk_random_ = 0x2545f4914f6cdd1dull;
@@ -132,10 +207,13 @@ struct Delaunay3Builder {
 // The walk of locate(), shared with the queries: from cell t across facets whose plane
 // separates it from p (visibility walk; terminates in a Delaunay triangulation,
 // Edelsbrunner's acyclicity theorem).
-template <class Point>
+// `visit(t)` is called before cell t is read; when it returns false the walk gives up
+// (kNone): a concurrent builder acquires the cells there.
+template <class Point, class Visit>
 std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* adj, Point point,
-                               const double* p, std::uint32_t t, std::uint64_t& random) {
+                               const double* p, std::uint32_t t, std::uint64_t& random, Visit&& visit) {
   constexpr std::uint32_t kInf = Delaunay3::kInfinite;
+  if (!visit(t)) return kNone;
   auto infinite = [&](std::uint32_t s) {
     const std::uint32_t* c = tet + 4 * std::size_t{s};
     return c[0] == kInf || c[1] == kInf || c[2] == kInf || c[3] == kInf;
@@ -144,6 +222,7 @@ std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* ad
     const std::uint32_t* c = tet + 4 * std::size_t{t};
     const std::uint32_t i = c[0] == kInf ? 0 : c[1] == kInf ? 1 : c[2] == kInf ? 2 : 3;
     t = adj[4 * std::size_t{t} + i] >> 2;
+    if (!visit(t)) return kNone;
   }
   std::uint32_t previous = kNone;
   for (;;) {
@@ -162,6 +241,7 @@ std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* ad
       const double* r[4] = {q[0], q[1], q[2], q[3]};
       r[i] = p;
       if (orient3d(r[0], r[1], r[2], r[3]) < 0) {
+        if (!visit(n)) return kNone;
         previous = t;
         t = n;
         moved = true;
@@ -171,6 +251,12 @@ std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* ad
     if (!moved) return t;
     if (infinite(t)) return t;
   }
+}
+
+template <class Point>
+std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* adj, Point point,
+                               const double* p, std::uint32_t t, std::uint64_t& random) {
+  return visibility_walk3(tet, adj, point, p, t, random, [](std::uint32_t) { return true; });
 }
 
 }  // namespace tessera

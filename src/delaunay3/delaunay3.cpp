@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <thread>
 
 #include "builder.hpp"
 #include "tessera/error.hpp"
@@ -150,7 +151,8 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
     // the peak memory lower (the object's own copy of the points is made at the end).
     Delaunay3Builder builder(*this, xyz, order);
     order = {};
-    builder.build(first);
+    unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
+    builder.build(first, std::clamp(threads, 1u, 63u));
     order = brio_order_3d(xyz, options.seed);
     builder.renumber(order);
   }

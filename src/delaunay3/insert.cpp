@@ -9,6 +9,7 @@
 #include "builder.hpp"
 #include "kernel/huge_pages.hpp"
 #include "tessera/error.hpp"
+#include "tessera/spatial_sort.hpp"
 
 namespace tessera {
 namespace {
@@ -112,6 +113,17 @@ Delaunay3Builder::Delaunay3Builder(Delaunay3& target)
   std::copy(target.apex_, target.apex_ + 3, apex_);
 }
 
+Delaunay3Builder::Delaunay3Builder(Delaunay3Builder& main, std::uint8_t tag)
+    : dt(main.dt), tag_(tag), worker_(true), bulk_(main.bulk_), points_(main.points_), coords_(main.coords_) {
+  std::copy(main.apex_, main.apex_ + 3, apex_);
+  walk_random_ ^= std::uint64_t{tag} * 0x9e3779b97f4a7c15ull;
+  cavity_.reserve(256);
+  boundary_.reserve(512);
+  stack_.reserve(256);
+  rejected_.reserve(256);
+  held_.reserve(512);
+}
+
 void Delaunay3Builder::merge_duplicate(std::uint32_t v, std::uint32_t w) {
   ++merged_;
   // Dynamic: v is the newest input, w its vertex. Bulk: which comes first in the input is
@@ -121,14 +133,37 @@ void Delaunay3Builder::merge_duplicate(std::uint32_t v, std::uint32_t w) {
   else dt.vertex_of_input_[v] = w;
 }
 
-std::uint32_t Delaunay3Builder::insert(std::uint32_t v, std::uint32_t hint) {
+template <bool Concurrent>
+std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint) {
   const double* p = point(v);
-  const std::uint32_t t0 = locate(p, hint);
+  std::uint32_t t0;
+  if constexpr (Concurrent) {
+    // A live start the worker holds: its hint, unless another thread freed or holds it;
+    // then some other cell that was there before the round.
+    for (int attempt = 0; !acquire(hint) || cell(hint)[0] == kFree; ++attempt) {
+      release_held();
+      if (attempt == 32) return kNone;
+      walk_random_ ^= walk_random_ << 13;
+      walk_random_ ^= walk_random_ >> 7;
+      walk_random_ ^= walk_random_ << 17;
+      hint = static_cast<std::uint32_t>(walk_random_ % stable_cells_);
+    }
+    t0 = visibility_walk3(
+        dt.tet_.data(), dt.adj_.data(), [this](std::uint32_t u) { return point(u); }, p, hint, walk_random_,
+        [this](std::uint32_t t) { return acquire(t); });
+    if (t0 == kNone) {
+      release_held();
+      return kNone;
+    }
+  } else {
+    t0 = locate(p, hint);
+  }
   const std::uint32_t* c0 = cell(t0);
   if (infinite_index(c0) < 0)
     for (int i = 0; i < 4; ++i)
       if (same_point(point(c0[i]), p)) {
         merge_duplicate(v, c0[i]);
+        if constexpr (Concurrent) release_held();
         return t0;
       }
   assert(in_conflict(t0, p));
@@ -139,7 +174,7 @@ std::uint32_t Delaunay3Builder::insert(std::uint32_t v, std::uint32_t hint) {
   cavity_.clear();
   boundary_.clear();
   stack_.clear();
-  set_mark(t0, kInCavity);
+  set_mark<Concurrent>(t0, kInCavity);
   cavity_.push_back(t0);
   stack_.push_back(t0);
   std::vector<std::uint32_t>& rejected = rejected_;
@@ -150,26 +185,59 @@ std::uint32_t Delaunay3Builder::insert(std::uint32_t v, std::uint32_t hint) {
     for (std::uint32_t i = 0; i < 4; ++i) {
       const std::uint32_t h = adj[4 * std::size_t{t} + i];
       const std::uint32_t n = h >> 2;
-      const std::uint32_t m = mark(n);
+      if constexpr (Concurrent) {
+        // The cell, and for an infinite one the finite cell across its hull triangle,
+        // which its conflict test reads.
+        bool held = acquire(n);
+        if (held && infinite_index(cell(n)) >= 0)
+          held = acquire(adj[4 * std::size_t{n} + static_cast<std::size_t>(infinite_index(cell(n)))] >> 2);
+        if (!held) {
+          abandon();
+          return kNone;
+        }
+      }
+      const std::uint32_t m = mark<Concurrent>(n);
       if (m == kInCavity) continue;
       if (m == 0) {
         if (in_conflict(n, p)) {
-          set_mark(n, kInCavity);
+          set_mark<Concurrent>(n, kInCavity);
           cavity_.push_back(n);
           stack_.push_back(n);
           continue;
         }
-        set_mark(n, kRejected);
+        set_mark<Concurrent>(n, kRejected);
         rejected.push_back(n);
       }
       boundary_.push_back({t, i, h});
     }
   }
-  for (const std::uint32_t t : rejected) clear_mark(t);
+  for (const std::uint32_t t : rejected) clear_mark<Concurrent>(t);
+
+  const std::size_t k = boundary_.size();
+  if constexpr (Concurrent) {
+    // Cells for the new ones, before the first write: the worker's own free cells, then the
+    // shared reserve. If that runs out, the insertion is left for later.
+    while (own_free_.size() < k) {
+      if (chunk_next_ == chunk_end_) {
+        // A run of cells at a time: one atomic step per run, and runs of different
+        // workers share no cache line.
+        chunk_next_ = next_cell_->fetch_add(kChunk, std::memory_order_relaxed);
+        chunk_end_ = std::min(chunk_next_ + kChunk, cell_limit_);
+        if (chunk_next_ >= cell_limit_) {
+          chunk_next_ = chunk_end_ = 0;
+          abandon();
+          return kNone;
+        }
+      }
+      const std::size_t t = chunk_next_++;
+      owner_[t].store(tag_, std::memory_order_relaxed);
+      dt.tet_[4 * t] = kFree;
+      own_free_.push_back(static_cast<std::uint32_t>(t));
+    }
+  }
 
   // The boundary is a triangulated sphere around p: each of its edges is in two boundary
   // triangles, and the new cells on those meet across the facet spanned by the edge and p.
-  const std::size_t k = boundary_.size();
   // 3k/2 edges in a table of at least 1024 and 4k slots: sparse (few probes), in the L1
   // cache for typical cavities; slots of earlier insertions are told by their stamp.
   std::size_t capacity = std::max<std::size_t>(edges_.size(), 1024);
@@ -190,7 +258,14 @@ std::uint32_t Delaunay3Builder::insert(std::uint32_t v, std::uint32_t hint) {
   // The new cells take slots freed by earlier insertions: the cavity's own cells are read
   // here, and freed after.
   for (const BoundaryFacet& b : boundary_) {
-    const std::uint32_t t = new_cell();
+    std::uint32_t t;
+    if constexpr (Concurrent) {
+      t = own_free_.back();
+      own_free_.pop_back();
+      held_.push_back(t);  // released with the others below
+    } else {
+      t = new_cell();
+    }
     std::uint32_t* c = &dt.tet_[4 * std::size_t{t}];
     std::copy(cell(b.cell), cell(b.cell) + 4, c);
     c[b.facet] = v;
@@ -220,15 +295,34 @@ std::uint32_t Delaunay3Builder::insert(std::uint32_t v, std::uint32_t hint) {
     assert(slot.count == 2);
     link(slot.half_facet[0], slot.half_facet[1]);
   }
+  // The cavity's cells are free (marked for the exports and for stale hints).
   for (const std::uint32_t t : cavity_) {
-    clear_mark(t);
     finite_delta_ -= infinite_index(cell(t)) < 0;
-    dt.free_slots_.push_back(t);
+    dt.tet_[4 * std::size_t{t}] = kFree;
+    if constexpr (Concurrent) {
+      owner_[t].store(tag_, std::memory_order_relaxed);  // kept, without its mark
+      own_free_.push_back(t);
+    } else {
+      clear_mark(t);
+      dt.free_slots_.push_back(t);
+    }
+  }
+  if constexpr (Concurrent) {
+    // The rest goes back, after every write (release order), except free cells and cells
+    // inside the worker's slab.
+    for (const std::uint32_t t : held_) {
+      if (dt.tet_[4 * std::size_t{t}] == kFree || in_slab(cell(t))) owner_[t].store(tag_, std::memory_order_relaxed);
+      else owner_[t].store(0, std::memory_order_release);
+    }
+    held_.clear();
   }
   return last;
 }
 
-void Delaunay3Builder::build(std::span<const std::uint32_t> first) {
+template std::uint32_t Delaunay3Builder::insert_impl<false>(std::uint32_t, std::uint32_t);
+template std::uint32_t Delaunay3Builder::insert_impl<true>(std::uint32_t, std::uint32_t);
+
+void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned threads) {
   const std::uint32_t n32 = static_cast<std::uint32_t>(points_);
   const std::size_t n = n32;
   // About 6.7 n cells for uniform points (and fewer for most inputs): reserved once so that
@@ -280,12 +374,23 @@ void Delaunay3Builder::build(std::span<const std::uint32_t> first) {
           if (std::equal(fa, fa + 3, fb)) link(cells[a] << 2 | i, cells[b] << 2 | j);
         }
 
+  // Round by round of the insertion order (brio_round_offsets); the large rounds, after the
+  // start's points, in parallel. Points within a round follow the Hilbert curve, so the
+  // workers, each given a stretch of it, meet only where their stretches touch.
   std::uint32_t hint = cells[0];
-  for (std::uint32_t r = 0; r < n32; ++r)
-    if (std::find(first.begin(), first.end(), r) == first.end()) hint = insert(r, hint);
+  const std::uint32_t last_first = *std::max_element(first.begin(), first.end());
+  const std::vector<std::uint32_t> rounds = brio_round_offsets(n);
+  for (std::size_t r = 0; r + 1 < rounds.size(); ++r) {
+    std::uint32_t begin = rounds[r];
+    const std::uint32_t end = rounds[r + 1];
+    if (threads > 1 && begin > last_first && end - begin >= kParallelRound) {
+      hint = insert_parallel(begin, end, threads, hint);
+      continue;
+    }
+    for (; begin < end; ++begin)
+      if (std::find(first.begin(), first.end(), begin) == first.end()) hint = insert(begin, hint);
+  }
   dt.walk_start_ = hint;
-  // Free slots are skipped by the exports; mark them.
-  for (const std::uint32_t f : dt.free_slots_) dt.tet_[4 * std::size_t{f}] = kFree;
 
   trim();
   xyz_.reset();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "point_sets3.hpp"
 #include "random.hpp"
 #include "tessera/delaunay3.hpp"
 
@@ -31,8 +32,10 @@ std::vector<double> grid(int side, double scale = 1.0) {
 TEST(Adversarial3, IntegerGrid100x100x100) {
   const Delaunay3 dt(grid(100));
   expect_valid(dt, 1000000, 3);
-  const Delaunay3 other(grid(100), {.seed = 5});
-  EXPECT_EQ(other.tetrahedron_count(), dt.tetrahedron_count());
+  // The default build is parallel (one thread per core); a sequential one in another
+  // insertion order gives the same tetrahedra.
+  const Delaunay3 other(grid(100), {.seed = 5, .threads = 1});
+  EXPECT_EQ(canonical(other), canonical(dt));
 }
 
 TEST(Adversarial3, HundredThousandPointsOnASphere) {

@@ -122,6 +122,26 @@ TEST(Delaunay3, UniqueWhateverTheInsertionOrder) {
   }
 }
 
+// The parallel build (rounds of at least 8192 points, so 20,000 points make one) gives the
+// sequential one's triangulation, with more threads than cores: on uniform points, a
+// cospherical grid, duplicates and coplanar points.
+TEST(Delaunay3, ParallelBuildIsTheSequentialOne) {
+  for (const auto& set : standard_point_sets_3d(20000, 12)) {
+    if (set.name != "uniform" && set.name != "integer_grid" && set.name != "half_duplicates" &&
+        set.name != "coplanar_tilted")
+      continue;
+    const Delaunay3 one(set.xyz, {.seed = 0, .threads = 1});
+    const Delaunay3 many(set.xyz, {.seed = 0, .threads = 3});
+    expect_valid(many, set.name);
+    EXPECT_EQ(many.vertex_count(), one.vertex_count()) << set.name;
+    EXPECT_TRUE(std::equal(many.vertex_of_input().begin(), many.vertex_of_input().end(),
+                           one.vertex_of_input().begin(), one.vertex_of_input().end()))
+        << set.name;
+    if (set.dimension == 3) EXPECT_EQ(canonical(many), canonical(one)) << set.name;
+    else EXPECT_EQ(canonical(many.triangles()), canonical(one.triangles())) << set.name;
+  }
+}
+
 // A 20^3 integer grid: every unit cube is cospherical. The perturbation still gives one
 // triangulation: the same for every insertion order and for the relabelled input.
 TEST(Delaunay3, CosphericalGridIsUnique) {
