@@ -51,3 +51,15 @@ endif()
 
 add_executable(memory_delaunay3 memory_delaunay3.cpp)
 target_link_libraries(memory_delaunay3 PRIVATE tessera tessera_options)
+
+# Voronoi3 against voro++ (Debian's voro++-dev), a benchmark-only dependency: the target
+# exists only where voro++ is found; the library never uses it.
+find_path(VOROPP_INCLUDE_DIR voro++/voro++.hh)
+find_library(VOROPP_LIBRARY voro++)
+if(VOROPP_INCLUDE_DIR AND VOROPP_LIBRARY)
+  add_executable(bench_voronoi3 bench_voronoi3.cpp)
+  target_include_directories(bench_voronoi3 SYSTEM PRIVATE ${VOROPP_INCLUDE_DIR})
+  target_link_libraries(bench_voronoi3 PRIVATE tessera benchmark::benchmark tessera_options ${VOROPP_LIBRARY})
+else()
+  message(STATUS "bench_voronoi3: voro++ not found, not built")
+endif()

@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/voronoi2.hpp"
+#include "tessera/voronoi3.hpp"
 
 namespace tessera::cli {
 namespace {
@@ -18,6 +19,7 @@ struct VoronoiOptions {
   std::string stats;
   std::vector<double> box;
   std::string clip;
+  std::string cell_format = "%i %v %n";  // 3D: each line of a .txt output (--format is the output format)
 };
 
 // The points' bounding box grown on every side by 10% of its larger side, so that the
@@ -34,22 +36,96 @@ std::array<double, 4> default_box(std::span<const double> xy) {
   return {xmin - margin, ymin - margin, xmax + margin, ymax + margin};
 }
 
+// The 3D box: the bounding box grown as default_box does in 2D.
+ClipRegion3 default_box3(std::span<const double> xyz) {
+  double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], xyz[i + a]), hi[a] = std::max(hi[a], xyz[i + a]);
+  double margin = 0.1 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (!(margin > 0)) margin = std::max({std::fabs(lo[0]), std::fabs(lo[1]), std::fabs(lo[2]), 1.0}) * 0.1;
+  if (!std::isfinite(margin)) margin = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  return ClipRegion3::box(lo[0] - margin, lo[1] - margin, lo[2] - margin, hi[0] + margin, hi[1] + margin,
+                          hi[2] + margin);
+}
+
+// x y z points: the 3D cells (Voronoi3) clipped to a box.
+int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& formats, const PointSet& points,
+                 double read_ms, Progress& progress) {
+  for (std::size_t k = 0; k < formats.size(); ++k)
+    if (formats[k] != OutputFormat::txt && formats[k] != OutputFormat::off && formats[k] != OutputFormat::ply &&
+        formats[k] != OutputFormat::ply_binary && formats[k] != OutputFormat::obj && formats[k] != OutputFormat::vtu)
+      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
+                       " does not hold 3D cells; write .txt (one --cell-format line per point), .vtu, .off .ply or .obj");
+  if (!o.clip.empty()) throw UsageError("--clip takes a polygon: 2D points only (3D: --box)");
+  if (!o.box.empty() && o.box.size() != 6) throw UsageError("--box needs XMIN YMIN ZMIN XMAX YMAX ZMAX for x y z points");
+  bool geometry = false;
+  for (const OutputFormat f : formats) geometry = geometry || f != OutputFormat::txt;
+  geometry = geometry || cell_format_needs_geometry(o.cell_format);
+  try {
+    check_cell_format(o.cell_format, true);
+  } catch (const InputError& e) {
+    throw UsageError("--cell-format: " + e.reason());
+  }
+  const ClipRegion3 box = o.box.empty() ? default_box3(points.coordinates)
+                                        : ClipRegion3::box(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
+  progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
+  const Stopwatch build_clock;
+  const Delaunay3 dt(points.coordinates);
+  const double build_ms = build_clock.ms();
+  progress.stage("clipping the Voronoi cells");
+  const Stopwatch cells_clock;
+  Voronoi3Options options;
+  options.geometry = geometry;
+  const Voronoi3 cells(dt, box, options);
+  const double cells_ms = cells_clock.ms();
+  const Stopwatch write_clock;
+  for (std::size_t k = 0; k < o.output.paths.size(); ++k) {
+    progress.stage("writing " + o.output.paths[k]);
+    WriteOptions write;
+    write.format = formats[k];
+    write_cells3(o.output.paths[k], cells, points.coordinates, o.cell_format, write);
+  }
+  const double write_ms = write_clock.ms();
+  std::size_t nonempty = 0, empty = 0;
+  double volume = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells.representative()[i] != i) continue;
+    if (cells.neighbors(i).empty()) ++empty;
+    else ++nonempty;
+    volume += cells.volume(i);
+  }
+  Stats stats;
+  stats.add("command", "voronoi").add("input", o.input.path).add("input_points", points.size())
+      .add("vertices", dt.vertex_count()).add("duplicates", points.size() - dt.vertex_count())
+      .add("tetrahedra", dt.tetrahedron_count()).add("dimension", dt.dimension()).add("input_dimension", 3)
+      .add("cells", nonempty).add("empty_cells", empty).add("cell_volume", volume)
+      .add("box", std::vector<double>{box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2]})
+      .add_ms("read_ms", read_ms).add_ms("build_ms", build_ms).add_ms("cells_ms", cells_ms).add_ms("write_ms", write_ms)
+      .add("outputs", o.output.paths);
+  stats.print(o.stats, o.output.paths);
+  return exit_ok;
+}
+
 int run_voronoi(const VoronoiOptions& o) {
   const std::vector<OutputFormat> formats = output_formats(o.output);
+  if (!o.box.empty() && !std::all_of(o.box.begin(), o.box.end(), [](double v) { return std::isfinite(v); }))
+    throw UsageError("--box needs finite bounds");
+  if (o.box.size() == 6 && !(o.box[0] < o.box[3] && o.box[1] < o.box[4] && o.box[2] < o.box[5]))
+    throw UsageError("--box needs XMIN YMIN ZMIN XMAX YMAX ZMAX with each minimum below its maximum");
+  if (o.box.size() != 0 && o.box.size() != 4 && o.box.size() != 6)
+    throw UsageError("--box needs 4 values (x y points) or 6 (x y z points)");
+  Progress progress("tessera voronoi");
+  progress.stage("reading " + o.input.path);
+  const Stopwatch read_clock;
+  const PointSet points = read_input(o.input);
+  if (points.dimension == 3) return run_voronoi3(o, formats, points, read_clock.ms(), progress);
   for (std::size_t k = 0; k < formats.size(); ++k)
     if (formats[k] == OutputFormat::node || formats[k] == OutputFormat::ele || formats[k] == OutputFormat::neigh ||
         formats[k] == OutputFormat::edge || formats[k] == OutputFormat::txt)
       throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
                        " files hold triangulations or graphs; write Voronoi cells as .svg .geojson .off .ply .obj or .vtu");
-  if (!o.box.empty() &&
-      (!std::all_of(o.box.begin(), o.box.end(), [](double v) { return std::isfinite(v); }) || !(o.box[0] < o.box[2]) ||
-       !(o.box[1] < o.box[3])))
+  if (!o.box.empty() && (o.box.size() != 4 || !(o.box[0] < o.box[2]) || !(o.box[1] < o.box[3])))
     throw UsageError("--box needs finite XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX");
-
-  Progress progress("tessera voronoi");
-  progress.stage("reading " + o.input.path);
-  const Stopwatch read_clock;
-  const PointSet points = read_input(o.input);
   std::vector<double> polygon;
   if (!o.clip.empty()) {
     ReadOptions clip_options;
@@ -128,16 +204,23 @@ Command add_voronoi(CLI::App& parent) {
   add_output_options(*app, options->output, "the cells");
   add_stats_option(*app, options->stats);
   auto* box = app->add_option("--box", options->box,
-                              "Clip the cells to XMIN YMIN XMAX YMAX (default: the points' bounding box grown by "
-                              "10% of its larger side on every side)")
-                  ->expected(4)
+                              "Clip the cells to XMIN YMIN XMAX YMAX, or XMIN YMIN ZMIN XMAX YMAX ZMAX for x y z points "
+                              "(default: the points' bounding box grown by 10% of its larger side on every side)")
+                  ->expected(4, 6)
                   ->allow_extra_args(true);
+  app->add_option("--cell-format", options->cell_format,
+                  "x y z points, .txt outputs: one line per point from this voro++-style format (default "
+                  "\"%i %v %n\"): %i id, %x %y %z %q position, %v volume, %F area, %c %C centroid (relative, "
+                  "global), %w vertices, %p %P their coordinates, %s faces, %n face neighbours (-1..-6: box "
+                  "walls), %a face orders, %f face areas, %t face loops, %% a percent");
   app->add_option("--clip", options->clip,
                   "Clip the cells to the convex polygon whose vertices (counter-clockwise) this points file lists")
       ->excludes(box);
   app->footer(std::string("Outputs by extension: .svg (a picture), .geojson (one Polygon per input point, property "
                           "\"site\"; a duplicate repeats its cell, an empty cell is a null geometry), .off .ply .obj "
-                          ".vtu (one polygon per distinct cell).\nWithout -o, prints the statistics.\n\n") +
+                          ".vtu (one polygon per distinct cell).\nx y z points (or --dimension 3) give 3D cells: .txt (one --cell-format line per "
+                          "input point), .vtu (VTK polyhedra), .off .ply .obj (every face of every cell).\n"
+                          "Without -o, prints the statistics.\n\n") +
               kExitCodeHelp);
   return {app, [options] { return run_voronoi(*options); }};
 }

@@ -14,6 +14,12 @@ add_library(tessera
   delaunay2/lawson_flip.cpp
   delaunay2/lifting_map.cpp
   delaunay2/validate.cpp
+  cdt2/cdt2.cpp
+  cdt2/domain.cpp
+  cdt2/insert.cpp
+  cdt2/insert_segment.cpp
+  cdt2/refine.cpp
+  cdt2/validate.cpp
   delaunay3/delaunay3.cpp
   delaunay3/insert.cpp
   delaunay3/parallel.cpp
@@ -33,6 +39,8 @@ add_library(tessera
   voronoi/vertex_stars.cpp
   voronoi/voronoi2.cpp
   voronoi3/largest_empty_sphere.cpp
+  voronoi3/voronoi3.cpp
+  voronoi3/format_cell.cpp
   interp/interpolate.cpp
   interp/natural_neighbor.cpp
   io/atomic_file.cpp
@@ -48,6 +56,7 @@ add_library(tessera
   io/write_mesh.cpp
   io/write_raster.cpp
   io/write_tetmesh.cpp
+  io/write_cells3.cpp
 )
 add_library(Tessera::tessera ALIAS tessera)
 target_include_directories(tessera PUBLIC

@@ -53,6 +53,7 @@ namespace tessera {
 
 class Delaunay2;
 class Delaunay3;
+class Voronoi3;
 struct Interpolated;
 
 // An output file could not be created or written.
@@ -162,6 +163,13 @@ struct CellsView {
     return (representative.empty() || representative[i] == i) && offsets[i + 1] - offsets[i] >= 3;
   }
 };
+// Writes 3D Voronoi cells (voronoi3.hpp; `xyz` the input points): txt (one line per input
+// point, `cell_format` expanded as format_cell does), off ply ply-binary obj (every face of
+// every distinct non-empty cell as a polygon, property "site"), vtu (VTK polyhedra, type 42,
+// cell data "site"). All but txt need the cells' geometry. Throws OutputError, InputError
+// for a bad cell format.
+void write_cells3(const std::string& path, const Voronoi3& cells, std::span<const double> xyz,
+                  std::string_view cell_format, const WriteOptions& options = {});
 // Writes the finite triangles of `dt` (and for Triangle's .node all its input points) in the
 // format of `options.format` or of the path's extension. Throws OutputError.
 void write_triangulation(const std::string& path, const Delaunay2& dt, const WriteOptions& options = {});

@@ -402,5 +402,46 @@ TEST_F(Cli, EmptyCircleAndSphere) {
   EXPECT_EQ(run("empty " + write("bad.xy", "0 0\n1 nan\n")), 3);
 }
 
+TEST_F(Cli, VoronoiCells3D) {
+  // Two points split the unit cube in halves; a third, a duplicate of the first, shares its
+  // cell. Walls are -1 .. -6 as in voro++.
+  const std::string points = write("p.xyz", "0.25 0.5 0.5\n0.75 0.5 0.5\n0.25 0.5 0.5\n");
+  ASSERT_EQ(run("voronoi " + points + " --box 0 0 0 1 1 1 --cell-format '%i %v %s %w %n' -o " + path("out/c.txt") +
+                " -o " + path("out/c.vtu") + " -o " + path("out/c.off") + " -o " + path("out/c.ply") + " --stats json"),
+            0)
+      << err_;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"c.off", "c.ply", "c.txt", "c.vtu"}));
+  const std::string text = slurp(path("out/c.txt"));
+  EXPECT_EQ(count_of(text, "\n"), 3u);
+  EXPECT_EQ(text.substr(0, 13), "0 0.5 6 8 -1 ");
+  EXPECT_NE(text.find("\n1 0.5 6 8 "), std::string::npos) << text;
+  EXPECT_NE(text.find("\n2 0.5 6 8 -1 "), std::string::npos) << text;
+  EXPECT_NE(out_.find("\"cells\": 2"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"cell_volume\": 1"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"dimension\": 1"), std::string::npos) << out_;
+  const std::string vtu = slurp(path("out/c.vtu"));
+  EXPECT_NE(vtu.find("NumberOfCells=\"2\""), std::string::npos);
+  EXPECT_EQ(count_of(vtu, "          42\n"), 2u);
+  EXPECT_NE(vtu.find("Name=\"faceoffsets\""), std::string::npos);
+  EXPECT_EQ(slurp(path("out/c.off")).substr(0, 4), "OFF\n");
+  EXPECT_NE(slurp(path("out/c.ply")).find("element face 12"), std::string::npos);
+
+  // The default box is the bounding box grown by a tenth of its largest side (0.05): cell 0
+  // is 0.3 x 0.1 x 0.1. The default format is "%i %v %n".
+  ASSERT_EQ(run("voronoi " + points + " -o " + path("out/d.txt")), 0) << err_;
+  EXPECT_EQ(slurp(path("out/d.txt")).substr(0, 7), "0 0.003");
+  // Bad requests: a 2D box, a broken format, a 2D-only format; nothing written.
+  EXPECT_EQ(run("voronoi " + points + " --box 0 0 1 1 -o " + path("out/e.txt")), 2);
+  EXPECT_EQ(run("voronoi " + points + " --box 0 0 0 1 0 1 -o " + path("out/e.txt")), 2);
+  EXPECT_EQ(run("voronoi " + points + " --cell-format '%i %Q' -o " + path("out/e.txt")), 2);
+  expect_one_error_line("tessera voronoi: usage error: --cell-format: cell format: unknown entry %Q");
+  EXPECT_EQ(run("voronoi " + points + " -o " + path("out/e.svg")), 2);
+  EXPECT_FALSE(fs::exists(path("out/e.txt")));
+  EXPECT_FALSE(fs::exists(path("out/e.svg")));
+  // --dimension 2 reads the same file as x y points: 2D cells.
+  ASSERT_EQ(run("voronoi " + points + " --dimension 2 --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"input_dimension\": 2"), std::string::npos) << out_;
+}
+
 }  // namespace
 }  // namespace tessera::test

@@ -1,0 +1,133 @@
+// Voronoi3 against voro++ on the same uniform points in the unit cube: the volume and the
+// neighbour list of every cell. voro++ computes cells from its own block grid (its time
+// includes filling the container); tessera from a Delaunay3 (tessera_total includes the
+// build; tessera_cells is the cells alone). Each figure in its own process:
+//   bench_voronoi3 --benchmark_filter=voropp/1000000 (or tessera_total, tessera_cells, ...)
+// The counter `volume` (the sum of the volumes) is 1 for both, up to rounding.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <voro++/voro++.hh>
+
+#include "tessera/delaunay3.hpp"
+#include "tessera/voronoi3.hpp"
+
+namespace {
+
+// n points uniform in the unit cube, from the fixed generator of bench_points.hpp.
+const std::vector<double>& points(std::size_t n) {
+  static std::vector<double> cache;
+  static std::size_t cached_n = 0;
+  if (cached_n != n) {
+    cache.assign(3 * n, 0.0);
+    std::uint64_t s = 12345;
+    for (double& v : cache) {
+      s = s * 6364136223846793005ull + 1442695040888963407ull;
+      v = static_cast<double>(s >> 11) * 0x1p-53;
+    }
+    cached_n = n;
+  }
+  return cache;
+}
+
+void report(benchmark::State& state, double volume, std::size_t neighbours) {
+  state.counters["volume"] = volume;
+  state.counters["neighbours_per_cell"] = static_cast<double>(neighbours) / static_cast<double>(state.range(0));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
+// voro++'s documented advice: about five particles per block.
+void voropp(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto& xyz = points(n);
+  const int blocks = std::max(1, static_cast<int>(std::lround(std::cbrt(static_cast<double>(n) / 5.0))));
+  double volume = 0.0;
+  std::size_t neighbours = 0;
+  for (auto _ : state) {
+    voro::container con(0, 1, 0, 1, 0, 1, blocks, blocks, blocks, false, false, false, 8);
+    for (std::size_t i = 0; i < n; ++i) con.put(static_cast<int>(i), xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    voro::c_loop_all loop(con);
+    voro::voronoicell_neighbor cell;
+    std::vector<int> nb;
+    volume = 0.0;
+    neighbours = 0;
+    if (loop.start()) do {
+        if (con.compute_cell(cell, loop)) {
+          volume += cell.volume();
+          cell.neighbors(nb);
+          neighbours += nb.size();
+        }
+      } while (loop.inc());
+    benchmark::DoNotOptimize(volume);
+  }
+  report(state, volume, neighbours);
+}
+
+void sum_up(const tessera::Voronoi3& cells, double& volume, std::size_t& neighbours) {
+  volume = 0.0;
+  neighbours = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    volume += cells.volume(i);
+    neighbours += cells.neighbors(i).size();
+  }
+}
+
+const tessera::ClipRegion3 kUnitCube = tessera::ClipRegion3::box(0, 0, 0, 1, 1, 1);
+
+tessera::Voronoi3Options volumes_and_neighbours() {
+  tessera::Voronoi3Options o;
+  o.geometry = false;
+  return o;
+}
+
+// Delaunay3 + Voronoi3 (volumes and neighbours): what to compare with voro++.
+void tessera_total(benchmark::State& state) {
+  const auto& xyz = points(static_cast<std::size_t>(state.range(0)));
+  double volume = 0.0;
+  std::size_t neighbours = 0;
+  for (auto _ : state) {
+    const tessera::Delaunay3 dt(xyz);
+    const tessera::Voronoi3 cells(dt, kUnitCube, volumes_and_neighbours());
+    sum_up(cells, volume, neighbours);
+    benchmark::DoNotOptimize(volume);
+  }
+  report(state, volume, neighbours);
+}
+
+void tessera_delaunay(benchmark::State& state) {
+  const auto& xyz = points(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    const tessera::Delaunay3 dt(xyz);
+    benchmark::DoNotOptimize(dt.tetrahedron_count());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
+template <bool Geometry>
+void tessera_cells(benchmark::State& state) {
+  const auto& xyz = points(static_cast<std::size_t>(state.range(0)));
+  const tessera::Delaunay3 dt(xyz);
+  tessera::Voronoi3Options options;
+  options.geometry = Geometry;
+  double volume = 0.0;
+  std::size_t neighbours = 0;
+  for (auto _ : state) {
+    const tessera::Voronoi3 cells(dt, kUnitCube, options);
+    sum_up(cells, volume, neighbours);
+    benchmark::DoNotOptimize(volume);
+  }
+  report(state, volume, neighbours);
+}
+
+BENCHMARK(voropp)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(tessera_total)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(tessera_delaunay)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(tessera_cells<false>)->Name("tessera_cells")->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(tessera_cells<true>)->Name("tessera_cells_geometry")->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
