@@ -1,0 +1,80 @@
+// Quality mesh generation on a Cdt2: Delaunay refinement (Ruppert; Shewchuk's Triangle;
+// seed 002) and conforming Delaunay triangulation.
+//
+// Rules, applied until nothing applies or the Steiner budget is spent:
+//   1. a subsegment whose diametral circle holds a vertex of an adjacent domain triangle
+//      (it is "encroached") is split: at its midpoint, or, when exactly one endpoint was a
+//      vertex before refinement, at the power-of-two distance from it nearest to half its
+//      length (concentric shells, which keep small input angles from cascading);
+//   2. a bad triangle (smallest angle below the bound, or area above the limit that applies)
+//      gets its circumcentre inserted, unless the circumcentre encroaches a subsegment: then
+//      those subsegments are split instead (rule 1).
+// Triangles that cannot be improved are left alone and reported: an angle between two input
+// segments smaller than the bound, and "seditious" edges (Shewchuk): a shortest edge joining
+// two segments that meet at a small input angle, on the same concentric shell around the
+// apex. Together with the budget this makes refinement terminate on every input, also with
+// input angles far below one degree.
+// Constructions (circumcentres, split points) are computed in double; whether to insert them
+// and where is decided by exact predicates (orient2d, incircle_sos, dot_sign2d).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "tessera/cdt2.hpp"
+
+namespace tessera {
+
+struct MeshOptions {
+  double min_angle = 20.0;  // degrees, below 60; 0: no angle bound
+  double max_area = -1.0;   // <= 0: no global limit
+  // Per-region limits (Region2::max_area) apply when set; `max_area_at`, if given, is a
+  // size function: the largest area wanted for a triangle whose centroid is at (x, y)
+  // (<= 0 there: no limit).
+  std::function<double(double x, double y)> max_area_at;
+  std::size_t max_steiner = std::numeric_limits<std::size_t>::max();  // Steiner point budget
+  // Conforming Delaunay instead of quality: split subsegments (both sides, domain or not)
+  // until every one is a Gabriel edge; no triangle is split and the other options are unused.
+  bool conforming = false;
+};
+
+// Histograms of the domain's triangles (Triangle's -V statistics).
+struct MeshQuality {
+  std::size_t triangles = 0;
+  double min_angle = 0.0, max_angle = 0.0;  // degrees, over all triangles
+  double max_radius_edge = 0.0;             // circumradius / shortest edge (>= 1/sqrt(3))
+  double area = 0.0;
+  std::vector<std::size_t> angle_histogram;  // every angle, bins of 10 degrees: [0,10) .. [170,180]
+  // Radius-edge ratios: bins with upper bounds kRadiusEdgeBins, the last open.
+  static constexpr double kRadiusEdgeBins[] = {0.6, 0.7, 0.8, 1.0, 1.5, 2.0, 5.0, 10.0, 100.0};
+  std::vector<std::size_t> radius_edge_histogram;
+};
+MeshQuality mesh_quality(const Cdt2& cdt);
+
+// A triangle still bad after refinement, and why.
+struct BadTriangle {
+  std::uint32_t vertices[3] = {kNone, kNone, kNone};
+  double min_angle = 0.0;  // degrees
+  double area = 0.0;
+  std::string reason;      // e.g. "angle 0.01 deg between input segments 3 and 4 at vertex 17"
+};
+
+struct MeshReport {
+  std::size_t steiner_points = 0;     // vertices added
+  std::size_t segment_splits = 0, circumcentres = 0, rejected_circumcentres = 0;
+  bool budget_exhausted = false;
+  std::vector<BadTriangle> remaining;  // at most 1000 listed; remaining_count counts all
+  std::size_t remaining_count = 0;
+  std::size_t unsplit_subsegments = 0;  // conforming: subsegments left encroached (budget)
+  MeshQuality quality;
+};
+
+// Refines the domain of `cdt` (Cdt2::set_domain; hull edges bounding the domain become
+// boundary segments). Throws InputError for a min_angle outside [0, 60) or a max_area that is
+// not a number.
+MeshReport refine(Cdt2& cdt, const MeshOptions& options = {});
+
+}  // namespace tessera

@@ -1,0 +1,315 @@
+// Point insertion into a CDT: split the triangle or edge holding the point, then Lawson
+// flips of the unconstrained edges opposite it (see kernel.hpp).
+#include <stdexcept>
+
+#include "kernel.hpp"
+
+namespace tessera {
+
+std::uint32_t Cdt2Kernel::new_triangle() {
+  std::uint32_t t;
+  if (!c.free_slots_.empty()) {
+    t = c.free_slots_.back();
+    c.free_slots_.pop_back();
+  } else {
+    t = static_cast<std::uint32_t>(c.tri_.size() / 3);
+    c.tri_.resize(c.tri_.size() + 3, kFree);
+    c.adj_.resize(c.adj_.size() + 3, kNone);
+    c.constraint_.resize(c.constraint_.size() + 3, kNone);
+    c.region_.push_back(-1);
+  }
+  for (int i = 0; i < 3; ++i) c.constraint_[3 * std::size_t{t} + i] = kNone;
+  return t;
+}
+
+void Cdt2Kernel::free_triangle(std::uint32_t t) {
+  for (int i = 0; i < 3; ++i) {
+    c.tri_[3 * std::size_t{t} + i] = kFree;
+    c.adj_[3 * std::size_t{t} + i] = kNone;
+    c.constraint_[3 * std::size_t{t} + i] = kNone;
+  }
+  c.region_[t] = -1;
+  c.free_slots_.push_back(t);
+}
+
+void Cdt2Kernel::set_triangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t d) {
+  std::uint32_t* v = &c.tri_[3 * std::size_t{t}];
+  v[0] = a;
+  v[1] = b;
+  v[2] = d;
+  for (int i = 0; i < 3; ++i)
+    if (v[i] != kInf) c.vertex_tri_[v[i]] = t;
+  if (a != kInf && b != kInf && d != kInf) c.last_slot_ = t;
+}
+
+std::uint32_t Cdt2Kernel::add_point(const double* p) {
+  const std::uint32_t v = static_cast<std::uint32_t>(c.points_.size() / 2);
+  c.points_.push_back(p[0]);
+  c.points_.push_back(p[1]);
+  c.vertex_of_input_.push_back(v);
+  c.vertex_tri_.push_back(kNone);
+  c.vertex_segment_.push_back(kNone);
+  return v;
+}
+
+void Cdt2Kernel::drop_last_point() {
+  c.points_.resize(c.points_.size() - 2);
+  c.vertex_of_input_.pop_back();
+  c.vertex_tri_.pop_back();
+  c.vertex_segment_.pop_back();
+}
+
+std::uint32_t Cdt2Kernel::locate(const double* p, std::uint32_t start) {
+  if (start >= c.tri_.size() / 3 || c.tri_[3 * std::size_t{start}] == kFree) start = c.last_slot_;
+  if (start >= c.tri_.size() / 3 || c.tri_[3 * std::size_t{start}] == kFree) {
+    start = 0;
+    while (c.tri_[3 * std::size_t{start}] == kFree) ++start;
+  }
+  // The stochastic visibility walk terminates in any triangulation, not only Delaunay ones
+  // (Devillers, Pion and Teillaud), so it serves the CDT as it is.
+  return visibility_walk(c.tri_.data(), c.adj_.data(), c.points_.data(), p, start, walk_random_);
+}
+
+std::uint32_t Cdt2Kernel::insert_point(const double* p, std::uint32_t start) {
+  const std::uint32_t t = locate(p, start);
+  for (int i = 0; i < 3; ++i) {
+    const std::uint32_t w = vertex(t, static_cast<std::uint32_t>(i));
+    if (w != kInf && point(w)[0] == p[0] && point(w)[1] == p[1]) return w;
+  }
+  return insert_in(add_point(p), t);
+}
+
+std::uint32_t Cdt2Kernel::insert_in(std::uint32_t v, std::uint32_t t) {
+  const double* p = point(v);
+  if (!is_infinite(t)) {
+    int zero = -1;
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      const std::uint32_t w = vertex(t, i);
+      if (point(w)[0] == p[0] && point(w)[1] == p[1]) {
+        // Equal to a corner: the new point was not needed.
+        if (v + 1 == c.points_.size() / 2) drop_last_point();
+        return w;
+      }
+      if (orient2d(point(vertex(t, next3(i))), point(vertex(t, prev3(i))), p) == 0) zero = static_cast<int>(i);
+    }
+    if (zero >= 0) {
+      if (!split_edge(half_edge(t, static_cast<std::uint32_t>(zero)), v))
+        throw std::logic_error("Cdt2: a point on an edge could not split it");
+      legalize();
+      return v;
+    }
+  }
+  split_triangle(t, v);
+  legalize();
+  return v;
+}
+
+void Cdt2Kernel::split_triangle(std::uint32_t t, std::uint32_t v) {
+  const std::uint32_t a = vertex(t, 0), b = vertex(t, 1), d = vertex(t, 2);
+  const std::uint32_t out[3] = {twin(half_edge(t, 0)), twin(half_edge(t, 1)), twin(half_edge(t, 2))};
+  const std::uint32_t cons[3] = {c.constraint_[3 * std::size_t{t}], c.constraint_[3 * std::size_t{t} + 1],
+                                 c.constraint_[3 * std::size_t{t} + 2]};
+  const std::int32_t region = c.region_[t];
+  const bool beyond_hull = is_infinite(t);
+  const std::uint32_t ta = t, tb = new_triangle(), tc = new_triangle();
+  for (std::size_t k = 0; k < 3; ++k) c.constraint_[3 * std::size_t{ta} + k] = kNone;
+  // ta = (v, b, d), tb = (a, v, d), tc = (a, b, v): corner k replaced by v in triangle k.
+  set_triangle(ta, v, b, d);
+  set_triangle(tb, a, v, d);
+  set_triangle(tc, a, b, v);
+  c.region_[ta] = c.region_[tb] = c.region_[tc] = region;
+  const std::uint32_t tk[3] = {ta, tb, tc};
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    link(half_edge(tk[k], k), out[k]);
+    c.constraint_[3 * std::size_t{tk[k]} + k] = cons[k];
+  }
+  link(half_edge(ta, 1), half_edge(tb, 0));
+  link(half_edge(ta, 2), half_edge(tc, 0));
+  link(half_edge(tb, 2), half_edge(tc, 1));
+  // Beyond the hull (region -1 before): the new finite triangle is in the domain only when
+  // the domain is the hull.
+  const std::int32_t outside = c.domain_.rule == DomainRule::hull ? 0 : -1;
+  for (const std::uint32_t s : tk) c.region_[s] = is_infinite(s) ? -1 : (beyond_hull ? outside : region);
+  flip_stack_.push_back(half_edge(ta, 0));
+  flip_stack_.push_back(half_edge(tb, 1));
+  flip_stack_.push_back(half_edge(tc, 2));
+}
+
+bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
+  const std::uint32_t t = h >> 2, i = h & 3;
+  const std::uint32_t g = twin(h), n = g >> 2, j = g & 3;
+  const std::uint32_t a = vertex(t, i), b = tail(h), d_ = head(h), e = vertex(n, j);
+  const double* p = point(v);
+  // The finite ones of t1 = (a, b, v), t2 = (a, v, d), n1 = (e, d, v), n2 = (e, v, b) must be
+  // positively oriented. On a hull edge (an infinite side) that is all: the hull may bend by
+  // the rounding of v, which only constrained hull edges (boundaries) see (an unconstrained
+  // one is only split by a point exactly on it, from insert_in).
+  auto side_ok = [&](std::uint32_t apex, std::uint32_t from, std::uint32_t to) {
+    if (apex == kInf) return c.constraint_[slot(h)] != kNone || orient2d(point(from), point(to), p) == 0;
+    return orient2d(point(apex), point(from), p) > 0 && orient2d(point(apex), p, point(to)) > 0;
+  };
+  if (!side_ok(a, b, d_) || !side_ok(e, d_, b)) {
+#ifdef TESSERA_CDT2_DEBUG
+    std::fprintf(stderr, "split_edge refused: a=%u b=%u d=%u e=%u (%d %d)\n", a, b, d_, e, side_ok(a, b, d_), side_ok(e, d_, b));
+    if (a != kInf) std::fprintf(stderr, "  a (%g %g) o1 %d o2 %d\n", point(a)[0], point(a)[1], orient2d(point(a), point(b), p), orient2d(point(a), p, point(d_)));
+    if (e != kInf) std::fprintf(stderr, "  e (%g %g) o1 %d o2 %d\n", point(e)[0], point(e)[1], orient2d(point(e), point(d_), p), orient2d(point(e), p, point(b)));
+#endif
+    return false;
+  }
+
+  const std::uint32_t id = c.constraint_[slot(h)];
+  const std::uint32_t t_ab = twin(half_edge(t, prev3(i)));  // outside a -> b
+  const std::uint32_t t_da = twin(half_edge(t, next3(i)));  // outside d -> a
+  const std::uint32_t n_ed = twin(half_edge(n, prev3(j)));  // outside e -> d
+  const std::uint32_t n_be = twin(half_edge(n, next3(j)));  // outside b -> e
+  const std::uint32_t c_ab = c.constraint_[slot(half_edge(t, prev3(i)))];
+  const std::uint32_t c_da = c.constraint_[slot(half_edge(t, next3(i)))];
+  const std::uint32_t c_ed = c.constraint_[slot(half_edge(n, prev3(j)))];
+  const std::uint32_t c_be = c.constraint_[slot(half_edge(n, next3(j)))];
+  const std::int32_t rt = c.region_[t], rn = c.region_[n];
+  const std::uint32_t t1 = t, t2 = new_triangle(), n1 = n, n2 = new_triangle();
+  set_triangle(t1, a, b, v);
+  set_triangle(t2, a, v, d_);
+  set_triangle(n1, e, d_, v);
+  set_triangle(n2, e, v, b);
+  c.region_[t1] = c.region_[t2] = rt;
+  c.region_[n1] = c.region_[n2] = rn;
+  for (const std::uint32_t s : {t1, t2, n1, n2})
+    for (std::size_t k = 0; k < 3; ++k) c.constraint_[3 * std::size_t{s} + k] = kNone;
+  link(half_edge(t1, 0), half_edge(n2, 0));
+  link(half_edge(t1, 1), half_edge(t2, 2));
+  link(half_edge(t2, 0), half_edge(n1, 0));
+  link(half_edge(n1, 1), half_edge(n2, 2));
+  link(half_edge(t1, 2), t_ab);
+  link(half_edge(t2, 1), t_da);
+  link(half_edge(n1, 2), n_ed);
+  link(half_edge(n2, 1), n_be);
+  c.constraint_[slot(half_edge(t1, 2))] = c_ab;
+  c.constraint_[slot(half_edge(t2, 1))] = c_da;
+  c.constraint_[slot(half_edge(n1, 2))] = c_ed;
+  c.constraint_[slot(half_edge(n2, 1))] = c_be;
+  if (id != kNone) {
+    set_constraint(half_edge(t1, 0), id);
+    set_constraint(half_edge(t2, 0), id);
+    if (c.vertex_segment_[v] == kNone) c.vertex_segment_[v] = id;
+  }
+  flip_stack_.push_back(half_edge(t1, 2));
+  flip_stack_.push_back(half_edge(t2, 1));
+  flip_stack_.push_back(half_edge(n1, 2));
+  flip_stack_.push_back(half_edge(n2, 1));
+  return true;
+}
+
+std::uint32_t Cdt2Kernel::split_subsegment(std::uint32_t h, const double* p) {
+  const std::uint32_t b = tail(h), d = head(h);
+  for (const std::uint32_t w : {b, d})
+    if (point(w)[0] == p[0] && point(w)[1] == p[1]) return w;
+  const std::uint32_t id = c.constraint_[slot(h)];
+  const std::uint32_t v = add_point(p);
+  if (split_edge(h, v)) {
+    legalize();
+    return v;
+  }
+  // The rounded point is off the edge by more than the flat neighbours allow: insert it where
+  // it is and let the subsegment bend through it.
+  const std::uint32_t w = insert_in(v, locate(p, h >> 2));
+  if (w == b || w == d) return w;
+  const std::uint32_t e = find_edge(b, d);
+  if (e != kNone && constrained(e)) {
+    unconstrain(e);
+    if (c.vertex_segment_[w] == kNone) c.vertex_segment_[w] = id;
+    insert_segment(b, w, id);
+    insert_segment(w, d, id);
+  }
+  return w;
+}
+
+bool Cdt2Kernel::should_flip(std::uint32_t h) const {
+  if (constrained(h)) return false;
+  const std::uint32_t t = h >> 2, i = h & 3;
+  const std::uint32_t g = twin(h);
+  const std::uint32_t p = vertex(t, i), a = vertex(t, next3(i)), b = vertex(t, prev3(i));
+  const std::uint32_t q = vertex(g >> 2, g & 3);
+  if (q == kInf || p == kInf) return false;
+  // Beyond the hull: flip while the new vertex sees a reflex hull vertex (convexity).
+  if (a == kInf) return orient2d(point(p), point(q), point(b)) > 0;
+  if (b == kInf) return orient2d(point(p), point(a), point(q)) > 0;
+  if (incircle_sos(point(p), point(a), point(b), point(q)) <= 0) return false;
+  // Always convex in exact arithmetic when q is in the circle; checked as insurance.
+  return orient2d(point(p), point(a), point(q)) > 0 && orient2d(point(p), point(q), point(b)) > 0;
+}
+
+void Cdt2Kernel::flip(std::uint32_t h) {
+  const std::uint32_t t = h >> 2, i = h & 3;
+  const std::uint32_t g = twin(h), n = g >> 2, j = g & 3;
+  const std::uint32_t p = vertex(t, i), a = vertex(t, next3(i)), b = vertex(t, prev3(i));
+  const std::uint32_t q = vertex(n, j);
+  const std::uint32_t A1 = twin(half_edge(t, next3(i))), A2 = twin(half_edge(t, prev3(i)));
+  const std::uint32_t B1 = twin(half_edge(n, next3(j))), B2 = twin(half_edge(n, prev3(j)));
+  const std::uint32_t cA1 = c.constraint_[slot(half_edge(t, next3(i)))];
+  const std::uint32_t cA2 = c.constraint_[slot(half_edge(t, prev3(i)))];
+  const std::uint32_t cB1 = c.constraint_[slot(half_edge(n, next3(j)))];
+  const std::uint32_t cB2 = c.constraint_[slot(half_edge(n, prev3(j)))];
+  const std::int32_t region = std::max(c.region_[t], c.region_[n]);
+  set_triangle(t, p, a, q);
+  set_triangle(n, p, q, b);
+  link(half_edge(t, 0), B1);
+  link(half_edge(t, 1), half_edge(n, 2));
+  link(half_edge(t, 2), A2);
+  link(half_edge(n, 0), B2);
+  link(half_edge(n, 1), A1);
+  std::uint32_t* ct = &c.constraint_[3 * std::size_t{t}];
+  std::uint32_t* cn = &c.constraint_[3 * std::size_t{n}];
+  ct[0] = cB1;
+  ct[1] = kNone;
+  ct[2] = cA2;
+  cn[0] = cB2;
+  cn[1] = cA1;
+  cn[2] = kNone;
+  c.region_[t] = is_infinite(t) ? -1 : region;
+  c.region_[n] = is_infinite(n) ? -1 : region;
+  flip_stack_.push_back(half_edge(t, 0));
+  flip_stack_.push_back(half_edge(n, 0));
+}
+
+void Cdt2Kernel::unconstrain(std::uint32_t h) {
+  set_constraint(h, kNone);
+  // The edge may not be locally Delaunay: general Lawson flips from it (each flip queues the
+  // four edges of its quadrilateral).
+  general_stack_.assign({h});
+  while (!general_stack_.empty()) {
+    const std::uint32_t e = general_stack_.back();
+    general_stack_.pop_back();
+    const std::uint32_t t = e >> 2;
+    if (c.tri_[3 * std::size_t{t}] == kFree) continue;
+    const std::uint32_t g = should_flip(e) ? e : should_flip(twin(e)) ? twin(e) : kNone;
+    if (g == kNone) continue;
+    flip(g);
+    flip_stack_.clear();
+    const std::uint32_t a = g >> 2, b = twin(half_edge(a, 1)) >> 2;
+    general_stack_.insert(general_stack_.end(), {half_edge(a, 0), half_edge(a, 2), half_edge(b, 0), half_edge(b, 1)});
+  }
+}
+
+void Cdt2Kernel::legalize() {
+  while (!flip_stack_.empty()) {
+    const std::uint32_t h = flip_stack_.back();
+    flip_stack_.pop_back();
+    if (should_flip(h)) flip(h);
+  }
+}
+
+std::uint32_t Cdt2Kernel::find_edge(std::uint32_t u, std::uint32_t w) const {
+  const std::uint32_t start = c.vertex_tri_[u];
+  if (start == kNone) return kNone;
+  std::uint32_t t = start;
+  do {
+    const std::uint32_t* v = &c.tri_[3 * std::size_t{t}];
+    const std::uint32_t k = v[0] == u ? 0 : v[1] == u ? 1 : 2;
+    if (v[next3(k)] == w) return half_edge(t, prev3(k));
+    t = c.adj_[3 * std::size_t{t} + next3(k)] >> 2;
+  } while (t != start);
+  return kNone;
+}
+
+}  // namespace tessera

@@ -1,0 +1,164 @@
+// The combinatorial operations of a Cdt2, shared by construction, segment insertion and
+// refinement: point insertion by splits and Lawson flips that never flip a constrained
+// edge (seed 002: inserting a vertex into a CDT and flipping unconstrained non-locally-
+// Delaunay edges gives the CDT of the enlarged set), edge lookup, and the exact segment walk.
+//
+// Flip picture (edge a-b opposite p in t, opposite q in n): t = (p, a, b), n = (q, b, a)
+// become t = (p, a, q), n = (p, q, b).
+//
+//          a                     a
+//        / | \                 /   \      (before | after)
+//       p  |  q      ==>      p --- q
+//        \ | /                 \   /       (before | after)
+//          b                     b
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <span>
+#include <vector>
+
+#include "delaunay2/builder.hpp"
+#include "tessera/cdt2.hpp"
+#include "tessera/predicates.hpp"
+
+namespace tessera {
+
+struct Cdt2Kernel {
+  explicit Cdt2Kernel(Cdt2& target) : c(target) {}
+
+  static constexpr std::uint32_t kInf = Cdt2::kInfinite;
+  static constexpr std::uint32_t kFree = Cdt2::kFree;
+  static std::uint32_t half_edge(std::uint32_t t, std::uint32_t i) { return t << 2 | i; }
+  static std::size_t slot(std::uint32_t h) { return 3 * std::size_t{h >> 2} + (h & 3); }
+
+  const double* point(std::uint32_t v) const { return c.points_.data() + 2 * std::size_t{v}; }
+  std::uint32_t vertex(std::uint32_t t, std::uint32_t i) const { return c.tri_[3 * std::size_t{t} + i]; }
+  bool is_infinite(std::uint32_t t) const {
+    const std::uint32_t* v = &c.tri_[3 * std::size_t{t}];
+    return v[0] == kInf || v[1] == kInf || v[2] == kInf;
+  }
+  // Tail and head of half-edge h (edge i of t runs from v(i+1) to v(i+2)).
+  std::uint32_t tail(std::uint32_t h) const { return vertex(h >> 2, next3(h & 3)); }
+  std::uint32_t head(std::uint32_t h) const { return vertex(h >> 2, prev3(h & 3)); }
+  std::uint32_t vertex_triangle(std::uint32_t v) const { return c.vertex_tri_[v]; }
+  std::uint32_t twin(std::uint32_t h) const { return c.adj_[slot(h)]; }
+  bool constrained(std::uint32_t h) const { return c.constraint_[slot(h)] != kNone; }
+
+  void link(std::uint32_t h, std::uint32_t g) {
+    c.adj_[slot(h)] = g;
+    c.adj_[slot(g)] = h;
+  }
+  // Marks both sides of edge h with constraint id `id` (kNone clears).
+  void set_constraint(std::uint32_t h, std::uint32_t id) {
+    c.constraint_[slot(h)] = id;
+    c.constraint_[slot(twin(h))] = id;
+  }
+  std::uint32_t new_triangle();
+  void free_triangle(std::uint32_t t);
+  // Writes the corners of slot t and makes it the walk start of each.
+  void set_triangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t d);
+  // A new vertex at p (no triangle yet).
+  std::uint32_t add_point(const double* p);
+  // Removes the last point added (in no triangle).
+  void drop_last_point();
+
+  // The triangle containing p (closed), or an infinite one whose hull edge p is beyond.
+  std::uint32_t locate(const double* p, std::uint32_t start);
+  // Inserts the point p: an existing vertex at p is returned as is; on an edge (constrained
+  // or not) the edge is split; outside the hull the hull grows. `start`: a slot near p.
+  std::uint32_t insert_point(const double* p, std::uint32_t start);
+  // Inserts vertex v (already in points_) into triangle slot t, which contains it (closed), or
+  // beyond the hull edge of infinite slot t. Returns the vertex at the point (v or an equal
+  // one).
+  std::uint32_t insert_in(std::uint32_t v, std::uint32_t t);
+  // Splits the edge of half-edge h at vertex v (on it, or close enough that the four
+  // triangles are positively oriented; returns false, changing nothing, otherwise). The two
+  // halves keep the edge's constraint.
+  bool split_edge(std::uint32_t h, std::uint32_t v);
+  // Splits a subsegment at a point near it: exactly when the topology allows (split_edge),
+  // else by inserting the point and re-inserting both halves as constraints (the subsegment
+  // becomes a polyline through the point). Returns the vertex.
+  std::uint32_t split_subsegment(std::uint32_t h, const double* p);
+  void split_triangle(std::uint32_t t, std::uint32_t v);
+  // Lawson flips from the queued half-edges (each opposite the new vertex in its triangle).
+  void legalize();
+  // Removes the constraint mark of edge h and restores the constrained Delaunay property.
+  void unconstrain(std::uint32_t h);
+  bool should_flip(std::uint32_t h) const;
+  void flip(std::uint32_t h);
+
+  // The half-edge from u to w, or kNone. Rotates around u from its walk start.
+  std::uint32_t find_edge(std::uint32_t u, std::uint32_t w) const;
+  // Inserts segment a-b as constraint `id` (see cdt2.hpp for the degenerate cases).
+  void insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t id);
+  std::uint32_t triangulate_polygon(std::span<const std::uint32_t> chain, std::span<const std::uint32_t> outside,
+                                    std::size_t i, std::size_t j, std::int32_t region);
+
+#ifdef TESSERA_CDT2_DEBUG
+  // Debug builds of the CDT tests only: adjacency, orientation and angle sums around vertices.
+  void debug_check(const char* where) const {
+    std::vector<double> angle_sum(c.points_.size() / 2, 0.0);
+    std::vector<char> on_hull(c.points_.size() / 2, 0);
+    for (std::size_t t = 0; t < c.tri_.size() / 3; ++t) {
+      if (c.tri_[3 * t] == kFree) continue;
+      if (is_infinite(static_cast<std::uint32_t>(t))) {
+        for (int i = 0; i < 3; ++i) if (c.tri_[3 * t + i] != kInf) on_hull[c.tri_[3 * t + i]] = 1;
+        continue;
+      }
+      for (int i = 0; i < 3; ++i) {
+        const double* o = point(c.tri_[3 * t + i]);
+        const double* p = point(c.tri_[3 * t + (i + 1) % 3]);
+        const double* q = point(c.tri_[3 * t + (i + 2) % 3]);
+        double a = std::atan2(q[1] - o[1], q[0] - o[0]) - std::atan2(p[1] - o[1], p[0] - o[0]);
+        while (a < 0) a += 6.283185307179586;
+        angle_sum[c.tri_[3 * t + i]] += a;
+      }
+    }
+    for (std::size_t v = 0; v < angle_sum.size(); ++v)
+      if (!on_hull[v] && angle_sum[v] > 0 && std::abs(angle_sum[v] - 6.283185307179586) > 1e-6) {
+        std::fprintf(stderr, "%s: vertex %zu angle sum %g\n", where, v, angle_sum[v]);
+        std::abort();
+      }
+    for (std::size_t t = 0; t < c.tri_.size() / 3; ++t) {
+      if (c.tri_[3 * t] == kFree) continue;
+      if (!is_infinite(static_cast<std::uint32_t>(t)) &&
+          orient2d(point(c.tri_[3 * t]), point(c.tri_[3 * t + 1]), point(c.tri_[3 * t + 2])) <= 0) {
+        std::fprintf(stderr, "%s: triangle %zu inverted\n", where, t);
+        std::abort();
+      }
+      for (std::uint32_t i = 0; i < 3; ++i) {
+        const std::uint32_t h = half_edge(static_cast<std::uint32_t>(t), i), g = twin(h);
+        if (twin(g) != h || tail(h) != head(g) || head(h) != tail(g)) {
+          std::fprintf(stderr, "%s: broken adjacency at %zu/%u\n", where, t, i);
+          std::abort();
+        }
+      }
+    }
+  }
+#endif
+  Cdt2& c;
+  std::vector<std::uint32_t> flip_stack_, general_stack_;
+  std::uint64_t walk_random_ = 0x2545f4914f6cdd1dull;
+  // Segment insertion scratch.
+  struct Piece {
+    std::uint32_t a, b, id;
+  };
+  std::vector<Piece> pieces_;
+  std::vector<std::uint32_t> crossed_, left_, right_, left_out_, right_out_;
+  struct Hanging {
+    std::uint32_t vertex, to, id;  // a vertex taken out of a cavity, its edge to `to` and its constraint
+  };
+  std::vector<Hanging> hanging_;
+  void remove_spikes(std::vector<std::uint32_t>& chain, std::vector<std::uint32_t>& outside);
+  bool split_crossings_ = true;
+  // Per inserted input segment: a constraint met that was already there, and how many
+  // pieces were new (for Cdt2Report::merged_segments).
+  std::uint32_t merged_onto_ = kNone;
+  std::size_t fresh_pieces_ = 0;
+  std::size_t crossing_budget_ = 0;
+};
+
+}  // namespace tessera

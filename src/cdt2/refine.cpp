@@ -1,0 +1,503 @@
+// Delaunay refinement of a Cdt2 (Ruppert's algorithm with Shewchuk's concentric shells and
+// seditious-edge rule; see mesh2.hpp) and conforming Delaunay by subsegment splitting.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <numbers>
+#include <string>
+
+#include "kernel.hpp"
+#include "tessera/error.hpp"
+#include "tessera/mesh2.hpp"
+
+namespace tessera {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+double sq(double x) { return x * x; }
+double dist2(const double* a, const double* b) { return sq(a[0] - b[0]) + sq(a[1] - b[1]); }
+
+std::string format_angle(double degrees) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", degrees);
+  return text;
+}
+
+// Angles of triangle a, b, c (degrees) at a, b, c.
+void angles_of(const double* a, const double* b, const double* c, double* out) {
+  const double la = std::sqrt(dist2(b, c)), lb = std::sqrt(dist2(c, a)), lc = std::sqrt(dist2(a, b));
+  auto angle = [](double opposite, double s1, double s2) {
+    const double cosine = (s1 * s1 + s2 * s2 - opposite * opposite) / (2 * s1 * s2);
+    return std::acos(std::clamp(cosine, -1.0, 1.0)) / kDegree;
+  };
+  out[0] = angle(la, lb, lc);
+  out[1] = angle(lb, lc, la);
+  out[2] = 180.0 - out[0] - out[1];
+}
+
+}  // namespace
+
+struct Cdt2Refiner {
+  Cdt2Refiner(Cdt2& target, const MeshOptions& options) : cdt(target), k(target), opt(options) {}
+
+  Cdt2& cdt;
+  Cdt2Kernel k;
+  const MeshOptions& opt;
+  MeshReport report;
+  std::uint32_t n0 = 0;      // vertices before refinement: the apexes of concentric shells
+  double sin2 = 0.0;         // sin^2 of the angle bound
+  double floor2 = 0.0;       // squared length below which nothing is split
+  struct Sub {
+    std::uint32_t a, b;
+  };
+  std::vector<Sub> subsegments;
+  struct Entry {
+    std::uint32_t t, a, b, c;
+  };
+  std::deque<Entry> bad;
+  std::vector<std::uint32_t> stamp, cavity, encroached;
+  std::uint32_t stamp_value = 0;
+
+  const double* P(std::uint32_t v) const { return k.point(v); }
+  bool live(std::uint32_t t) const { return cdt.tri_[3 * std::size_t{t}] != Cdt2::kFree; }
+  bool side(std::uint32_t t) const {
+    return opt.conforming ? live(t) && !k.is_infinite(t) : cdt.region_[t] >= 0;
+  }
+  bool budget_left() {
+    if (report.steiner_points < opt.max_steiner && cdt.point_count() < Delaunay2::kMaxPoints) return true;
+    report.budget_exhausted = true;
+    return false;
+  }
+
+  // A vertex of an adjacent (domain) triangle strictly inside the diametral circle of h.
+  bool encroached_edge(std::uint32_t h) const {
+    const std::uint32_t a = k.tail(h), b = k.head(h);
+    for (const std::uint32_t g : {h, k.twin(h)}) {
+      const std::uint32_t t = g >> 2, apex = k.vertex(t, g & 3);
+      if (apex != Cdt2::kInfinite && side(t) && dot_sign2d(P(a), P(b), P(apex)) < 0) return true;
+    }
+    return false;
+  }
+
+  // Calls f(t, index of v in t) for the triangles around v.
+  template <class F>
+  void around(std::uint32_t v, F&& f) {
+    const std::uint32_t first = k.vertex_triangle(v);
+    if (first == kNone) return;
+    std::uint32_t t = first;
+    do {
+      const std::uint32_t* c = &cdt.tri_[3 * std::size_t{t}];
+      const std::uint32_t i = c[0] == v ? 0 : c[1] == v ? 1 : 2;
+      f(t, i);
+      t = cdt.adj_[3 * std::size_t{t} + next3(i)] >> 2;
+    } while (t != first);
+  }
+
+  void check_around(std::uint32_t v) {
+    around(v, [&](std::uint32_t t, std::uint32_t i) {
+      for (const std::uint32_t e : {i, prev3(i)}) {  // the edge opposite v, and v -> next
+        const std::uint32_t h = Cdt2Kernel::half_edge(t, e);
+        if (k.constrained(h) && k.vertex(t, next3(e)) != Cdt2::kInfinite && k.vertex(t, prev3(e)) != Cdt2::kInfinite &&
+            encroached_edge(h))
+          subsegments.push_back({k.tail(h), k.head(h)});
+      }
+      if (!opt.conforming && cdt.region_[t] >= 0) queue_if_bad(t);
+    });
+  }
+
+  double area_limit(std::uint32_t t) const {
+    double limit = opt.max_area > 0 ? opt.max_area : std::numeric_limits<double>::infinity();
+    const std::int32_t r = cdt.region_[t];
+    if (r > 0) {
+      const double m = cdt.domain_.regions[static_cast<std::size_t>(r - 1)].max_area;
+      if (m > 0) limit = std::min(limit, m);
+    }
+    if (opt.max_area_at) {
+      const double* a = P(k.vertex(t, 0));
+      const double* b = P(k.vertex(t, 1));
+      const double* c = P(k.vertex(t, 2));
+      const double m = opt.max_area_at((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3);
+      if (m > 0) limit = std::min(limit, m);
+    }
+    return limit;
+  }
+
+  // 0: good; 1: an angle below the bound; 2: too large.
+  int badness(std::uint32_t t) const {
+    const double* a = P(k.vertex(t, 0));
+    const double* b = P(k.vertex(t, 1));
+    const double* c = P(k.vertex(t, 2));
+    const double l[3] = {dist2(b, c), dist2(c, a), dist2(a, b)};
+    const double twice_area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if (0.5 * twice_area > area_limit(t)) return 2;
+    // sin(smallest angle) = 2 A / (product of the two longer edges).
+    const int s = l[0] <= l[1] && l[0] <= l[2] ? 0 : l[1] <= l[2] ? 1 : 2;
+    if (sq(twice_area) < sin2 * l[(s + 1) % 3] * l[(s + 2) % 3]) return 1;
+    return 0;
+  }
+
+  void queue_if_bad(std::uint32_t t) {
+    if (badness(t) != 0) bad.push_back({t, k.vertex(t, 0), k.vertex(t, 1), k.vertex(t, 2)});
+  }
+
+  // Why a triangle bad by its angle cannot be improved; empty if it can.
+  std::string unsplittable(std::uint32_t t) {
+    const std::uint32_t v[3] = {k.vertex(t, 0), k.vertex(t, 1), k.vertex(t, 2)};
+    double angle[3];
+    angles_of(P(v[0]), P(v[1]), P(v[2]), angle);
+    const int m = angle[0] <= angle[1] && angle[0] <= angle[2] ? 0 : angle[1] <= angle[2] ? 1 : 2;
+    const std::uint32_t apex = v[m], p = v[(m + 1) % 3], q = v[(m + 2) % 3];
+    if (dist2(P(p), P(q)) < floor2) return "shortest edge " + std::to_string(p) + "-" + std::to_string(q) + " too short to split";
+    // The wedge at the smallest angle between the constrained edges around it.
+    std::uint32_t ccw = kNone, cw = kNone, seg_ccw = kNone, seg_cw = kNone;
+    {
+      // Counter-clockwise from the edge apex -> q (edge of t opposite p).
+      std::uint32_t s = t, i = static_cast<std::uint32_t>(m);
+      for (std::size_t steps = 0; steps < 100000; ++steps) {
+        const std::uint32_t h = Cdt2Kernel::half_edge(s, next3(i));  // prev -> apex side: edge v(i+2) -> v(i)
+        if (k.constrained(h)) {
+          ccw = k.vertex(s, prev3(i));
+          seg_ccw = cdt.constraint_[Cdt2Kernel::slot(h)];
+          break;
+        }
+        s = cdt.adj_[Cdt2Kernel::slot(h)] >> 2;
+        if (s == t) break;
+        i = cdt.tri_[3 * std::size_t{s}] == apex ? 0 : cdt.tri_[3 * std::size_t{s} + 1] == apex ? 1 : 2;
+      }
+      s = t;
+      i = static_cast<std::uint32_t>(m);
+      for (std::size_t steps = 0; steps < 100000 && ccw != kNone; ++steps) {
+        const std::uint32_t h = Cdt2Kernel::half_edge(s, prev3(i));  // apex -> v(i+1)
+        if (k.constrained(h)) {
+          cw = k.vertex(s, next3(i));
+          seg_cw = cdt.constraint_[Cdt2Kernel::slot(h)];
+          break;
+        }
+        s = cdt.adj_[Cdt2Kernel::slot(h)] >> 2;
+        if (s == t) break;
+        i = cdt.tri_[3 * std::size_t{s}] == apex ? 0 : cdt.tri_[3 * std::size_t{s} + 1] == apex ? 1 : 2;
+      }
+    }
+    if (ccw != kNone && cw != kNone && ccw != Cdt2::kInfinite && cw != Cdt2::kInfinite) {
+      const double* o = P(apex);
+      const double a1 = std::atan2(P(cw)[1] - o[1], P(cw)[0] - o[0]);
+      const double a2 = std::atan2(P(ccw)[1] - o[1], P(ccw)[0] - o[0]);
+      double wedge = (a2 - a1) / kDegree;
+      if (wedge < 0) wedge += 360.0;
+      if (wedge < opt.min_angle * 1.0001)
+        return "angle " + format_angle(wedge) + " deg between input segments " + segment_name(seg_cw) + " and " +
+               segment_name(seg_ccw) + " at vertex " + std::to_string(apex);
+    }
+    // Seditious edge: p and q on two segments sharing an endpoint, equally far from it.
+    const std::uint32_t sp = cdt.vertex_segment_[p], sq_ = cdt.vertex_segment_[q];
+    if (p >= n0 && q >= n0 && sp < cdt.segment_count() && sq_ < cdt.segment_count() && sp != sq_) {
+      const auto seg = cdt.segments_;
+      const auto voi = cdt.vertex_of_input_;
+      const std::uint32_t e1[2] = {voi[seg[2 * sp]], voi[seg[2 * sp + 1]]};
+      const std::uint32_t e2[2] = {voi[seg[2 * sq_]], voi[seg[2 * sq_ + 1]]};
+      for (const std::uint32_t o : e1)
+        if (o == e2[0] || o == e2[1]) {
+          const double d1 = dist2(P(o), P(p)), d2 = dist2(P(o), P(q));
+          if (d1 < 1.002 * d2 && d2 < 1.002 * d1) {
+            double wedge = std::abs(std::atan2(P(p)[1] - P(o)[1], P(p)[0] - P(o)[0]) -
+                                    std::atan2(P(q)[1] - P(o)[1], P(q)[0] - P(o)[0])) / kDegree;
+            if (wedge > 180) wedge = 360 - wedge;
+            return "seditious edge " + std::to_string(p) + "-" + std::to_string(q) + " between input segments " +
+                   std::to_string(sp) + " and " + std::to_string(sq_) + " meeting at " + format_angle(wedge) +
+                   " deg at vertex " + std::to_string(o);
+          }
+        }
+    }
+    return {};
+  }
+
+  static std::string segment_name(std::uint32_t id) {
+    return id == Cdt2::kHullSegment ? std::string("(hull)") : std::to_string(id);
+  }
+
+  bool splittable(const Sub& s) const {
+    if (dist2(P(s.a), P(s.b)) < floor2) return false;
+    return std::find(refused.begin(), refused.end(), std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}) == refused.end();
+  }
+  // Subsegments whose split point the flat triangles beside them could not take (rare: a
+  // rounded point off the edge by more than they allow); never tried again.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> refused;
+
+  void split(const Sub& s) {
+    const std::uint32_t h = k.find_edge(s.a, s.b);
+    if (h == kNone || !k.constrained(h) || !splittable(s)) return;
+    const double* a = P(s.a);
+    const double* b = P(s.b);
+    double p[2];
+    const bool apex_a = s.a < n0, apex_b = s.b < n0;
+    if (apex_a != apex_b) {
+      // Concentric shells: a power-of-two distance from the old vertex.
+      const double* o = apex_a ? a : b;
+      const double* x = apex_a ? b : a;
+      const double length = std::sqrt(dist2(o, x));
+      const double d = std::exp2(std::round(std::log2(0.5 * length)));
+      const double f = d / length;
+      p[0] = o[0] + f * (x[0] - o[0]);
+      p[1] = o[1] + f * (x[1] - o[1]);
+    } else {
+      p[0] = 0.5 * (a[0] + b[0]);
+      p[1] = 0.5 * (a[1] + b[1]);
+    }
+    const std::size_t before = cdt.point_count();
+    const std::uint32_t w = (p[0] == a[0] && p[1] == a[1]) || (p[0] == b[0] && p[1] == b[1]) ? kNone : k.add_point(p);
+    bool done = w != kNone && k.split_edge(h, w);
+    // The rounded point may fall on the wrong side of a sliver beside the subsegment (left
+    // outside the domain by earlier rounded splits): nudge it across the line by a few ulps,
+    // each side in turn, until the exact orientations accept it.
+    for (int nudge = 0; w != kNone && !done && nudge < 16; ++nudge) {
+      const double scale = std::ldexp(std::sqrt(dist2(a, b)), -52 + nudge / 2) * (nudge % 2 == 0 ? 1 : -1);
+      const double nx = -(b[1] - a[1]), ny = b[0] - a[0], norm = std::hypot(nx, ny);
+      cdt.points_[2 * std::size_t{w}] = p[0] + scale * nx / norm;
+      cdt.points_[2 * std::size_t{w} + 1] = p[1] + scale * ny / norm;
+      done = k.split_edge(h, w);
+    }
+    if (!done) {
+      if (w != kNone) k.drop_last_point();
+#ifdef TESSERA_CDT2_DEBUG
+      std::fprintf(stderr, "refused split %u-%u (%g %g)-(%g %g) at (%g %g)\n", s.a, s.b, a[0], a[1], b[0], b[1], p[0], p[1]);
+#endif
+      refused.emplace_back(std::min(s.a, s.b), std::max(s.a, s.b));
+      return;
+    }
+    k.legalize();
+    ++report.segment_splits;
+    report.steiner_points += cdt.point_count() - before;
+    check_around(w);
+  }
+
+  // The triangle holding c, walking from t without crossing a constrained edge; kNone and
+  // the blocking half-edge when one is in the way.
+  std::uint32_t walk_to(std::uint32_t t, const double* c, std::uint32_t& blocked) {
+    std::uint32_t previous = kNone;
+    for (std::size_t steps = 0; steps < 1000000; ++steps) {
+      std::uint32_t exit = kNone, wall = kNone;
+      k.walk_random_ ^= k.walk_random_ << 13;
+      k.walk_random_ ^= k.walk_random_ >> 7;
+      k.walk_random_ ^= k.walk_random_ << 17;
+      const std::uint32_t first = static_cast<std::uint32_t>(k.walk_random_ % 3);
+      for (std::uint32_t j = 0; j < 3; ++j) {
+        const std::uint32_t i = (first + j) % 3;
+        const std::uint32_t h = Cdt2Kernel::half_edge(t, i);
+        if ((k.twin(h) >> 2) == previous) continue;
+        if (orient2d(P(k.tail(h)), P(k.head(h)), c) >= 0) continue;
+        if (k.constrained(h)) wall = h;
+        else {
+          exit = h;
+          break;
+        }
+      }
+      if (exit == kNone) {
+        blocked = wall;
+        return wall == kNone ? t : kNone;
+      }
+      previous = t;
+      t = k.twin(exit) >> 2;
+    }
+    blocked = kNone;
+    return kNone;
+  }
+
+  void process(const Entry& e) {
+    const std::uint32_t t = e.t;
+    if (!live(t) || k.vertex(t, 0) != e.a || k.vertex(t, 1) != e.b || k.vertex(t, 2) != e.c || cdt.region_[t] < 0)
+      return;
+    const int why = badness(t);
+    if (why == 0) return;
+    if (why == 1 && !unsplittable(t).empty()) return;
+    const double* a = P(e.a);
+    const double* b = P(e.b);
+    const double* cc = P(e.c);
+    const double bx = b[0] - a[0], by = b[1] - a[1], cx = cc[0] - a[0], cy = cc[1] - a[1];
+    const double d = 2 * (bx * cy - by * cx);
+    const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    double centre[2] = {a[0] + (cy * b2 - by * c2) / d, a[1] + (bx * c2 - cx * b2) / d};
+    if (!std::isfinite(centre[0]) || !std::isfinite(centre[1]) || !cdt.in_range(centre[0], centre[1])) return;
+    std::uint32_t blocked = kNone;
+    const std::uint32_t at = walk_to(t, centre, blocked);
+    encroached.clear();
+    if (at == kNone) {
+      if (blocked != kNone) encroached.push_back(blocked);
+    } else {
+      // The cavity the circumcentre would open; subsegments on its boundary that it encroaches.
+      if (++stamp_value == 0) {
+        std::fill(stamp.begin(), stamp.end(), 0);
+        stamp_value = 1;
+      }
+      stamp.resize(cdt.region_.size(), 0);
+      cavity.assign({at});
+      stamp[at] = stamp_value;
+      for (std::size_t q = 0; q < cavity.size(); ++q) {
+        const std::uint32_t s = cavity[q];
+        for (std::uint32_t i = 0; i < 3; ++i) {
+          const std::uint32_t h = Cdt2Kernel::half_edge(s, i);
+          if (k.constrained(h)) {
+            if (dot_sign2d(P(k.tail(h)), P(k.head(h)), centre) < 0) encroached.push_back(h);
+            continue;
+          }
+          const std::uint32_t u = k.twin(h) >> 2;
+          if (stamp[u] == stamp_value || k.is_infinite(u)) continue;
+          if (incircle_sos(P(k.vertex(u, 0)), P(k.vertex(u, 1)), P(k.vertex(u, 2)), centre) > 0) {
+            stamp[u] = stamp_value;
+            cavity.push_back(u);
+          }
+        }
+      }
+    }
+    if (!encroached.empty() || at == kNone) {
+      ++report.rejected_circumcentres;
+      bool any = false;
+      for (const std::uint32_t h : encroached) {
+        const Sub s{k.tail(h), k.head(h)};
+        if (splittable(s)) {
+          subsegments.push_back(s);
+          any = true;
+        }
+      }
+      if (any) bad.push_back(e);  // retried once the subsegments are split
+      return;
+    }
+    const std::size_t before = cdt.point_count();
+    const std::uint32_t w = k.insert_in(k.add_point(centre), at);
+    if (cdt.point_count() == before) return;  // the centre rounded onto a vertex
+    ++report.circumcentres;
+    ++report.steiner_points;
+    check_around(w);
+  }
+
+  void run() {
+    if (!(opt.min_angle >= 0.0 && opt.min_angle < 60.0))
+      throw InputError("minimum angle must be in [0, 60) degrees, got " + format_angle(opt.min_angle));
+    if (std::isnan(opt.max_area)) throw InputError("maximum area is not a number");
+    if (cdt.dimension() < 2) return;
+    n0 = static_cast<std::uint32_t>(cdt.point_count());
+    sin2 = sq(std::sin(opt.min_angle * kDegree));
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (std::size_t v = 0; v < cdt.point_count(); ++v)
+      for (int j = 0; j < 2; ++j) {
+        lo[j] = std::min(lo[j], cdt.points_[2 * v + j]);
+        hi[j] = std::max(hi[j], cdt.points_[2 * v + j]);
+      }
+    // Below 2^-40 of the extent a split point is barely representable: nothing shorter is split.
+    floor2 = (sq(hi[0] - lo[0]) + sq(hi[1] - lo[1])) * 0x1p-80;
+    const std::size_t slots = cdt.region_.size();
+    // Hull edges bounding the domain become boundaries: refinement never leaves the hull.
+    if (!opt.conforming)
+      for (std::size_t t = 0; t < slots; ++t) {
+        if (!live(static_cast<std::uint32_t>(t)) || !k.is_infinite(static_cast<std::uint32_t>(t))) continue;
+        const std::uint32_t i = k.vertex(static_cast<std::uint32_t>(t), 0) == Cdt2::kInfinite ? 0
+                                : k.vertex(static_cast<std::uint32_t>(t), 1) == Cdt2::kInfinite ? 1 : 2;
+        const std::uint32_t h = Cdt2Kernel::half_edge(static_cast<std::uint32_t>(t), i);
+        if (!k.constrained(h) && cdt.region_[k.twin(h) >> 2] >= 0) k.set_constraint(h, Cdt2::kHullSegment);
+      }
+    for (std::size_t t = 0; t < slots; ++t) {
+      if (!live(static_cast<std::uint32_t>(t)) || k.is_infinite(static_cast<std::uint32_t>(t))) continue;
+      for (std::uint32_t i = 0; i < 3; ++i) {
+        const std::uint32_t h = Cdt2Kernel::half_edge(static_cast<std::uint32_t>(t), i);
+        if (k.constrained(h) && (k.tail(h) < k.head(h) || k.is_infinite(k.twin(h) >> 2)) && encroached_edge(h))
+          subsegments.push_back({k.tail(h), k.head(h)});
+      }
+      if (!opt.conforming && cdt.region_[t] >= 0) queue_if_bad(static_cast<std::uint32_t>(t));
+    }
+#ifdef TESSERA_CDT2_DEBUG
+    std::size_t iterations = 0;
+#endif
+    while (budget_left()) {
+#ifdef TESSERA_CDT2_DEBUG
+      if (++iterations % 100000 == 0)
+        std::fprintf(stderr, "it %zu subsegs %zu bad %zu steiner %zu splits %zu cc %zu rejected %zu\n", iterations,
+                     subsegments.size(), bad.size(), report.steiner_points, report.segment_splits, report.circumcentres,
+                     report.rejected_circumcentres);
+#endif
+      if (!subsegments.empty()) {
+        const Sub s = subsegments.back();
+        subsegments.pop_back();
+        split(s);
+      } else if (!bad.empty()) {
+        const Entry e = bad.front();
+        bad.pop_front();
+        process(e);
+      } else {
+        break;
+      }
+    }
+    // What is left.
+    for (std::size_t t = 0; t < cdt.region_.size(); ++t) {
+      if (!live(static_cast<std::uint32_t>(t)) || k.is_infinite(static_cast<std::uint32_t>(t))) continue;
+      if (opt.conforming) {
+        for (std::uint32_t i = 0; i < 3; ++i) {
+          const std::uint32_t h = Cdt2Kernel::half_edge(static_cast<std::uint32_t>(t), i);
+          if (k.constrained(h) && (k.tail(h) < k.head(h) || k.is_infinite(k.twin(h) >> 2)) && encroached_edge(h))
+            ++report.unsplit_subsegments;
+        }
+        continue;
+      }
+      if (cdt.region_[t] < 0) continue;
+      const int why = badness(static_cast<std::uint32_t>(t));
+      if (why == 0) continue;
+      ++report.remaining_count;
+      if (report.remaining.size() >= 1000) continue;
+      BadTriangle b;
+      double angle[3];
+      for (std::uint32_t i = 0; i < 3; ++i) b.vertices[i] = k.vertex(static_cast<std::uint32_t>(t), i);
+      angles_of(P(b.vertices[0]), P(b.vertices[1]), P(b.vertices[2]), angle);
+      b.min_angle = std::min({angle[0], angle[1], angle[2]});
+      const double* a = P(b.vertices[0]);
+      const double* c1 = P(b.vertices[1]);
+      const double* c2 = P(b.vertices[2]);
+      b.area = 0.5 * ((c1[0] - a[0]) * (c2[1] - a[1]) - (c1[1] - a[1]) * (c2[0] - a[0]));
+      if (why == 1) b.reason = unsplittable(static_cast<std::uint32_t>(t));
+      if (b.reason.empty())
+        b.reason = report.budget_exhausted ? "Steiner point budget exhausted"
+                   : why == 2               ? "area above the limit: the split points are too close to vertices"
+                                            : "its circumcentre encroaches subsegments too short to split";
+      report.remaining.push_back(std::move(b));
+    }
+    report.quality = mesh_quality(cdt);
+  }
+};
+
+MeshReport refine(Cdt2& cdt, const MeshOptions& options) {
+  Cdt2Refiner refiner(cdt, options);
+  refiner.run();
+  return std::move(refiner.report);
+}
+
+MeshQuality mesh_quality(const Cdt2& cdt) {
+  MeshQuality q;
+  q.angle_histogram.assign(18, 0);
+  q.radius_edge_histogram.assign(std::size(MeshQuality::kRadiusEdgeBins) + 1, 0);
+  const auto t = cdt.triangles();
+  const auto pts = cdt.points();
+  q.triangles = t.size() / 3;
+  q.min_angle = q.triangles ? 180.0 : 0.0;
+  for (std::size_t k = 0; k < t.size(); k += 3) {
+    const double* a = &pts[2 * std::size_t{t[k]}];
+    const double* b = &pts[2 * std::size_t{t[k + 1]}];
+    const double* c = &pts[2 * std::size_t{t[k + 2]}];
+    double angle[3];
+    angles_of(a, b, c, angle);
+    for (const double x : angle) {
+      q.angle_histogram[std::min<std::size_t>(17, static_cast<std::size_t>(std::max(0.0, x) / 10.0))]++;
+      q.min_angle = std::min(q.min_angle, x);
+      q.max_angle = std::max(q.max_angle, x);
+    }
+    const double area = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    q.area += area;
+    const double la = dist2(b, c), lb = dist2(c, a), lc = dist2(a, b);
+    // R = la lb lc / (4 A); ratio R / shortest.
+    const double ratio = std::sqrt(la * lb * lc) / (4 * area) / std::sqrt(std::min({la, lb, lc}));
+    q.max_radius_edge = std::max(q.max_radius_edge, ratio);
+    std::size_t bin = 0;
+    while (bin < std::size(MeshQuality::kRadiusEdgeBins) && ratio >= MeshQuality::kRadiusEdgeBins[bin]) ++bin;
+    q.radius_edge_histogram[bin]++;
+  }
+  return q;
+}
+
+}  // namespace tessera
