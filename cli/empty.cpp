@@ -1,11 +1,11 @@
 // tessera empty INPUT : the largest empty circle (x y input, or --tin) or sphere (x y z)
-// centred in the convex hull of the points (voronoi2.hpp, empty_sphere.hpp).
+// centred in the convex hull of the points (voronoi2.hpp, voronoi3.hpp).
 #include <memory>
 
 #include "common.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/delaunay3.hpp"
-#include "tessera/empty_sphere.hpp"
+#include "tessera/voronoi3.hpp"
 #include "tessera/voronoi2.hpp"
 
 namespace tessera::cli {

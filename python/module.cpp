@@ -30,7 +30,7 @@
 
 #include "tessera/delaunay2.hpp"
 #include "tessera/delaunay3.hpp"
-#include "tessera/empty_sphere.hpp"
+#include "tessera/voronoi3.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/proximity.hpp"

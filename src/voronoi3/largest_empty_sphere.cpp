@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "proximity/delaunay_graph.hpp"
-#include "tessera/empty_sphere.hpp"
+#include "tessera/voronoi3.hpp"
 #include "tessera/predicates.hpp"
 
 namespace tessera {

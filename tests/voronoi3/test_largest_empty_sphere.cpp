@@ -7,7 +7,7 @@
 
 #include "../delaunay3/point_sets3.hpp"
 #include "random.hpp"
-#include "tessera/empty_sphere.hpp"
+#include "tessera/voronoi3.hpp"
 
 namespace tessera::test {
 namespace {
