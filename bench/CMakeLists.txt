@@ -47,6 +47,12 @@ target_link_libraries(bench_delaunay3 PRIVATE tessera benchmark::benchmark tesse
 if(CGAL_FOUND)
   target_link_libraries(bench_delaunay3 PRIVATE CGAL::CGAL)
   target_compile_definitions(bench_delaunay3 PRIVATE TESSERA_HAVE_CGAL=1)
+  # CGAL's parallel build (Parallel_tag) needs TBB (Debian libtbb-dev; benchmarks only).
+  find_package(TBB QUIET)
+  if(TBB_FOUND)
+    include(CGAL_TBB_support)
+    target_link_libraries(bench_delaunay3 PRIVATE CGAL::TBB_support)
+  endif()
 endif()
 
 add_executable(memory_delaunay3 memory_delaunay3.cpp)

@@ -1,8 +1,11 @@
 // Delaunay3 construction time against CGAL's Delaunay_triangulation_3 (Epick, range
-// insertion, which spatially sorts too), on the same points in the same binary.
-// Inputs: uniform random in the unit cube, and the integer grid (cospherical everywhere).
+// insertion, which spatially sorts too), on the same points in the same binary; with one
+// thread, and with two (ours: OpenMP; CGAL: Parallel_tag with TBB, its locking grid of 50^3
+// cells). Inputs: uniform random in the unit cube, and the integer grid (cospherical
+// everywhere). The threaded cases report wall time (UseRealTime).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -12,6 +15,12 @@
 #ifdef TESSERA_HAVE_CGAL
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
+#include <CGAL/Triangulation_data_structure_3.h>
+#include <CGAL/Triangulation_vertex_base_3.h>
+#include <tbb/global_control.h>
+#endif
 #endif
 
 namespace {
@@ -52,10 +61,10 @@ const std::vector<double>& input(int kind, std::size_t n) {
   return cache[kind];
 }
 
-void tessera_build(benchmark::State& state, int kind) {
+void tessera_build(benchmark::State& state, int kind, unsigned threads) {
   const auto& xyz = input(kind, static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
-    tessera::Delaunay3 dt(xyz);
+    tessera::Delaunay3 dt(xyz, {.seed = 0, .threads = threads});
     benchmark::DoNotOptimize(dt.tetrahedron_count());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
@@ -75,9 +84,35 @@ void cgal_build(benchmark::State& state, int kind) {
 }
 BENCHMARK_CAPTURE(cgal_build, uniform, 0)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cgal_build, grid, 1)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+#ifdef CGAL_LINKED_WITH_TBB
+void cgal_parallel_build(benchmark::State& state, int kind) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Tds = CGAL::Triangulation_data_structure_3<CGAL::Triangulation_vertex_base_3<K>,
+                                                   CGAL::Delaunay_triangulation_cell_base_3<K>, CGAL::Parallel_tag>;
+  using Dt = CGAL::Delaunay_triangulation_3<K, Tds>;
+  const auto& xyz = input(kind, static_cast<std::size_t>(state.range(0)));
+  std::vector<K::Point_3> points;
+  double hi = 0;
+  for (std::size_t i = 0; i < xyz.size(); i += 3) {
+    points.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
+    hi = std::max({hi, xyz[i], xyz[i + 1], xyz[i + 2]});
+  }
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+  for (auto _ : state) {
+    Dt::Lock_data_structure locks(CGAL::Bbox_3(0, 0, 0, hi, hi, hi), 50);
+    Dt dt(points.begin(), points.end(), &locks);
+    benchmark::DoNotOptimize(dt.number_of_finite_cells());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+BENCHMARK_CAPTURE(cgal_parallel_build, uniform_2threads, 0)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
-BENCHMARK_CAPTURE(tessera_build, uniform, 0)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(tessera_build, grid, 1)->Arg(1000000)->Unit(benchmark::kMillisecond);
+#endif
+BENCHMARK_CAPTURE(tessera_build, uniform, 0, 1)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tessera_build, grid, 1, 1)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tessera_build, uniform_2threads, 0, 2)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(tessera_build, grid_2threads, 1, 2)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
