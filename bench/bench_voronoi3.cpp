@@ -1,8 +1,10 @@
 // Voronoi3 against voro++ on the same uniform points in the unit cube: the volume and the
 // neighbour list of every cell. voro++ computes cells from its own block grid (its time
 // includes filling the container); tessera from a Delaunay3 (tessera_total includes the
-// build; tessera_cells is the cells alone). Each figure in its own process:
-//   bench_voronoi3 --benchmark_filter=voropp/1000000 (or tessera_total, tessera_cells, ...)
+// build; tessera_cells is the cells alone). The tessera cases take a thread count as their
+// second argument (the Delaunay3 build and the cells both use it); every case reports wall
+// time (UseRealTime). Each figure in its own process:
+//   bench_voronoi3 --benchmark_filter='^voropp/1000000$' (or tessera_total/1000000/2, ...)
 // The counter `volume` (the sum of the volumes) is 1 for both, up to rounding.
 #include <benchmark/benchmark.h>
 
@@ -77,20 +79,28 @@ void sum_up(const tessera::Voronoi3& cells, double& volume, std::size_t& neighbo
 
 const tessera::ClipRegion3 kUnitCube = tessera::ClipRegion3::box(0, 0, 0, 1, 1, 1);
 
-tessera::Voronoi3Options volumes_and_neighbours() {
+tessera::Voronoi3Options volumes_and_neighbours(unsigned threads) {
   tessera::Voronoi3Options o;
   o.geometry = false;
+  o.threads = threads;
+  return o;
+}
+
+tessera::Delaunay3Options build_options(unsigned threads) {
+  tessera::Delaunay3Options o;
+  o.threads = threads;
   return o;
 }
 
 // Delaunay3 + Voronoi3 (volumes and neighbours): what to compare with voro++.
 void tessera_total(benchmark::State& state) {
   const auto& xyz = points(static_cast<std::size_t>(state.range(0)));
+  const auto threads = static_cast<unsigned>(state.range(1));
   double volume = 0.0;
   std::size_t neighbours = 0;
   for (auto _ : state) {
-    const tessera::Delaunay3 dt(xyz);
-    const tessera::Voronoi3 cells(dt, kUnitCube, volumes_and_neighbours());
+    const tessera::Delaunay3 dt(xyz, build_options(threads));
+    const tessera::Voronoi3 cells(dt, kUnitCube, volumes_and_neighbours(threads));
     sum_up(cells, volume, neighbours);
     benchmark::DoNotOptimize(volume);
   }
@@ -100,7 +110,7 @@ void tessera_total(benchmark::State& state) {
 void tessera_delaunay(benchmark::State& state) {
   const auto& xyz = points(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
-    const tessera::Delaunay3 dt(xyz);
+    const tessera::Delaunay3 dt(xyz, build_options(static_cast<unsigned>(state.range(1))));
     benchmark::DoNotOptimize(dt.tetrahedron_count());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
@@ -112,6 +122,7 @@ void tessera_cells(benchmark::State& state) {
   const tessera::Delaunay3 dt(xyz);
   tessera::Voronoi3Options options;
   options.geometry = Geometry;
+  options.threads = static_cast<unsigned>(state.range(1));
   double volume = 0.0;
   std::size_t neighbours = 0;
   for (auto _ : state) {
@@ -122,11 +133,18 @@ void tessera_cells(benchmark::State& state) {
   report(state, volume, neighbours);
 }
 
-BENCHMARK(voropp)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(tessera_total)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(tessera_delaunay)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(tessera_cells<false>)->Name("tessera_cells")->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(tessera_cells<true>)->Name("tessera_cells_geometry")->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+// Points x threads (1, 2, 4).
+void sizes_and_threads(benchmark::internal::Benchmark* b) {
+  for (const std::int64_t n : {100000, 1000000})
+    for (const std::int64_t threads : {1, 2, 4}) b->Args({n, threads});
+  b->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(voropp)->Arg(100000)->Arg(1000000)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(tessera_total)->Apply(sizes_and_threads);
+BENCHMARK(tessera_delaunay)->Apply(sizes_and_threads);
+BENCHMARK(tessera_cells<false>)->Name("tessera_cells")->Apply(sizes_and_threads);
+BENCHMARK(tessera_cells<true>)->Name("tessera_cells_geometry")->Apply(sizes_and_threads);
 
 }  // namespace
 

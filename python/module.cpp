@@ -743,9 +743,9 @@ class Triangulation3 {
 public:
   // As Triangulation2(): the library checks the points, the error is then redone here to
   // name the entry.
-  Triangulation3(const Points& points, std::uint64_t seed) {
+  Triangulation3(const Points& points, std::uint64_t seed, unsigned threads) {
     const auto xyz = coordinates_of(points, "points", Check::shape, 3);
-    const Delaunay3Options options{.seed = seed};
+    const Delaunay3Options options{.seed = seed, .threads = threads};
     try {
       locked([&] { dt_ = Delaunay3(xyz, options); });
     } catch (const InputError&) {
@@ -1026,6 +1026,85 @@ public:
     return locked([&] { return dt_.vertex_count(); });
   }
 
+  // ---- the Voronoi cells clipped to a box (xmin, ymin, zmin, xmax, ymax, zmax), per input
+  // point (a merged duplicate repeats its representative's cell): vertices (total, 3) with
+  // cell i in rows vertex_offsets[i]:vertex_offsets[i+1]; its faces face_offsets[i]:...[i+1],
+  // face f a loop loops[loop_offsets[f]:loop_offsets[f+1]] of indices into the cell's own
+  // vertices (counter-clockwise from outside) with the id across it in face_neighbors
+  // (negative: a wall, as Voronoi3 numbers them); neighbors: the sites across faces, walls
+  // left out, ascending. Offsets are int64 (10^8 cells have more than 2^31 vertices).
+  py::dict voronoi_cells(const Points& box, unsigned threads) {
+    if (box.ndim() != 1 || box.shape(0) != 6)
+      throw py::value_error("clip must be a box (xmin, ymin, zmin, xmax, ymax, zmax), got shape " + shape_text(box));
+    const double* b = box.data();
+    const ClipRegion3 region = ClipRegion3::box(b[0], b[1], b[2], b[3], b[4], b[5]);
+    std::vector<double> vertices, volumes, centroids;
+    std::vector<std::int64_t> vertex_offsets, face_offsets, loop_offsets, neighbor_offsets;
+    std::vector<std::int32_t> loops, face_neighbors, neighbors;
+    std::vector<Index> representative;
+    locked([&] {
+      Voronoi3Options options;
+      options.threads = threads;
+      const Voronoi3 cells(dt_, region, options);
+      const std::size_t n = cells.size();
+      volumes.assign(cells.volumes().begin(), cells.volumes().end());
+      representative.assign(cells.representative().begin(), cells.representative().end());
+      centroids.resize(3 * n);
+      vertex_offsets.assign(1, 0);
+      face_offsets.assign(1, 0);
+      loop_offsets.assign(1, 0);
+      neighbor_offsets.assign(1, 0);
+      std::size_t total_vertices = 0, total_faces = 0, total_loop = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Cell3 c = cells.cell(i);
+        total_vertices += c.vertices.size();
+        total_faces += c.face_count();
+        total_loop += c.loop.size();
+      }
+      vertices.reserve(total_vertices);
+      face_neighbors.reserve(total_faces);
+      loops.reserve(total_loop);
+      std::vector<std::int32_t> across;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Cell3 c = cells.cell(i);
+        vertices.insert(vertices.end(), c.vertices.begin(), c.vertices.end());
+        vertex_offsets.push_back(static_cast<std::int64_t>(vertices.size() / 3));
+        for (std::size_t f = 0; f < c.face_count(); ++f) {
+          const auto loop = c.face(f);
+          loops.insert(loops.end(), loop.begin(), loop.end());
+          loop_offsets.push_back(static_cast<std::int64_t>(loops.size()));
+        }
+        face_neighbors.insert(face_neighbors.end(), c.neighbors.begin(), c.neighbors.end());
+        face_offsets.push_back(static_cast<std::int64_t>(face_neighbors.size()));
+        across.clear();
+        for (const std::int32_t j : c.neighbors)
+          if (j >= 0) across.push_back(j);
+        std::sort(across.begin(), across.end());
+        // A neighbour across two faces (only where rounding split one) counts once.
+        across.erase(std::unique(across.begin(), across.end()), across.end());
+        neighbors.insert(neighbors.end(), across.begin(), across.end());
+        neighbor_offsets.push_back(static_cast<std::int64_t>(neighbors.size()));
+        const auto g = cells.centroid(i);
+        std::copy(g.begin(), g.end(), &centroids[3 * i]);
+      }
+    });
+    const auto n = ssize(volumes.size());
+    py::dict out;
+    out["vertices"] = adopt(std::move(vertices), {ssize(vertices.size() / 3), 3});
+    out["vertex_offsets"] = adopt(std::move(vertex_offsets), {n + 1});
+    out["volumes"] = adopt(std::move(volumes), {n});
+    out["centroids"] = adopt(std::move(centroids), {n, 3});
+    const auto faces = ssize(face_neighbors.size());
+    out["face_offsets"] = adopt(std::move(face_offsets), {n + 1});
+    out["face_neighbors"] = adopt(std::move(face_neighbors), {faces});
+    out["loop_offsets"] = adopt(std::move(loop_offsets), {faces + 1});
+    out["loops"] = adopt(std::move(loops), {ssize(loops.size())});
+    out["neighbor_offsets"] = adopt(std::move(neighbor_offsets), {n + 1});
+    out["neighbors"] = adopt(std::move(neighbors), {ssize(neighbors.size())});
+    out["representative"] = adopt(std::move(representative), {n});
+    return out;
+  }
+
 private:
   struct Arrays {
     std::shared_ptr<const Buffer> cells, nbr;
@@ -1263,7 +1342,8 @@ PYBIND11_MODULE(_tessera, m) {
       .def("regions", &Triangulation2::regions)
       .def("clip", &Triangulation2::clip, py::arg("region"));
   py::class_<Triangulation3>(m, "Triangulation3")
-      .def(py::init<const tessera::python::Points&, std::uint64_t>(), py::arg("points"), py::arg("seed") = 0)
+      .def(py::init<const tessera::python::Points&, std::uint64_t, unsigned>(), py::arg("points"), py::arg("seed") = 0,
+           py::arg("threads") = 0)
       .def("points", &Triangulation3::points)
       .def("simplices", &Triangulation3::simplices)
       .def("neighbors", &Triangulation3::neighbors)
@@ -1281,5 +1361,6 @@ PYBIND11_MODULE(_tessera, m) {
       .def("dimension", &Triangulation3::dimension)
       .def("plane_axis", &Triangulation3::plane_axis)
       .def("npoints", &Triangulation3::npoints)
-      .def("vertex_count", &Triangulation3::vertex_count);
+      .def("vertex_count", &Triangulation3::vertex_count)
+      .def("voronoi_cells", &Triangulation3::voronoi_cells, py::arg("clip"), py::arg("threads") = 0);
 }

@@ -78,6 +78,9 @@ struct Voronoi3Options {
   // false: keep only what voro++'s volume-and-neighbours loop gives (volume, area, centroid,
   // face neighbours), not the vertices and faces; about a third less memory traffic.
   bool geometry = true;
+  // Threads for the cells (each cell is computed on its own); 0: one per core
+  // (std::thread::hardware_concurrency). The result is identical for every count.
+  unsigned threads = 0;
 };
 
 // One cell: its vertices (x, y, z interleaved, in true coordinates) and its faces, each a

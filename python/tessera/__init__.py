@@ -17,10 +17,12 @@ the library's memory where the layout allows, and read-only where they are cache
 Bad input (NaN, infinity, wrong shapes, values outside the exact kernel's range, unknown
 ids) raises ValueError naming the offending entry.
 
-2D and 3D points: ``Delaunay`` and ``ConvexHull`` take (n, 2) or (n, 3) arrays. ``Voronoi``
-is 2D only: the library has no 3D Voronoi diagram (Voronoi3) yet, and (n, 3) input raises
-NotImplementedError. 3D points cannot be removed or moved yet (the library's Delaunay3 has
-insertion only).
+2D and 3D points: ``Delaunay``, ``Voronoi`` and ``ConvexHull`` take (n, 2) or (n, 3) arrays.
+3D Voronoi gives the cells clipped to a box (volumes, vertices, faces, neighbours), not
+scipy's unbounded diagram. 3D points cannot be removed or moved yet (the library's Delaunay3
+has insertion only). ``threads=`` (Delaunay, Voronoi) sets the threads of the 3D build and
+cells (None or 0: one per core; the result is identical for every count); the 2D build is
+sequential and ignores it.
 """
 
 import gc
@@ -48,8 +50,19 @@ def _as_array(values, name, ndim=None):
     return a
 
 
-def _triangulation(points, who, seed=0, algorithm="incremental"):
+def _threads(threads):
+    """None or a count >= 0 (0: one per core) as the library's unsigned count."""
+    if threads is None:
+        return 0
+    t = _index(threads)
+    if t < 0:
+        raise ValueError(f"threads must be None or >= 0, got {t}")
+    return t
+
+
+def _triangulation(points, who, seed=0, algorithm="incremental", threads=None):
     """The C++ triangulation of an (n, d) array, for the dimension d."""
+    threads = _threads(threads)
     d = points.shape[1]
     if d == 2:
         return _TRIANGULATIONS[2](points, seed=seed, algorithm=algorithm)
@@ -59,7 +72,7 @@ def _triangulation(points, who, seed=0, algorithm="incremental"):
                 raise ValueError(f"unknown algorithm '{algorithm}' ({', '.join(_ALGORITHMS)})")
             raise ValueError(f"tessera.{who}: algorithm={algorithm!r} is 2D only; 3D points are "
                              "triangulated by the incremental algorithm")
-        return _TRIANGULATIONS[3](points, seed=seed)
+        return _TRIANGULATIONS[3](points, seed=seed, threads=threads)
     raise ValueError(f"tessera.{who}: points must have shape (n, 2) or (n, 3), got {points.shape}")
 
 
@@ -87,6 +100,10 @@ class Delaunay:
     algorithm : str
         2D: ``"incremental"`` (the fast one), ``"lawson_flip"``, ``"divide_and_conquer"`` or
         ``"lifting_map"``: all give the identical triangulation. 3D: ``"incremental"`` only.
+    threads : None or int
+        3D: threads of the build (None or 0: one per core); the triangulation is the same
+        for every count (its simplices may be listed in another order). 2D: accepted and
+        ignored, the 2D build is sequential.
 
     Attributes
     ----------
@@ -125,10 +142,10 @@ class Delaunay:
     """
 
     def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
-                 *, seed=0, algorithm="incremental"):
+                 *, seed=0, algorithm="incremental", threads=None):
         _check_furthest_site(furthest_site, "Delaunay")
         points = _as_array(points, "points", 2)
-        self._core = _triangulation(points, "Delaunay", seed=seed, algorithm=algorithm)
+        self._core = _triangulation(points, "Delaunay", seed=seed, algorithm=algorithm, threads=threads)
         self.ndim = points.shape[1]
         self.furthest_site = False
         self._cache = {}
@@ -294,10 +311,26 @@ class Voronoi:
 
     Parameters
     ----------
-    points : (npoints, 2) array_like of float
-    clip : None, (xmin, ymin, xmax, ymax), or a convex polygon (k, 2), counter-clockwise
+    points : (npoints, 2) or (npoints, 3) array_like of float
+    clip : 2D: None, (xmin, ymin, xmax, ymax), or a convex polygon (k, 2), counter-clockwise.
         With it, ``cells``, ``areas``, ``centroids`` and ``neighbors_of(i)`` give every
         input point's cell intersected with that region, in input order.
+        3D: None or (xmin, ymin, zmin, xmax, ymax, zmax); None is the points' bounding box
+        grown on every side by a tenth of its largest side (as ``tessera voronoi`` does).
+    threads : None or int
+        3D: threads of the Delaunay build and of the cells (None or 0: one per core; the
+        result is identical for every count). 2D: accepted and ignored (sequential).
+
+    3D (the cells clipped to the box, always computed): ``cells`` (per input point its
+    vertices, (m, 3)), ``cell_vertices``/``cell_offsets``, ``volumes``, ``centroids``,
+    ``neighbors_of(i)``, ``faces_of(i)``, and scipy-like ``vertices``, ``regions``,
+    ``point_region`` made from the clipped cells: ``vertices`` are the cells' vertices, each
+    cell its own (cells computed one by one do not share bitwise-equal vertices), so
+    ``regions[point_region[i]]`` lists the rows of cell i and has no -1. The cells of the
+    distinct points partition the box (volumes sum to its volume up to rounding); a merged
+    duplicate repeats its representative's cell. scipy's ridges are 2D only here:
+    ``ridge_points`` and the other ridge attributes raise NotImplementedError for 3D points;
+    ``neighbors_of`` gives the same pairs for cells away from the box.
 
     Attributes (as scipy's, computed on first use)
     ----------
@@ -314,22 +347,20 @@ class Voronoi:
     """
 
     def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
-                 *, clip=None):
+                 *, clip=None, threads=None):
         _check_furthest_site(furthest_site, "Voronoi")
         points = _as_array(points, "points", 2)
-        if points.shape[1] == 3:
-            raise NotImplementedError(
-                f"tessera.Voronoi: 3D points (shape {points.shape}) are not supported: the library "
-                "has no 3D Voronoi diagram (Voronoi3) yet. tessera.Delaunay and tessera.ConvexHull "
-                "take 3D points; Voronoi takes (n, 2)")
-        self.delaunay = _DelaunayView(_triangulation(points, "Voronoi"), points.shape[1])
+        self.delaunay = _DelaunayView(_triangulation(points, "Voronoi", threads=threads), points.shape[1])
         self._core = self.delaunay._core
         self.ndim = points.shape[1]
         self.furthest_site = False
         self.clip = None
         self._cells = None
         self._cache = {}
-        if clip is not None:
+        if self.ndim == 3:
+            self.clip = _default_box3(points) if clip is None else _as_array(clip, "clip")
+            self._cells = self._core.voronoi_cells(self.clip, _threads(threads))
+        elif clip is not None:
             self.clip = _as_array(clip, "clip")
             self._cells = self._core.clip(self.clip)
 
@@ -342,12 +373,17 @@ class Voronoi:
         return self._core.npoints()
 
     def _diagram(self):
+        if self.ndim == 3:
+            raise NotImplementedError("tessera.Voronoi: 3D points give the cells clipped to a box (cells, "
+                                      "volumes, neighbors_of, faces_of), not scipy's ridges")
         if "diagram" not in self._cache:
             self._cache["diagram"] = self._core.voronoi()
         return self._cache["diagram"]
 
     @property
     def vertices(self):
+        if self.ndim == 3:
+            return self._clipped("vertices")
         return self._diagram()["vertices"]
 
     @property
@@ -374,6 +410,9 @@ class Voronoi:
 
     @property
     def regions(self):
+        if self.ndim == 3 and "regions" not in self._cache:
+            o = self.cell_offsets.tolist()
+            self._cache["regions"] = [list(range(o[i], o[i + 1])) for i in range(len(o) - 1)]
         if "regions" not in self._cache:
             # A million small lists: the cyclic collector would rescan them as they are made.
             enabled = gc.isenabled()
@@ -388,7 +427,9 @@ class Voronoi:
     @property
     def point_region(self):
         if "point_region" not in self._cache:
-            self._cache["point_region"] = self._core.vertex_of_input()
+            # 3D: region i is cell i; a duplicate's is its representative's (the same cell).
+            self._cache["point_region"] = (self._clipped("representative") if self.ndim == 3
+                                           else self._core.vertex_of_input())
         return self._cache["point_region"]
 
     # ---- clipped cells
@@ -400,7 +441,7 @@ class Voronoi:
     @property
     def cells(self):
         """Per input point, its clipped cell as a (m, 2) array, counter-clockwise (m = 0:
-        an empty cell, the point outside the region)."""
+        an empty cell, the point outside the region); 3D: its vertices, (m, 3)."""
         if "cells" not in self._cache:
             xy, o = self.cell_vertices, self.cell_offsets.tolist()
             self._cache["cells"] = [xy[o[i]:o[i + 1]] for i in range(len(o) - 1)]
@@ -408,18 +449,43 @@ class Voronoi:
 
     @property
     def cell_vertices(self):
-        """All cells' vertices, (total, 2): cell i is rows cell_offsets[i]:cell_offsets[i+1]."""
-        return self._clipped("xy")
+        """All cells' vertices, (total, ndim): cell i is rows cell_offsets[i]:cell_offsets[i+1]."""
+        return self._clipped("vertices" if self.ndim == 3 else "xy")
 
     @property
     def cell_offsets(self):
-        return self._clipped("offsets")
+        return self._clipped("vertex_offsets" if self.ndim == 3 else "offsets")
 
     @property
     def areas(self):
-        """(npoints,) float64: the area of each clipped cell. The cells of distinct points
+        """(npoints,) float64: the area of each clipped cell (2D). The cells of distinct points
         partition the region; a merged duplicate repeats its representative's."""
+        if self.ndim == 3:
+            raise ValueError("areas are 2D; 3D cells have volumes")
         return self._clipped("areas")
+
+    @property
+    def volumes(self):
+        """(npoints,) float64: the volume of each clipped cell (3D). The cells of distinct
+        points partition the box; a merged duplicate repeats its representative's; a point
+        outside the box may get an empty cell (volume 0)."""
+        if self.ndim != 3:
+            raise ValueError("volumes are 3D; 2D cells have areas")
+        return self._clipped("volumes")
+
+    def faces_of(self, i):
+        """3D: the faces of cell i as (loops, neighbors): loops[k] indexes the rows of
+        cells[i], counter-clockwise seen from outside; neighbors[k] the point across face k,
+        or a negative wall id (-1 x = xmin, -2 x = xmax, -3 y = ymin, -4 y = ymax, -5 z = zmin,
+        -6 z = zmax)."""
+        if self.ndim != 3:
+            raise ValueError("faces_of is 3D; 2D cells are the polygons of cells")
+        i = self._point(i)
+        fo = self._clipped("face_offsets")
+        lo = self._clipped("loop_offsets")
+        loops = self._clipped("loops")
+        b, e = int(fo[i]), int(fo[i + 1])
+        return ([loops[lo[f]:lo[f + 1]] for f in range(b, e)], self._clipped("face_neighbors")[b:e])
 
     @property
     def centroids(self):
@@ -427,16 +493,37 @@ class Voronoi:
 
     def neighbors_of(self, i):
         """The points whose clipped cells share an edge of positive length with cell i,
-        counter-clockwise around it."""
+        counter-clockwise around it; 3D: those sharing a face, ascending (the box's walls
+        left out). Neighbours are representatives (not merged duplicates)."""
+        i = self._point(i)
+        o = self._clipped("neighbor_offsets")
+        return self._clipped("neighbors")[o[i]:o[i + 1]]
+
+    def _point(self, i):
         i = _index(i)
         n = self.npoints
         if not 0 <= i < n:
             raise ValueError(f"no point {i} (there are {n} points)")
-        o = self._clipped("neighbor_offsets")
-        return self._clipped("neighbors")[o[i]:o[i + 1]]
+        return i
 
     def __repr__(self):
         return f"<tessera.Voronoi: {self.npoints} points{', clipped' if self.clip is not None else ''}>"
+
+
+def _default_box3(points):
+    """The points' bounding box grown on every side by a tenth of its largest side (a single
+    point: by a tenth of its largest coordinate magnitude, at least 0.1), as the CLI does."""
+    if len(points) == 0:
+        return np.array([0.0, 0.0, 0.0, 1.0, 1.0, 1.0])
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    with np.errstate(over="ignore", invalid="ignore"):
+        side = float(np.max(hi - lo))
+        margin = 0.1 * side
+        if not margin > 0:
+            margin = 0.1 * max(float(np.max(np.abs(lo))), 1.0)
+        if not np.isfinite(margin):
+            margin = side
+    return np.concatenate([lo - margin, hi + margin])
 
 
 class _DelaunayView(Delaunay):

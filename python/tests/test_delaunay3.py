@@ -415,6 +415,16 @@ def test_errors():
     assert tri.validate() == []
 
 
-def test_voronoi_3d_is_not_available():
-    with pytest.raises(NotImplementedError, match="Voronoi3"):
-        tessera.Voronoi(uniform3(10, 5))
+def test_threads_give_the_same_triangulation():
+    # The parallel build gives the unique triangulation; its simplices may be listed in
+    # another order. 2D accepts threads= and builds sequentially.
+    p = uniform3(60000, 5)
+    one, two = tessera.Delaunay(p, threads=1), tessera.Delaunay(p, threads=2)
+    assert canonical(one.simplices) == canonical(two.simplices)
+    assert one.validate() == [] and two.validate() == []
+    flat = np.random.default_rng(6).random((500, 2))
+    assert np.array_equal(tessera.Delaunay(flat, threads=2).simplices, tessera.Delaunay(flat).simplices)
+    with pytest.raises(ValueError, match="threads"):
+        tessera.Delaunay(p, threads=-2)
+    with pytest.raises(TypeError):
+        tessera.Delaunay(p, threads=1.5)

@@ -30,10 +30,19 @@ def test_wrong_shapes_and_types(points):
         tessera.Delaunay(points)
 
 
-def test_three_dimensional_voronoi_is_not_available_yet():
-    # Delaunay and ConvexHull take 3D points (test_delaunay3.py); Voronoi does not.
+def test_three_dimensional_voronoi_has_cells_not_ridges():
+    # 3D Voronoi gives clipped cells (test_voronoi3.py); scipy's ridges are 2D only.
+    vor = tessera.Voronoi(np.random.default_rng(6).random((10, 3)))
     with pytest.raises(NotImplementedError, match="3D"):
-        tessera.Voronoi(np.zeros((10, 3)))
+        vor.ridge_points
+    with pytest.raises(ValueError, match="clip must be a box"):
+        tessera.Voronoi(np.zeros((10, 3)), clip=(0, 0, 1, 1))
+    with pytest.raises(ValueError, match="empty box"):
+        tessera.Voronoi(np.zeros((10, 3)), clip=(0, 0, 0, 1, -1, 1))
+    with pytest.raises(ValueError, match="finite"):
+        tessera.Voronoi(np.zeros((10, 3)), clip=(0, 0, 0, 1, np.nan, 1))
+    with pytest.raises(ValueError, match="threads"):
+        tessera.Voronoi(np.zeros((10, 3)), threads=-1)
 
 
 def test_queries():

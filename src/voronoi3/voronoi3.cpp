@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
+#include <thread>
 
 #include "cell_polyhedron.hpp"
 #include "kernel/huge_pages.hpp"
@@ -41,6 +43,10 @@ constexpr double kInsideMargin = 0x1p-40;
 
 // How many cells ahead the loop prefetches the first cell of a vertex's star.
 constexpr std::size_t kLookAhead = 4;
+// Runs of consecutive cells (in Hilbert order) go to the threads one at a time: long enough
+// that a run's stars share their cells in the cache, short enough to balance the threads
+// (about eight runs per thread). The result does not depend on their length.
+constexpr std::size_t kShortestRun = 64, kLongestRun = 4096;
 
 inline void prefetch(const void* p) noexcept {
 #if defined(__GNUC__)
@@ -72,8 +78,56 @@ void check_region(const ClipRegion3& region) {
   }
 }
 
+// The variable-length data of a run of consecutive cells (in the order they are computed),
+// with the records' offsets relative to the run: the runs are joined in order afterwards, so
+// the result is the same for any number of threads.
+struct CellSink {
+  std::vector<double> vertices;
+  std::vector<std::uint32_t> face_end, loop;
+  std::vector<std::int32_t> face_neighbor;
+};
+
+// A set of ids for one star, in a small open-addressing table (it stays in L1), emptied slot
+// by slot. The sequential code marked cells and vertices in arrays of one stamp per slot and
+// per vertex; every thread would need its own, 4 bytes per cell slot and per vertex.
+class IdSet {
+public:
+  // Whether id was new.
+  bool insert(std::uint32_t id) {
+    if (2 * (used_.size() + 1) > table_.size()) grow();
+    const std::uint32_t mask = static_cast<std::uint32_t>(table_.size() - 1);
+    for (std::uint32_t h = hash(id) & mask;; h = (h + 1) & mask) {
+      if (table_[h] == id) return false;
+      if (table_[h] == kNone) {
+        table_[h] = id;
+        used_.push_back(h);
+        return true;
+      }
+    }
+  }
+  void clear() noexcept {
+    for (const std::uint32_t h : used_) table_[h] = kNone;
+    used_.clear();
+  }
+
+private:
+  static std::uint32_t hash(std::uint32_t id) noexcept { return (id * 0x9E3779B1u) >> 7; }
+  void grow() {
+    std::vector<std::uint32_t> old;
+    old.reserve(used_.size());
+    for (const std::uint32_t h : used_) old.push_back(table_[h]);
+    table_.assign(std::max<std::size_t>(64, 2 * table_.size()), kNone);
+    used_.clear();
+    for (const std::uint32_t id : old) insert(id);
+  }
+  std::vector<std::uint32_t> table_, used_;
+};
+
 }  // namespace
 
+// What every cell reads: the region, the triangulation's arrays, the stars' first cells, the
+// order of the vertices and (without geometry) the circumcentres. Set up once; the cells are
+// then made by CellMakers, one per thread.
 struct Voronoi3Builder {
   Voronoi3Builder(const Delaunay3& dt, const ClipRegion3& region, Voronoi3& out)
       : dt_(dt), region_(region), out_(out), tet_(dt.raw_tetrahedra()), adj_(dt.raw_adjacency()) {
@@ -87,58 +141,9 @@ struct Voronoi3Builder {
     build_region();
   }
 
-  void run() {
-    const std::size_t n = dt_.input_size();
-    out_.representative_.assign(dt_.vertex_of_input().begin(), dt_.vertex_of_input().end());
-    out_.records_.assign(n, {});
-    out_.volume_.assign(n, 0.0);
-    out_.area_.assign(n, 0.0);
-    out_.centroid_.assign(3 * n, std::numeric_limits<double>::quiet_NaN());
-    if (out_.geometry_) {
-      // About 26 vertices, 15 faces and 80 loop entries per uniform cell (Euler).
-      out_.vertices_.reserve(80 * dt_.vertex_count());
-      out_.face_end_.reserve(16 * dt_.vertex_count());
-      out_.loop_.reserve(80 * dt_.vertex_count());
-      detail::advise_huge_pages(out_.vertices_);
-      detail::advise_huge_pages(out_.face_end_);
-      detail::advise_huge_pages(out_.loop_);
-    }
-    out_.face_neighbor_.reserve(16 * dt_.vertex_count());
-    detail::advise_huge_pages(out_.face_neighbor_);
-    if (n == 0) return;
-    const int dimension = dt_.dimension();
-    if (dimension >= 2) {
-      index_stars();
-      // Without geometry, the cells of interior points come straight from the circumcentres
-      // (see dual_cell); the cut serves the others.
-      const bool dual = !out_.geometry_ && dimension == 3;
-      if (dual) compute_circumcentres();
-      for (std::size_t k = 0; k < order_.size(); ++k) {
-        if (k + kLookAhead < order_.size())
-          prefetch(&tet_[4 * std::size_t{first_cell_[order_[k + kLookAhead]]}]);
-        const std::uint32_t v = order_[k];
-        collect_star(v);
-        if (dual && dual_cell(v)) continue;
-        collect_neighbours(v);
-        build_cell(v);
-      }
-    } else {
-      const auto chain = dt_.chain();
-      for (std::size_t k = 0; k < chain.size(); ++k) {
-        const std::uint32_t v = chain[k];
-        neighbours_.clear();
-        if (k > 0) add_neighbour(v, chain[k - 1]);
-        if (k + 1 < chain.size()) add_neighbour(v, chain[k + 1]);
-        build_cell(v);
-      }
-    }
-  }
+  void run(unsigned threads);
+  class CellMaker;
 
-private:
-  struct Neighbour {
-    double distance2;
-    std::uint32_t vertex;
-  };
   struct LocalPlane {
     double n[3], c, norm;  // n . x <= c in local units relative to the region's centre
   };
@@ -209,64 +214,35 @@ private:
     }
     for (const std::uint32_t v : hilbert_order_3d(dt_.points()))
       if (first_cell_[v] != kNone) order_.push_back(v);
-    cell_stamp_.assign(slots, kNone);
-    vertex_stamp_.assign(n, kNone);
-  }
-
-  // The star of v: every cell having it, through the facets around it.
-  void collect_star(std::uint32_t v) {
-    star_.clear();
-    const std::uint32_t start = first_cell_[v];
-    star_.push_back(start);
-    cell_stamp_[start] = v;
-    for (std::size_t k = 0; k < star_.size(); ++k) {
-      const std::uint32_t t = star_[k];
-      const std::uint32_t* c = cell(t);
-      for (int i = 0; i < 4; ++i) {
-        if (c[i] == v) continue;
-        // The facet opposite c[i] contains v.
-        const std::uint32_t next = adj_[4 * std::size_t{t} + i] >> 2;
-        if (cell_stamp_[next] != v) {
-          cell_stamp_[next] = v;
-          star_.push_back(next);
-        }
-      }
-    }
-  }
-
-  // The finite vertices of the star: v's Delaunay neighbours (in dimension 2, of the plane).
-  void collect_neighbours(std::uint32_t v) {
-    neighbours_.clear();
-    vertex_stamp_[v] = v;
-    for (const std::uint32_t t : star_) {
-      const std::uint32_t* c = cell(t);
-      for (int i = 0; i < 4; ++i) {
-        const std::uint32_t u = c[i];
-        if (u < kApex && vertex_stamp_[u] != v) {
-          vertex_stamp_[u] = v;
-          add_neighbour(v, u);
-        }
-      }
-    }
   }
 
   // Circumcentres of the finite cells, in local units relative to the region's centre
   // (computed relative to a vertex of the cell, then moved: accurate for data far from the
   // origin), and whether each lies strictly inside the region, by a margin far above its
-  // rounding error (those on the region's boundary leave their cells to the cut).
-  void compute_circumcentres() {
+  // rounding error (those on the region's boundary leave their cells to the cut): a centre
+  // outside, or of an infinite cell, is stored as NaN (a flag in its own cache line would
+  // be one more miss per cell of a star: about 5% of the cells' time, median of 3).
+  void compute_circumcentres(int threads) {
     const std::size_t slots = tet_.size() / 4;
-    centre_.resize(3 * slots);
-    inside_.assign(slots, 0);
-    detail::advise_huge_pages(centre_);
+    // Not value-initialised, and advised before the first write (which the threads share):
+    // zero-filling 24 bytes per slot with 4 KiB pages cost as much as a tenth of the cells'
+    // time in page faults and memset (perf).
+    centre_.reset(new double[3 * slots]);
+    detail::advise_huge_pages(centre_.get(), 3 * slots * sizeof(double));
     double lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
       lo[a] = (region_.lo[a] - region_centre_[a]) * unit_ + kInsideMargin;
       hi[a] = (region_.hi[a] - region_centre_[a]) * unit_ - kInsideMargin;
     }
-    for (std::size_t t = 0; t < slots; ++t) {
+    const auto count = static_cast<std::ptrdiff_t>(slots);
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+      const auto t = static_cast<std::size_t>(i);
       const std::uint32_t* c = cell(static_cast<std::uint32_t>(t));
-      if (c[0] >= kApex || c[1] >= kApex || c[2] >= kApex || c[3] >= kApex) continue;
+      if (c[0] >= kApex || c[1] >= kApex || c[2] >= kApex || c[3] >= kApex) {
+        centre_[3 * t] = kOutside;
+        continue;
+      }
       const double* a = point(c[0]);
       const double* b = point(c[1]);
       const double* d = point(c[2]);
@@ -289,7 +265,99 @@ private:
         const LocalPlane& h = local_half_spaces_[k];
         in = h.n[0] * out[0] + h.n[1] * out[1] + h.n[2] * out[2] < h.c - kInsideMargin * h.norm;
       }
-      inside_[t] = in;
+      if (!in) out[0] = kOutside;
+    }
+  }
+
+  const Delaunay3& dt_;
+  const ClipRegion3& region_;
+  Voronoi3& out_;
+  std::span<const std::uint32_t> tet_, adj_;
+  int exponent_ = 0;
+  double unit_ = 1.0;
+  detail::CellPolyhedron region_shape_;
+  std::vector<std::uint32_t> first_cell_, order_;
+  double region_centre_[3] = {0.0, 0.0, 0.0};
+  std::vector<LocalPlane> local_half_spaces_;
+  std::unique_ptr<double[]> centre_;  // per cell slot (dual_cell); kOutside: not inside
+  static constexpr double kOutside = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The cells of runs of vertices, on one thread: its own cutting polyhedron and lists. Writes
+// the per-vertex measures and records of its vertices (no other thread has them) and the
+// rest into the run's sink.
+class Voronoi3Builder::CellMaker {
+public:
+  explicit CellMaker(const Voronoi3Builder& b)
+      : b_(b), dt_(b.dt_), out_(b.out_), tet_(b.tet_), adj_(b.adj_), exponent_(b.exponent_), unit_(b.unit_) {}
+
+  void make(std::span<const std::uint32_t> vertices, CellSink& sink) {
+    sink_ = &sink;
+    // Without geometry, the cells of interior points come straight from the circumcentres
+    // (see dual_cell); the cut serves the others.
+    const bool dual = !out_.geometry_ && dt_.dimension() == 3;
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      if (k + kLookAhead < vertices.size())
+        prefetch(&tet_[4 * std::size_t{b_.first_cell_[vertices[k + kLookAhead]]}]);
+      const std::uint32_t v = vertices[k];
+      collect_star(v);
+      if (dual && dual_cell(v)) continue;
+      collect_neighbours(v);
+      build_cell(v);
+    }
+  }
+
+  // Collinear points: the neighbours along the chain.
+  void make_chain(std::span<const std::uint32_t> chain, CellSink& sink) {
+    sink_ = &sink;
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const std::uint32_t v = chain[k];
+      neighbours_.clear();
+      if (k > 0) add_neighbour(v, chain[k - 1]);
+      if (k + 1 < chain.size()) add_neighbour(v, chain[k + 1]);
+      build_cell(v);
+    }
+  }
+
+private:
+  struct Neighbour {
+    double distance2;
+    std::uint32_t vertex;
+  };
+
+  const double* point(std::uint32_t v) const noexcept { return dt_.point(v); }
+  const std::uint32_t* cell(std::uint32_t t) const noexcept { return &tet_[4 * std::size_t{t}]; }
+
+  // The star of v: every cell having it, through the facets around it.
+  void collect_star(std::uint32_t v) {
+    star_.clear();
+    seen_.clear();
+    const std::uint32_t start = b_.first_cell_[v];
+    star_.push_back(start);
+    seen_.insert(start);
+    for (std::size_t k = 0; k < star_.size(); ++k) {
+      const std::uint32_t t = star_[k];
+      const std::uint32_t* c = cell(t);
+      for (int i = 0; i < 4; ++i) {
+        if (c[i] == v) continue;
+        // The facet opposite c[i] contains v.
+        const std::uint32_t next = adj_[4 * std::size_t{t} + i] >> 2;
+        if (seen_.insert(next)) star_.push_back(next);
+      }
+    }
+  }
+
+  // The finite vertices of the star: v's Delaunay neighbours (in dimension 2, of the plane).
+  void collect_neighbours(std::uint32_t v) {
+    neighbours_.clear();
+    seen_.clear();
+    seen_.insert(v);
+    for (const std::uint32_t t : star_) {
+      const std::uint32_t* c = cell(t);
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t u = c[i];
+        if (u < kApex && seen_.insert(u)) add_neighbour(v, u);
+      }
     }
   }
 
@@ -300,12 +368,12 @@ private:
   // four cells. Returns false (nothing stored) for a cell the cut must build.
   bool dual_cell(std::uint32_t v) {
     for (const std::uint32_t t : star_)
-      if (!inside_[t]) return false;
+      if (std::isnan(b_.centre_[3 * std::size_t{t}])) return false;
     const double* site = point(v);
     double s[3];
-    for (int a = 0; a < 3; ++a) s[a] = (site[a] - region_centre_[a]) * unit_;
+    for (int a = 0; a < 3; ++a) s[a] = (site[a] - b_.region_centre_[a]) * unit_;
     Voronoi3::Record& r = out_.records_[v];
-    r.face_begin = out_.face_neighbor_.size();
+    r.face_begin = sink_->face_neighbor.size();
     r.face_count = 0;
     double volume6 = 0.0, area2 = 0.0, cen[3] = {0.0, 0.0, 0.0};
     // Each edge (v, w) once: w is listed when its ring is done (a short list, searched:
@@ -344,12 +412,12 @@ private:
           }
         }
         // The face polygon, relative to the site; fanned from its first vertex.
-        const double* p0 = &centre_[3 * std::size_t{ring_[0]}];
+        const double* p0 = &b_.centre_[3 * std::size_t{ring_[0]}];
         const double a0[3] = {p0[0] - s[0], p0[1] - s[1], p0[2] - s[2]};
         double face6 = 0.0, fc[3] = {0.0, 0.0, 0.0}, n[3] = {0.0, 0.0, 0.0};
         for (std::size_t k = 1; k + 1 < ring_.size(); ++k) {
-          const double* p1 = &centre_[3 * std::size_t{ring_[k]}];
-          const double* p2 = &centre_[3 * std::size_t{ring_[k + 1]}];
+          const double* p1 = &b_.centre_[3 * std::size_t{ring_[k]}];
+          const double* p2 = &b_.centre_[3 * std::size_t{ring_[k + 1]}];
           const double b[3] = {p1[0] - s[0], p1[1] - s[1], p1[2] - s[2]};
           const double q[3] = {p2[0] - s[0], p2[1] - s[1], p2[2] - s[2]};
           const double t6 = a0[0] * (b[1] * q[2] - b[2] * q[1]) + a0[1] * (b[2] * q[0] - b[0] * q[2]) +
@@ -373,7 +441,7 @@ private:
         volume6 += sign * face6;
         for (int a = 0; a < 3; ++a) cen[a] += sign * fc[a];
         area2 += face_area2;
-        out_.face_neighbor_.push_back(static_cast<std::int32_t>(w));
+        sink_->face_neighbor.push_back(static_cast<std::int32_t>(w));
         ++r.face_count;
       }
     }
@@ -447,7 +515,7 @@ private:
     const double* site = point(v);
     std::sort(neighbours_.begin(), neighbours_.end(),
               [](const Neighbour& a, const Neighbour& b) { return a.distance2 < b.distance2; });
-    poly_.load(region_shape_, site, unit_);
+    poly_.load(b_.region_shape_, site, unit_);
     for (const Neighbour& nb : neighbours_) {
       const double* q = point(nb.vertex);
       // The bisector: x . d <= |d|^2 / 2 for d = q - site (local units).
@@ -468,9 +536,9 @@ private:
   // then the record.
   void store(std::uint32_t v) {
     Voronoi3::Record& r = out_.records_[v];
-    r.face_begin = out_.face_neighbor_.size();
+    r.face_begin = sink_->face_neighbor.size();
     r.face_count = static_cast<std::uint32_t>(poly_.face_count());
-    for (std::size_t f = 0; f < poly_.face_count(); ++f) out_.face_neighbor_.push_back(poly_.label(f));
+    for (std::size_t f = 0; f < poly_.face_count(); ++f) sink_->face_neighbor.push_back(poly_.label(f));
     const double* site = point(v);
     if (!poly_.empty()) {
       const double* o = poly_.vertex(0);
@@ -514,38 +582,128 @@ private:
     }
     if (!out_.geometry_) return;
     poly_.unload(site, unit_);
-    snap_to_walls(poly_);
-    r.vertex_begin = out_.vertices_.size() / 3;
+    b_.snap_to_walls(poly_);
+    r.vertex_begin = sink_->vertices.size() / 3;
     r.vertex_count = static_cast<std::uint32_t>(poly_.vertex_count());
-    r.loop_begin = out_.loop_.size();
+    r.loop_begin = sink_->loop.size();
     for (std::size_t k = 0; k < poly_.vertex_count(); ++k)
-      out_.vertices_.insert(out_.vertices_.end(), poly_.vertex(k), poly_.vertex(k) + 3);
-    for (std::size_t f = 0; f < poly_.face_count(); ++f) out_.face_end_.push_back(poly_.face_end(f));
+      sink_->vertices.insert(sink_->vertices.end(), poly_.vertex(k), poly_.vertex(k) + 3);
+    for (std::size_t f = 0; f < poly_.face_count(); ++f) sink_->face_end.push_back(poly_.face_end(f));
     const std::uint32_t loop_size = poly_.face_count() == 0 ? 0 : poly_.face_end(poly_.face_count() - 1);
-    for (std::uint32_t k = 0; k < loop_size; ++k) out_.loop_.push_back(poly_.loop(k));
+    for (std::uint32_t k = 0; k < loop_size; ++k) sink_->loop.push_back(poly_.loop(k));
   }
 
+
+  const Voronoi3Builder& b_;
   const Delaunay3& dt_;
-  const ClipRegion3& region_;
   Voronoi3& out_;
   std::span<const std::uint32_t> tet_, adj_;
-  int exponent_ = 0;
-  double unit_ = 1.0;
-  detail::CellPolyhedron region_shape_, poly_;
-  std::vector<std::uint32_t> first_cell_, order_, cell_stamp_, vertex_stamp_, star_;
+  int exponent_;
+  double unit_;
+  CellSink* sink_ = nullptr;
+  detail::CellPolyhedron poly_;
+  std::vector<std::uint32_t> star_, ring_, done_;
   std::vector<Neighbour> neighbours_;
-  double region_centre_[3] = {0.0, 0.0, 0.0};
-  std::vector<LocalPlane> local_half_spaces_;
-  std::vector<double> centre_;  // per cell slot (dual_cell)
-  std::vector<std::uint8_t> inside_;
-  std::vector<std::uint32_t> ring_, done_;
+  IdSet seen_;
 };
+
+void Voronoi3Builder::run(unsigned threads) {
+  const std::size_t n = dt_.input_size();
+  out_.representative_.assign(dt_.vertex_of_input().begin(), dt_.vertex_of_input().end());
+  // 72 bytes per point of fresh memory: huge pages, advised before the first write.
+  out_.records_.reserve(n);
+  out_.volume_.reserve(n);
+  out_.area_.reserve(n);
+  out_.centroid_.reserve(3 * n);
+  detail::advise_huge_pages(out_.records_);
+  detail::advise_huge_pages(out_.volume_);
+  detail::advise_huge_pages(out_.area_);
+  detail::advise_huge_pages(out_.centroid_);
+  out_.records_.assign(n, {});
+  out_.volume_.assign(n, 0.0);
+  out_.area_.assign(n, 0.0);
+  out_.centroid_.assign(3 * n, std::numeric_limits<double>::quiet_NaN());
+  if (n == 0) return;
+  std::vector<CellSink> sinks;
+  std::vector<std::size_t> run_begin;  // into order_
+  if (dt_.dimension() >= 2) {
+    index_stars();
+    const std::size_t length = std::clamp<std::size_t>(order_.size() / (8 * std::size_t{threads}), kShortestRun, kLongestRun);
+    const std::size_t runs = (order_.size() + length - 1) / length;
+    const int team = static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(runs, 1)));
+    if (!out_.geometry_ && dt_.dimension() == 3) compute_circumcentres(team);
+    sinks.resize(runs);
+    for (std::size_t k = 0; k < runs; ++k) run_begin.push_back(k * length);
+    run_begin.push_back(order_.size());
+    const std::span<const std::uint32_t> order(order_);
+    const auto count = static_cast<std::ptrdiff_t>(runs);
+#pragma omp parallel num_threads(team)
+    {
+      CellMaker maker(*this);
+#pragma omp for schedule(dynamic, 1)
+      for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const auto r = static_cast<std::size_t>(k);
+        CellSink& sink = sinks[r];
+        // About 26 vertices, 15 faces and 80 loop entries per uniform cell (Euler).
+        const std::size_t cells = run_begin[r + 1] - run_begin[r];
+        sink.face_neighbor.reserve(16 * cells);
+        if (out_.geometry_) {
+          sink.vertices.reserve(80 * cells);
+          sink.face_end.reserve(16 * cells);
+          sink.loop.reserve(80 * cells);
+        }
+        maker.make(order.subspan(run_begin[r], cells), sink);
+      }
+    }
+  } else {
+    const auto chain = dt_.chain();
+    order_.assign(chain.begin(), chain.end());
+    sinks.resize(1);
+    run_begin = {0, order_.size()};
+    CellMaker(*this).make_chain(order_, sinks[0]);
+  }
+  // The runs joined in order; their records' offsets moved by what precedes them.
+  std::size_t vertices = 0, faces = 0, loop = 0;
+  for (const CellSink& s : sinks) {
+    vertices += s.vertices.size();
+    faces += s.face_neighbor.size();
+    loop += s.loop.size();
+  }
+  out_.face_neighbor_.reserve(faces);
+  detail::advise_huge_pages(out_.face_neighbor_);
+  if (out_.geometry_) {
+    out_.vertices_.reserve(vertices);
+    out_.face_end_.reserve(faces);
+    out_.loop_.reserve(loop);
+    detail::advise_huge_pages(out_.vertices_);
+    detail::advise_huge_pages(out_.face_end_);
+    detail::advise_huge_pages(out_.loop_);
+  }
+  for (std::size_t k = 0; k < sinks.size(); ++k) {
+    CellSink& s = sinks[k];
+    const std::uint64_t vertex_base = out_.vertices_.size() / 3, face_base = out_.face_neighbor_.size(),
+                        loop_base = out_.loop_.size();
+    for (std::size_t i = run_begin[k]; i < run_begin[k + 1]; ++i) {
+      Voronoi3::Record& r = out_.records_[order_[i]];
+      r.vertex_begin += vertex_base;
+      r.face_begin += face_base;
+      r.loop_begin += loop_base;
+    }
+    out_.face_neighbor_.insert(out_.face_neighbor_.end(), s.face_neighbor.begin(), s.face_neighbor.end());
+    out_.vertices_.insert(out_.vertices_.end(), s.vertices.begin(), s.vertices.end());
+    out_.face_end_.insert(out_.face_end_.end(), s.face_end.begin(), s.face_end.end());
+    out_.loop_.insert(out_.loop_.end(), s.loop.begin(), s.loop.end());
+    s = CellSink{};  // given back as soon as copied
+  }
+}
+
 
 Voronoi3::Voronoi3(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options) {
   check_region(region);
   geometry_ = options.geometry;
   Voronoi3Builder builder(dt, region, *this);
-  builder.run();
+  const unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
+  builder.run(std::clamp(threads, 1u, 256u));
   // Duplicates share their representative's record (neighbors() reads it through
   // representative_); their measures are copied.
   for (std::size_t i = 0; i < representative_.size(); ++i) {

@@ -485,6 +485,50 @@ TEST(Voronoi3, CheapPathGivesTheSameVolumesAndNeighbours) {
   }
 }
 
+TEST(Voronoi3, ThreadsGiveIdenticalCells) {
+  // Each cell is computed on its own and the runs of cells are joined in order: any thread
+  // count gives the same doubles and ids. 640 points make 10 runs (of at least 64 cells).
+  for (const PointSet3& s : standard_point_sets_3d(640, 17)) {
+    if (s.name != "uniform" && s.name != "integer_grid" && s.name != "half_duplicates" &&
+        s.name != "coplanar_tilted" && s.name != "collinear")
+      continue;
+    SCOPED_TRACE(s.name);
+    const Delaunay3 dt(s.xyz);
+    const ClipRegion3 region = box_around(s.xyz);
+    for (const bool geometry : {true, false}) {
+      SCOPED_TRACE(geometry);
+      Voronoi3Options options;
+      options.geometry = geometry;
+      options.threads = 1;
+      const Voronoi3 one(dt, region, options);
+      long double total = 0;
+      for (std::size_t i = 0; i < one.size(); ++i)
+        if (one.representative()[i] == i) total += one.volume(i);
+      const long double box = (static_cast<long double>(region.hi[0]) - region.lo[0]) *
+                              (static_cast<long double>(region.hi[1]) - region.lo[1]) *
+                              (static_cast<long double>(region.hi[2]) - region.lo[2]);
+      EXPECT_NEAR_L(total, box, 1e-12L * box);
+      for (const unsigned threads : {2u, 5u}) {
+        SCOPED_TRACE(threads);
+        options.threads = threads;
+        const Voronoi3 many(dt, region, options);
+        ASSERT_EQ(many.size(), one.size());
+        for (std::size_t i = 0; i < one.size(); ++i) {
+          ASSERT_EQ(many.volume(i), one.volume(i)) << "cell " << i;
+          ASSERT_EQ(many.area(i), one.area(i)) << "cell " << i;
+          const auto a = one.neighbors(i), b = many.neighbors(i);
+          ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "cell " << i;
+          if (!geometry) continue;
+          const Cell3 x = one.cell(i), y = many.cell(i);
+          ASSERT_TRUE(std::equal(x.vertices.begin(), x.vertices.end(), y.vertices.begin(), y.vertices.end())) << "cell " << i;
+          ASSERT_TRUE(std::equal(x.face_ends.begin(), x.face_ends.end(), y.face_ends.begin(), y.face_ends.end())) << "cell " << i;
+          ASSERT_TRUE(std::equal(x.loop.begin(), x.loop.end(), y.loop.begin(), y.loop.end())) << "cell " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(Voronoi3, BadRegions) {
   const std::vector<double> xyz = {0, 0, 0, 1, 1, 1};
   const Delaunay3 dt(xyz);
