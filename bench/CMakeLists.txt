@@ -25,6 +25,15 @@ if(CGAL_FOUND)
   target_compile_definitions(bench_delaunay2 PRIVATE TESSERA_HAVE_CGAL=1)
 endif()
 
+# CDT and Delaunay refinement against CGAL's Constrained_Delaunay_triangulation_2 and
+# Delaunay_mesher_2 (header-only; benchmark-only dependency).
+add_executable(bench_cdt2 bench_cdt2.cpp)
+target_link_libraries(bench_cdt2 PRIVATE tessera benchmark::benchmark tessera_options)
+if(CGAL_FOUND)
+  target_link_libraries(bench_cdt2 PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_cdt2 PRIVATE TESSERA_HAVE_CGAL=1)
+endif()
+
 add_executable(bench_voronoi2 bench_voronoi2.cpp)
 target_link_libraries(bench_voronoi2 PRIVATE tessera benchmark::benchmark tessera_options)
 

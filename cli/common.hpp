@@ -49,6 +49,9 @@ Command add_graph(CLI::App& parent);
 Command add_interpolate(CLI::App& parent);
 Command add_quality(CLI::App& parent);
 Command add_empty(CLI::App& parent);
+Command add_cdt(CLI::App& parent);
+Command add_mesh(CLI::App& parent);
+Command add_triangle(CLI::App& parent);
 
 struct InputOptions {
   std::string path;

@@ -1,5 +1,5 @@
-// The `tessera` command: subcommands delaunay, voronoi, graph, interpolate, quality, check
-// and empty (one file each). Every
+// The `tessera` command: subcommands delaunay, voronoi, graph, interpolate, quality, check,
+// empty, cdt, mesh and triangle (one file each). Every
 // failure becomes one line on stderr and a documented exit code (common.hpp).
 #include <cstdio>
 #include <new>
@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(std::string("Run 'tessera COMMAND --help' for the options of a command.\n\n") + kExitCodeHelp);
   const Command commands[] = {add_delaunay(app), add_voronoi(app), add_graph(app), add_interpolate(app),
-                              add_quality(app), add_check(app), add_empty(app)};
+                              add_quality(app), add_check(app), add_empty(app), add_cdt(app),
+                              add_mesh(app), add_triangle(app)};
 
   try {
     app.parse(argc, argv);

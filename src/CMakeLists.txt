@@ -47,6 +47,7 @@ add_library(tessera
   io/read_geojson.cpp
   io/read_node.cpp
   io/read_points.cpp
+  io/read_poly.cpp
   io/read_text.cpp
   io/read_wkt.cpp
   io/source.cpp
@@ -57,6 +58,7 @@ add_library(tessera
   io/write_raster.cpp
   io/write_tetmesh.cpp
   io/write_cells3.cpp
+  io/write_cdt.cpp
 )
 add_library(Tessera::tessera ALIAS tessera)
 target_include_directories(tessera PUBLIC

@@ -47,6 +47,7 @@ tessera_test(test_interpolate interp/test_interpolate.cpp)
 tessera_test(test_quality quality/test_quality.cpp)
 
 tessera_test(test_io io/test_io.cpp)
+tessera_test(test_pslg io/test_pslg.cpp)
 
 # Full-size adversarial inputs (Release only in scripts/test): `ctest -L adversarial`.
 add_executable(test_delaunay2_adversarial delaunay2/test_adversarial.cpp)
@@ -55,6 +56,9 @@ gtest_discover_tests(test_delaunay2_adversarial DISCOVERY_TIMEOUT 60 PROPERTIES 
 add_executable(test_delaunay3_adversarial delaunay3/test_adversarial.cpp)
 target_link_libraries(test_delaunay3_adversarial PRIVATE tessera_test_support)
 gtest_discover_tests(test_delaunay3_adversarial DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial)
+add_executable(test_refine_adversarial cdt2/test_refine_adversarial.cpp)
+target_link_libraries(test_refine_adversarial PRIVATE tessera_test_support)
+gtest_discover_tests(test_refine_adversarial DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial)
 
 # End-to-end tests of the `tessera` command: the built binary run on files.
 tessera_test(test_cli cli/test_cli.cpp)

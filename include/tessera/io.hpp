@@ -51,6 +51,7 @@
 
 namespace tessera {
 
+class Cdt2;
 class Delaunay2;
 class Delaunay3;
 class Voronoi3;
@@ -116,16 +117,64 @@ TriangleSet read_ele(const std::string& path, std::size_t point_count);
 TriangleSet parse_ele(std::string_view text, const std::string& name, std::size_t point_count);
 
 // ---------------------------------------------------------------------------------------
+// Planar straight-line graphs: the input of constrained triangulations and meshes (cdt2.hpp)
+//
+//   poly     .poly (Triangle): "n 2 attributes markers" and n vertex lines (n = 0: the
+//            vertices are in the .node file beside it), "m markers" and m segment lines
+//            "number a b [marker]", "h" and h hole lines "number x y", and optionally "r" and r
+//            region lines "number x y attribute [max_area]" (without max_area, Triangle's
+//            reading: the attribute is also the area limit). '#' comments, blank lines.
+//   node     .node with the .edge file beside it, if there is one, as its segments.
+//   wkt      POLYGON and MULTIPOLYGON (also POINT/MULTIPOINT as free vertices), every ring
+//   geojson  closed (last position equal to the first); Polygon and MultiPolygon likewise.
+//            Each ring becomes a closed chain of segments; holes come from the even-odd rule
+//            (Pslg::polygons), so inner rings need no hole points.
+struct PslgRegion {
+  double x = 0.0, y = 0.0;
+  double attribute = 0.0;
+  double max_area = -1.0;  // <= 0: no limit
+};
+
+struct Pslg {
+  std::vector<double> xy;                 // x, y per vertex
+  std::vector<int> point_markers;         // one per vertex (0 where the file has none)
+  std::vector<std::uint32_t> segments;    // endpoint pairs, 0-based
+  std::vector<int> segment_markers;       // one per segment (0 where the file has none)
+  std::vector<double> holes;              // hole seed points, x, y interleaved
+  std::vector<PslgRegion> regions;
+  std::uint32_t first_index = 0;          // the file's numbering base (0 or 1)
+  bool polygons = false;                  // rings of polygons: the domain is the even-odd rule's
+  // Where each hole and region is given, for problems found once triangulated (a seed
+  // outside the triangulation).
+  struct Location {
+    std::string file;
+    std::size_t line = 0, column = 0;
+  };
+  std::vector<Location> hole_locations, region_locations;
+
+  std::size_t size() const noexcept { return xy.size() / 2; }
+};
+
+// Reads a PSLG by the path's extension (.poly, .node [+ .edge], .wkt, .geojson/.json).
+// Throws InputError "FILE:LINE:COL: what" on every problem: wrong counts, a segment endpoint
+// that does not exist, an open ring, a number that is not one, values outside the kernel's
+// range (a missing .node or .edge file named by the .poly's conventions: at 1:1).
+Pslg read_pslg(const std::string& path);
+// The same on text in memory (a .poly with 0 vertices still reads the .node beside `name`).
+Pslg parse_pslg(std::string_view text, const std::string& name);
+
+// ---------------------------------------------------------------------------------------
 // Writing
 
 enum class OutputFormat {
-  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson, txt, asc, png, face, mesh
+  automatic, node, ele, neigh, edge, off, ply, ply_binary, obj, vtu, svg, geojson, txt, asc, png, face, mesh,
+  poly  // Triangle's .poly: constrained triangulations only (write_cdt)
 };
 
 // The format a file name's extension implies; nullopt for an extension with no format.
 std::optional<OutputFormat> output_format_for(std::string_view path);
 // A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson txt asc png
-// face mesh.
+// face mesh poly.
 std::optional<OutputFormat> parse_output_format(std::string_view name);
 std::string_view output_format_name(OutputFormat format);
 // Every format name, comma separated (for help texts).
@@ -204,6 +253,25 @@ void write_raster(const std::string& path, const RasterView& raster, const Write
 void write_interpolated(const std::string& path, std::span<const double> queries,
                         std::span<const Interpolated> values);
 
+// Writes a constrained triangulation's domain (cdt.triangles()): Triangle's node ele neigh
+// edge poly (numbered from options.first_index; boundary markers as Triangle writes them: a
+// vertex or edge on a segment gets its marker, one on the domain's boundary without one gets
+// 1; .ele gets the regional attribute column with options.attributes; .poly lists the
+// constrained edges, the holes and the regions; .edge every edge of the domain), vtu (cell
+// data "region"), mesh (medit: vertices with their markers, the constrained edges, the
+// triangles with their region), svg (the domain's edges, the constrained ones bolder), off ply
+// ply-binary obj geojson. Every vertex is written (merged duplicates as unused ones), so ids
+// equal input indices. Throws OutputError.
+struct CdtWriteOptions {
+  OutputFormat format = OutputFormat::automatic;
+  std::uint32_t first_index = 0;
+  bool markers = true;      // boundary markers in .node .edge .poly (Triangle's -B turns them off)
+  bool attributes = false;  // the regional attribute column of .ele (Triangle's -A)
+  std::span<const int> point_markers;  // empty, or the input vertices' own markers (kept when nonzero)
+  std::string title;
+};
+void write_cdt(const std::string& path, const Cdt2& cdt, const CdtWriteOptions& options = {});
+
 // A picture: any of a triangulation, cells, a graph, the sites.
 struct SvgPicture {
   const Delaunay2* triangulation = nullptr;
@@ -212,6 +280,9 @@ struct SvgPicture {
   std::span<const std::uint32_t> graph_edges;     // and two point indices per edge
   bool sites = true;
   std::string title;
+  // Triangles over graph_points (three indices each), drawn thin under graph_edges, which
+  // then stand out (the constrained edges of a CDT).
+  std::span<const std::uint32_t> graph_triangles;
 };
 void write_svg(const std::string& path, const SvgPicture& picture);
 

@@ -148,14 +148,7 @@ bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
     if (apex == kInf) return c.constraint_[slot(h)] != kNone || orient2d(point(from), point(to), p) == 0;
     return orient2d(point(apex), point(from), p) > 0 && orient2d(point(apex), p, point(to)) > 0;
   };
-  if (!side_ok(a, b, d_) || !side_ok(e, d_, b)) {
-#ifdef TESSERA_CDT2_DEBUG
-    std::fprintf(stderr, "split_edge refused: a=%u b=%u d=%u e=%u (%d %d)\n", a, b, d_, e, side_ok(a, b, d_), side_ok(e, d_, b));
-    if (a != kInf) std::fprintf(stderr, "  a (%g %g) o1 %d o2 %d\n", point(a)[0], point(a)[1], orient2d(point(a), point(b), p), orient2d(point(a), p, point(d_)));
-    if (e != kInf) std::fprintf(stderr, "  e (%g %g) o1 %d o2 %d\n", point(e)[0], point(e)[1], orient2d(point(e), point(d_), p), orient2d(point(e), p, point(b)));
-#endif
-    return false;
-  }
+  if (!side_ok(a, b, d_) || !side_ok(e, d_, b)) return false;
 
   const std::uint32_t id = c.constraint_[slot(h)];
   const std::uint32_t t_ab = twin(half_edge(t, prev3(i)));  // outside a -> b
@@ -198,30 +191,6 @@ bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
   flip_stack_.push_back(half_edge(n1, 2));
   flip_stack_.push_back(half_edge(n2, 1));
   return true;
-}
-
-std::uint32_t Cdt2Kernel::split_subsegment(std::uint32_t h, const double* p) {
-  const std::uint32_t b = tail(h), d = head(h);
-  for (const std::uint32_t w : {b, d})
-    if (point(w)[0] == p[0] && point(w)[1] == p[1]) return w;
-  const std::uint32_t id = c.constraint_[slot(h)];
-  const std::uint32_t v = add_point(p);
-  if (split_edge(h, v)) {
-    legalize();
-    return v;
-  }
-  // The rounded point is off the edge by more than the flat neighbours allow: insert it where
-  // it is and let the subsegment bend through it.
-  const std::uint32_t w = insert_in(v, locate(p, h >> 2));
-  if (w == b || w == d) return w;
-  const std::uint32_t e = find_edge(b, d);
-  if (e != kNone && constrained(e)) {
-    unconstrain(e);
-    if (c.vertex_segment_[w] == kNone) c.vertex_segment_[w] = id;
-    insert_segment(b, w, id);
-    insert_segment(w, d, id);
-  }
-  return w;
 }
 
 bool Cdt2Kernel::should_flip(std::uint32_t h) const {

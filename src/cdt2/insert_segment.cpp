@@ -32,9 +32,6 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
   const std::size_t base = pieces_.size();
   pieces_.push_back({a0, b0, id});
   while (pieces_.size() > base) {
-#ifdef TESSERA_CDT2_DEBUG
-    debug_check("before piece");
-#endif
     const Piece piece = pieces_.back();
     pieces_.pop_back();
     const std::uint32_t a = piece.a, b = piece.b;
@@ -129,18 +126,12 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
       double p[2];
       intersection(pa, pb, point(x), point(y), p);
       const std::uint32_t w = insert_point(p, h >> 2);
-#ifdef TESSERA_CDT2_DEBUG
-      debug_check("after crossing insert");
-#endif
       c.report_.crossings.push_back({piece.id, other, w});
       if (w != x && w != y) {
         const std::uint32_t e = find_edge(x, y);
         if (e != kNone && constrained(e)) {
           // The rounded point is off x-y: that constraint becomes a polyline through w.
           unconstrain(e);
-#ifdef TESSERA_CDT2_DEBUG
-          debug_check("after unconstrain");
-#endif
           pieces_.push_back({x, w, other});
           pieces_.push_back({w, y, other});
         }
@@ -166,9 +157,6 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
     const std::uint32_t hr = triangulate_polygon(right_, right_out_, 0, right_.size() - 1, region);
     link(hl, hr);
     set_constraint(hl, piece.id);
-#ifdef TESSERA_CDT2_DEBUG
-    debug_check("after retriangulation");
-#endif
     ++fresh_pieces_;
     if (target != b) pieces_.push_back({target, b, piece.id});
     for (const Hanging& hv : hanging_) {

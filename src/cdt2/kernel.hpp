@@ -15,8 +15,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <span>
 #include <vector>
 
@@ -78,10 +76,6 @@ struct Cdt2Kernel {
   // triangles are positively oriented; returns false, changing nothing, otherwise). The two
   // halves keep the edge's constraint.
   bool split_edge(std::uint32_t h, std::uint32_t v);
-  // Splits a subsegment at a point near it: exactly when the topology allows (split_edge),
-  // else by inserting the point and re-inserting both halves as constraints (the subsegment
-  // becomes a polyline through the point). Returns the vertex.
-  std::uint32_t split_subsegment(std::uint32_t h, const double* p);
   void split_triangle(std::uint32_t t, std::uint32_t v);
   // Lawson flips from the queued half-edges (each opposite the new vertex in its triangle).
   void legalize();
@@ -97,48 +91,6 @@ struct Cdt2Kernel {
   std::uint32_t triangulate_polygon(std::span<const std::uint32_t> chain, std::span<const std::uint32_t> outside,
                                     std::size_t i, std::size_t j, std::int32_t region);
 
-#ifdef TESSERA_CDT2_DEBUG
-  // Debug builds of the CDT tests only: adjacency, orientation and angle sums around vertices.
-  void debug_check(const char* where) const {
-    std::vector<double> angle_sum(c.points_.size() / 2, 0.0);
-    std::vector<char> on_hull(c.points_.size() / 2, 0);
-    for (std::size_t t = 0; t < c.tri_.size() / 3; ++t) {
-      if (c.tri_[3 * t] == kFree) continue;
-      if (is_infinite(static_cast<std::uint32_t>(t))) {
-        for (int i = 0; i < 3; ++i) if (c.tri_[3 * t + i] != kInf) on_hull[c.tri_[3 * t + i]] = 1;
-        continue;
-      }
-      for (int i = 0; i < 3; ++i) {
-        const double* o = point(c.tri_[3 * t + i]);
-        const double* p = point(c.tri_[3 * t + (i + 1) % 3]);
-        const double* q = point(c.tri_[3 * t + (i + 2) % 3]);
-        double a = std::atan2(q[1] - o[1], q[0] - o[0]) - std::atan2(p[1] - o[1], p[0] - o[0]);
-        while (a < 0) a += 6.283185307179586;
-        angle_sum[c.tri_[3 * t + i]] += a;
-      }
-    }
-    for (std::size_t v = 0; v < angle_sum.size(); ++v)
-      if (!on_hull[v] && angle_sum[v] > 0 && std::abs(angle_sum[v] - 6.283185307179586) > 1e-6) {
-        std::fprintf(stderr, "%s: vertex %zu angle sum %g\n", where, v, angle_sum[v]);
-        std::abort();
-      }
-    for (std::size_t t = 0; t < c.tri_.size() / 3; ++t) {
-      if (c.tri_[3 * t] == kFree) continue;
-      if (!is_infinite(static_cast<std::uint32_t>(t)) &&
-          orient2d(point(c.tri_[3 * t]), point(c.tri_[3 * t + 1]), point(c.tri_[3 * t + 2])) <= 0) {
-        std::fprintf(stderr, "%s: triangle %zu inverted\n", where, t);
-        std::abort();
-      }
-      for (std::uint32_t i = 0; i < 3; ++i) {
-        const std::uint32_t h = half_edge(static_cast<std::uint32_t>(t), i), g = twin(h);
-        if (twin(g) != h || tail(h) != head(g) || head(h) != tail(g)) {
-          std::fprintf(stderr, "%s: broken adjacency at %zu/%u\n", where, t, i);
-          std::abort();
-        }
-      }
-    }
-  }
-#endif
   Cdt2& c;
   std::vector<std::uint32_t> flip_stack_, general_stack_;
   std::uint64_t walk_random_ = 0x2545f4914f6cdd1dull;

@@ -259,9 +259,6 @@ struct Cdt2Refiner {
     }
     if (!done) {
       if (w != kNone) k.drop_last_point();
-#ifdef TESSERA_CDT2_DEBUG
-      std::fprintf(stderr, "refused split %u-%u (%g %g)-(%g %g) at (%g %g)\n", s.a, s.b, a[0], a[1], b[0], b[1], p[0], p[1]);
-#endif
       refused.emplace_back(std::min(s.a, s.b), std::max(s.a, s.b));
       return;
     }
@@ -404,16 +401,7 @@ struct Cdt2Refiner {
       }
       if (!opt.conforming && cdt.region_[t] >= 0) queue_if_bad(static_cast<std::uint32_t>(t));
     }
-#ifdef TESSERA_CDT2_DEBUG
-    std::size_t iterations = 0;
-#endif
     while (budget_left()) {
-#ifdef TESSERA_CDT2_DEBUG
-      if (++iterations % 100000 == 0)
-        std::fprintf(stderr, "it %zu subsegs %zu bad %zu steiner %zu splits %zu cc %zu rejected %zu\n", iterations,
-                     subsegments.size(), bad.size(), report.steiner_points, report.segment_splits, report.circumcentres,
-                     report.rejected_circumcentres);
-#endif
       if (!subsegments.empty()) {
         const Sub s = subsegments.back();
         subsegments.pop_back();

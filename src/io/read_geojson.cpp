@@ -1,4 +1,5 @@
-// GeoJSON points (RFC 7946): Point and MultiPoint geometries, alone or inside Features,
+// GeoJSON points (RFC 7946): Point and MultiPoint geometries (and, for planar straight-line
+// graphs, the rings of Polygon and MultiPolygon), alone or inside Features,
 // FeatureCollections and GeometryCollections.
 //
 // The JSON is first flattened into a tape of nodes in document order (as simdjson does),
@@ -240,11 +241,31 @@ private:
     } else if (type == "MultiPoint") {
       const std::uint32_t c = required(i, "coordinates", Node::array, "an array");
       for (std::uint32_t k = c + 1; k < node(c).end; k = tape_.next(k)) position(k);
+    } else if ((type == "Polygon" || type == "MultiPolygon") && values_.rings) {
+      const std::uint32_t c = required(i, "coordinates", Node::array, "an array");
+      if (type == "Polygon") {
+        polygon(c);
+      } else {
+        for (std::uint32_t k = c + 1; k < node(c).end; k = tape_.next(k)) polygon(k);
+      }
     } else if (type == "LineString" || type == "MultiLineString" || type == "Polygon" || type == "MultiPolygon") {
       fail(type_node, "GeoJSON geometry " + type + " holds no points to triangulate (only Point and MultiPoint do)");
     } else {
       fail(type_node, "unknown GeoJSON type '" + type + "'");
     }
+  }
+
+  // An array of rings, each an array of positions.
+  void polygon(std::uint32_t p) {
+    if (node(p).kind != Node::array) fail(p, "GeoJSON: a polygon is an array of rings");
+    std::size_t ring = 0;
+    for (std::uint32_t r = p + 1; r < node(p).end; r = tape_.next(r)) {
+      if (node(r).kind != Node::array) fail(r, "GeoJSON: a ring is an array of positions");
+      const std::size_t first = values_.coordinates.size() / 2;
+      for (std::uint32_t k = r + 1; k < node(r).end; k = tape_.next(k)) position(k);
+      values_.rings->push_back({first, values_.coordinates.size() / 2, node(r).offset, polygons_, ring++});
+    }
+    ++polygons_;
   }
 
   void position(std::uint32_t i) {
@@ -264,6 +285,7 @@ private:
   Tape tape_;
   int forced_dimension_;
   int consistent_ = 0;
+  std::size_t polygons_ = 0;
   Values& values_;
 };
 

@@ -1,4 +1,5 @@
-// Well-known text points (OGC Simple Features): POINT and MULTIPOINT, with or without the
+// Well-known text points (OGC Simple Features): POINT and MULTIPOINT (and, for planar
+// straight-line graphs, the rings of POLYGON and MULTIPOLYGON), with or without the
 // inner parentheses that the standard requires and many writers omit, Z/M/ZM tags, EMPTY,
 // GEOMETRYCOLLECTION, an EWKT "SRID=n;" prefix, and any number of geometries in one file.
 #include <cctype>
@@ -76,7 +77,7 @@ private:
     }
     if (name.empty()) fail("WKT: expected a geometry such as POINT or MULTIPOINT");
     std::string tag;
-    for (const char* base : {"GEOMETRYCOLLECTION", "MULTIPOINT", "POINT"}) {
+    for (const char* base : {"GEOMETRYCOLLECTION", "MULTIPOINT", "POINT", "MULTIPOLYGON", "POLYGON"}) {
       const std::string b = base;
       if (name.size() > b.size() && name.compare(0, b.size(), b) == 0 &&
           (name.substr(b.size()) == "Z" || name.substr(b.size()) == "M" || name.substr(b.size()) == "ZM")) {
@@ -114,11 +115,43 @@ private:
         }
       } while (accept(','));
       expect(')');
+    } else if ((name == "POLYGON" || name == "MULTIPOLYGON") && values_.rings) {
+      if (accept_empty()) return;
+      expect('(');
+      if (name == "POLYGON") {
+        polygon_rings();
+      } else {
+        do {
+          if (accept_empty()) continue;
+          expect('(');
+          polygon_rings();
+        } while (accept(','));
+        expect(')');
+      }
     } else {
       pos_ = start;
       skip_space();
-      fail("WKT geometry " + name + " is not a point set (only POINT and MULTIPOINT are read)");
+      fail("WKT geometry " + name + (values_.rings ? " is neither a polygon nor a point set (POLYGON, MULTIPOLYGON, POINT "
+                                                     "and MULTIPOINT are read)"
+                                                   : " is not a point set (only POINT and MULTIPOINT are read)"));
     }
+  }
+
+  // The rings of one polygon, after its opening parenthesis, up to and with its closing one.
+  void polygon_rings() {
+    std::size_t ring = 0;
+    do {
+      skip_space();
+      const std::size_t offset = pos_;
+      expect('(');
+      const std::size_t first = values_.coordinates.size() / 2;
+      do coordinates();
+      while (accept(','));
+      expect(')');
+      values_.rings->push_back({first, values_.coordinates.size() / 2, offset, polygons_, ring++});
+    } while (accept(','));
+    expect(')');
+    ++polygons_;
   }
 
   void coordinates() {
@@ -154,6 +187,7 @@ private:
   int forced_dimension_;
   int consistent_ = 0;
   bool measured_ = false;
+  std::size_t polygons_ = 0;
   Values& values_;
 };
 

@@ -54,11 +54,20 @@ std::string number_problem(NumberStatus status, std::string_view token);
 
 // The parsed values of one reader, and optionally the offset of each, which is only
 // recorded in a second pass, to place a range problem found after parsing.
+// A polygon ring read by the WKT or GeoJSON parser: points first .. end-1 of the values.
+struct Ring {
+  std::size_t first, end;
+  std::size_t offset;          // where the ring starts in the text
+  std::size_t polygon, ring;   // 0-based: the polygon in the file, the ring in its polygon
+};
+
 struct Values {
   std::vector<double> coordinates;
   int dimension = 0;  // 2 or 3 once known
   std::uint32_t first_index = 0;
   std::vector<std::size_t>* offsets = nullptr;
+  // Set: polygons are read too (POLYGON/MULTIPOLYGON, Polygon/MultiPolygon), their rings listed here.
+  std::vector<Ring>* rings = nullptr;
 
   void add(double value, std::size_t offset) {
     coordinates.push_back(value);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "atomic_file.hpp"
 #include "tessera/delaunay2.hpp"
@@ -140,6 +141,28 @@ void write_svg(const std::string& path, const SvgPicture& picture) {
         path_to(out, canvas, 'M', xy[2 * a], xy[2 * a + 1]);
         path_to(out, canvas, 'L', xy[2 * b], xy[2 * b + 1]);
       }
+    out.text("\"/>\n");
+  }
+  if (!picture.graph_triangles.empty()) {
+    // Each edge once: a triangle edge shared by two triangles is met in both directions.
+    const auto xy = picture.graph_points;
+    const auto tri = picture.graph_triangles;
+    std::vector<std::uint64_t> edges;
+    edges.reserve(tri.size());
+    for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
+      for (std::size_t i = 0; i < 3; ++i) {
+        const std::uint32_t a = tri[t + i], b = tri[t + (i + 1) % 3];
+        edges.push_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b));
+      }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    out.text("<path id=\"triangles\" fill=\"none\" stroke=\"#7f9cc7\" stroke-width=\"").fixed(line, 2)
+        .text("\" stroke-linecap=\"round\" d=\"");
+    for (const std::uint64_t e : edges) {
+      const std::size_t a = e >> 32, b = e & 0xFFFFFFFFu;
+      path_to(out, canvas, 'M', xy[2 * a], xy[2 * a + 1]);
+      path_to(out, canvas, 'L', xy[2 * b], xy[2 * b + 1]);
+    }
     out.text("\"/>\n");
   }
   if (!picture.graph_edges.empty()) {

@@ -26,7 +26,7 @@ constexpr FormatName kFormats[] = {
     {OutputFormat::ply_binary, "ply-binary"}, {OutputFormat::obj, "obj"}, {OutputFormat::vtu, "vtu"},
     {OutputFormat::svg, "svg"},   {OutputFormat::geojson, "geojson"}, {OutputFormat::txt, "txt"},
     {OutputFormat::asc, "asc"},   {OutputFormat::png, "png"},     {OutputFormat::face, "face"},
-    {OutputFormat::mesh, "mesh"},
+    {OutputFormat::mesh, "mesh"}, {OutputFormat::poly, "poly"},
 };
 
 OutputFormat resolve(const std::string& path, OutputFormat format) {

@@ -100,12 +100,12 @@ TEST(Refine, AreaLimitsGlobalRegionalAndSizeFunction) {
 }
 
 TEST(Refine, TinyInputAnglesTerminate) {
-  // A comb: teeth meeting the spine at 0.01 .. 1 degrees, and a fan of segments 0.01 degrees
-  // apart at one vertex.
+  // A small comb (the full-size one is in test_refine_adversarial.cpp): two teeth meeting the
+  // spine at 0.5 and 1 degrees, and a fan of two segments 0.5 degrees apart.
   std::vector<double> xy = {0, 0, 10, 0, 10, 3, 0, 3};
   std::vector<std::uint32_t> seg = {0, 1, 1, 2, 2, 3, 3, 0};
-  for (int k = 0; k < 6; ++k) {
-    const double angle = (k == 0 ? 0.01 : 0.2 * k) * std::numbers::pi / 180;
+  for (int k = 0; k < 2; ++k) {
+    const double angle = (k == 0 ? 0.5 : 1.0) * std::numbers::pi / 180;
     const std::uint32_t v = static_cast<std::uint32_t>(xy.size() / 2);
     const double x0 = 1 + 1.4 * k;
     xy.insert(xy.end(), {x0, 0.0, x0 + 1.2 * std::cos(angle), 1.2 * std::sin(angle)});
@@ -113,8 +113,8 @@ TEST(Refine, TinyInputAnglesTerminate) {
   }
   const std::uint32_t apex = static_cast<std::uint32_t>(xy.size() / 2);
   xy.insert(xy.end(), {5.0, 2.9});
-  for (int k = 0; k < 4; ++k) {
-    const double a = (200 + 0.01 * k) * std::numbers::pi / 180;
+  for (int k = 0; k < 2; ++k) {
+    const double a = (200 + 0.5 * k) * std::numbers::pi / 180;
     const std::uint32_t v = static_cast<std::uint32_t>(xy.size() / 2);
     xy.insert(xy.end(), {5.0 + 1.5 * std::cos(a), 2.9 + 1.5 * std::sin(a)});
     seg.insert(seg.end(), {apex, v});
@@ -124,15 +124,16 @@ TEST(Refine, TinyInputAnglesTerminate) {
     cdt.set_domain({DomainRule::enclosed, {}, {}});
     MeshOptions options;
     options.min_angle = bound;
-    options.max_steiner = bound == 20.0 ? 200000 : 20000;
+    options.max_steiner = bound == 20.0 ? 50000 : 3000;
     const MeshReport r = refine(cdt, options);
     expect_valid(cdt, "comb");
     EXPECT_NEAR(area_of(cdt), 30.0, 1e-9);
-    // At 20 degrees the shells and the seditious rule end it; at 30 the budget does (known
+    // At 20 degrees the shells and the seditious rule end it; at 30 the budget may (known
     // weakness: Shewchuk's further rules for small angles are not implemented).
     if (bound == 20.0) {
       EXPECT_FALSE(r.budget_exhausted);
     }
+    EXPECT_LE(r.steiner_points, options.max_steiner);
     for (const BadTriangle& b : r.remaining) EXPECT_FALSE(b.reason.empty());
     EXPECT_GT(r.remaining_count, 0u);
   }

@@ -11,6 +11,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "tessera/cdt2.hpp"
+#include "tessera/io.hpp"
+
 namespace tessera::test {
 namespace {
 
@@ -441,6 +444,156 @@ TEST_F(Cli, VoronoiCells3D) {
   // --dimension 2 reads the same file as x y points: 2D cells.
   ASSERT_EQ(run("voronoi " + points + " --dimension 2 --stats json"), 0) << err_;
   EXPECT_NE(out_.find("\"input_dimension\": 2"), std::string::npos) << out_;
+}
+
+// ---------------------------------------------------------------------------------------
+// tessera cdt, mesh and triangle (planar straight-line graphs)
+
+const char* const kSquareWithHolePoly =
+    "# a square with a square hole and a region\n"
+    "8 2 0 1\n1 0 0 0\n2 10 0 0\n3 10 10 0\n4 0 10 0\n5 4 4 0\n6 6 4 0\n7 6 6 0\n8 4 6 0\n"
+    "8 1\n1 1 2 5\n2 2 3 5\n3 3 4 5\n4 4 1 5\n5 5 6 2\n6 6 7 2\n7 7 8 2\n8 8 5 2\n"
+    "1\n1 5 5\n"
+    "1\n1 1 1 7 0.5\n";
+
+// The letter B as WKT: an outline with two holes (found by the even-odd rule).
+const char* const kLetterB =
+    "POLYGON ((0 0, 3 0, 4 1, 4 2.5, 3.4 3, 4 3.5, 4 5, 3 6, 0 6, 0 0),"
+    " (1 1, 2.8 1, 3 1.5, 3 2, 2.8 2.5, 1 2.5, 1 1), (1 3.5, 2.8 3.5, 3 4, 3 4.5, 2.8 5, 1 5, 1 3.5))\n";
+
+// Every triangle of a written .node/.ele pair is counter-clockwise and the areas add up.
+double checked_area(const std::string& node, const std::string& ele) {
+  const tessera::PointSet points = tessera::read_points(node);
+  const tessera::TriangleSet tris = tessera::read_ele(ele, points.size());
+  double area = 0;
+  const auto& c = points.coordinates;
+  for (std::size_t t = 0; t < tris.triangles.size(); t += 3) {
+    const double* a = &c[2 * tris.triangles[t]];
+    const double* b = &c[2 * tris.triangles[t + 1]];
+    const double* d = &c[2 * tris.triangles[t + 2]];
+    const double twice = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
+    EXPECT_GT(twice, 0);
+    area += twice / 2;
+  }
+  return area;
+}
+
+TEST_F(Cli, CdtWritesEveryOutputWithMarkers) {
+  const std::string poly = write("sq.poly", kSquareWithHolePoly);
+  std::string args = "cdt " + poly;
+  for (const char* ext : {"node", "ele", "poly", "edge", "neigh", "vtu", "mesh", "svg"}) args += " -o " + path("out/a.") + ext;
+  ASSERT_EQ(run(args), 0) << err_;
+  EXPECT_EQ(outputs().size(), 8u);
+  EXPECT_NEAR(checked_area(path("out/a.node"), path("out/a.ele")), 96.0, 1e-9);
+  const tessera::Pslg back = tessera::read_pslg(path("out/a.poly"));  // reads out/a.node beside it
+  EXPECT_EQ(back.first_index, 1u);  // numbered as the input
+  EXPECT_EQ(back.segments.size(), 16u);
+  EXPECT_EQ(back.holes.size(), 2u);
+  EXPECT_EQ(back.regions.size(), 1u);
+  for (std::size_t v = 0; v < 8; ++v) EXPECT_EQ(back.point_markers[v], v < 4 ? 5 : 2) << v;
+  tessera::Cdt2 again(back.xy, back.segments, back.segment_markers);
+  again.set_domain({tessera::DomainRule::enclosed, back.holes, {}});
+  EXPECT_TRUE(tessera::validate(again).ok());
+  EXPECT_EQ(again.triangle_count(), 8u);
+  EXPECT_NE(slurp(path("out/a.ele")).find("8 3 1\n"), std::string::npos);  // the regional attribute column
+
+  ASSERT_EQ(run("cdt " + poly + " --hull --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"triangles\": 8, "), std::string::npos) << out_;  // holes apply to the hull too (as -c)
+  EXPECT_NE(out_.find("\"domain\": \"hull\""), std::string::npos) << out_;
+  const std::string b = write("b.wkt", kLetterB);
+  ASSERT_EQ(run("cdt " + b + " --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"domain\": \"even-odd\""), std::string::npos) << out_;
+  // Crossing segments: split by default, an input error with --reject-crossings.
+  const std::string x = write("x.poly", "4 2 0 0\n0 0 0\n1 2 2\n2 0 2\n3 2 0\n2 0\n0 0 1\n1 2 3\n0\n");
+  ASSERT_EQ(run("cdt " + x + " --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"crossings\": 1"), std::string::npos) << out_;
+  EXPECT_EQ(run("cdt " + x + " --reject-crossings -o " + path("out/x.node")), 3);
+  EXPECT_FALSE(fs::exists(path("out/x.node")));
+}
+
+TEST_F(Cli, MeshReportsQualityAndWritesTheMesh) {
+  const std::string b = write("b.wkt", kLetterB);
+  ASSERT_EQ(run("mesh " + b + " --min-angle 30 --max-area 0.2 -o " + path("out/b.node") + " -o " + path("out/b.ele") +
+                " -o " + path("out/b.svg")),
+            0)
+      << err_;
+  EXPECT_NEAR(checked_area(path("out/b.node"), path("out/b.ele")), 24 - 0.5 * 2 - 2 * 2.5 + 0.04 * 4 - 0.2 * 0.4 * 0 + 0.0,
+              3.0);
+  ASSERT_EQ(run("mesh " + b + " --min-angle 30 --max-area 0.2 --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"angle_histogram_10deg\": [0, 0, 0, "), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"bad_triangles\": 0"), std::string::npos) << out_;
+  // A tiny input angle cannot be fixed: the triangles left are reported with the reason.
+  const std::string thin = write("thin.poly", "3 2 0 0\n1 0 0\n2 10 0\n3 10 0.01\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n");
+  ASSERT_EQ(run("mesh " + thin + " --min-angle 25 --stats text"), 0) << err_;
+  EXPECT_NE(out_.find("bad_triangles_why: [\"triangle"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("angle"), std::string::npos);
+  // Conforming Delaunay and a budget.
+  ASSERT_EQ(run("mesh " + b + " --conforming --min-angle 0 --stats json"), 0) << err_;
+  ASSERT_EQ(run("mesh " + b + " --min-angle 33 --max-steiner 5 --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"steiner_points\": 5"), std::string::npos) << out_;
+  EXPECT_EQ(run("mesh " + b + " --min-angle 70"), 2);
+}
+
+TEST_F(Cli, TriangleSwitchesWriteTrianglesFiles) {
+  const std::string poly = write("out/sq.poly", kSquareWithHolePoly);
+  ASSERT_EQ(run("triangle -pq30a2AenQ " + poly), 0) << err_;
+  EXPECT_TRUE(out_.empty()) << out_;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"sq.1.edge", "sq.1.ele", "sq.1.neigh", "sq.1.node", "sq.1.poly", "sq.poly"}));
+  EXPECT_NEAR(checked_area(path("out/sq.1.node"), path("out/sq.1.ele")), 96.0, 1e-9);
+  EXPECT_NE(slurp(path("out/sq.1.ele")).find(" 3 1\n"), std::string::npos);  // -A
+  const tessera::Pslg back = tessera::read_pslg(path("out/sq.1.poly"));
+  EXPECT_EQ(back.first_index, 1u);
+  for (const int m : back.segment_markers) EXPECT_TRUE(m == 5 || m == 2) << m;
+  // -a without a number: the regional limit 0.5 applies around (1, 1) only.
+  ASSERT_EQ(run("triangle -paQ " + poly), 0) << err_;
+  // Without -p: the points of sq.node (there is none): an input error, no output.
+  fs::remove(path("out/sq.1.node"));
+  EXPECT_EQ(run("triangle -Q " + poly), 3);
+  EXPECT_FALSE(fs::exists(path("out/sq.1.node")));
+  // Switches that are not implemented are refused, not ignored.
+  for (const char* sw : {"-pY", "-pr", "-pv", "-pK"}) {
+    EXPECT_EQ(run(std::string("triangle ") + sw + " " + poly), 2) << sw;
+    EXPECT_EQ(count_of(err_, "\n"), 1u) << err_;
+  }
+  EXPECT_FALSE(fs::exists(path("out/sq.1.node")));
+  ASSERT_EQ(run("triangle --help"), 0);
+  EXPECT_NE(out_.find("3  input error"), std::string::npos);
+  for (const char* sub : {"cdt", "mesh"}) {
+    EXPECT_EQ(run(std::string(sub) + " --help"), 0);
+    EXPECT_NE(out_.find("3  input error"), std::string::npos);
+  }
+}
+
+TEST_F(Cli, MalformedPslgExits3AtItsLineWithoutOutput) {
+  struct Case {
+    const char* name;
+    const char* text;
+    const char* where;  // the start of the one error line
+  };
+  const Case cases[] = {
+      {"count.poly", "4 2 0 0\n1 0 0\n2 1 0\n3 0 1\n1 0\n1 1 2\n0\n", ":5:1: vertex number 1 out of sequence"},
+      {"segs.poly", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n2 0\n1 1 2\n0\n", ":7:2: expected 3 fields"},
+      {"endpoint.poly", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n1 0\n1 1 7\n0\n", ":6:5: segment 1: endpoint 7 does not exist"},
+      {"hole.poly", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n1\n1 5 5\n", ":10:1: hole 1 at (5, 5) lies outside"},
+      {"region.poly", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n1\n1 -1 -1 2 0.1\n", ":11:1: region 1 at"},
+      {"open.wkt", "POLYGON ((0 0, 1 0, 1 1, 0 1))", ":1:10: ring 1 of polygon 1 is not closed"},
+      {"open.geojson", R"({"type": "MultiPolygon", "coordinates": [[[[0,0],[1,0],[1,1],[0,0]]], [[[5,5],[6,5],[6,6]]]]})",
+       ":1:72: ring 1 of polygon 2 is not closed"},
+      {"nan.poly", "3 2 0 0\n1 0 0\n2 nan 0\n3 0 1\n0 0\n0\n", ":3:3:"},
+  };
+  for (const Case& c : cases) {
+    const std::string input = write(c.name, c.text);
+    for (const std::string cmd : {"cdt", "mesh"}) {
+      EXPECT_EQ(run(cmd + " " + input + " -o " + path("out/r.node") + " -o " + path("out/r.ele")), 3) << c.name << err_;
+      expect_one_error_line(input + c.where);
+      EXPECT_TRUE(outputs().empty()) << c.name;
+    }
+  }
+  // The same through Triangle's command line.
+  const std::string bad = write("out/bad.poly", cases[2].text);
+  EXPECT_EQ(run("triangle -pQ " + bad), 3);
+  expect_one_error_line(bad + cases[2].where);
+  EXPECT_EQ(outputs(), std::vector<std::string>{"bad.poly"});
 }
 
 }  // namespace
