@@ -66,6 +66,8 @@ int run_delaunay(const DelaunayOptions& o) {
   for (std::size_t k = 0; k < formats.size(); ++k)
     if (formats[k] == OutputFormat::txt)
       throw UsageError(o.output.paths[k] + ": .txt holds graphs (tessera graph), not triangulations");
+    else if (formats[k] == OutputFormat::poly)
+      throw UsageError(o.output.paths[k] + ": .poly holds constrained triangulations (tessera cdt, tessera mesh)");
   Progress progress("tessera delaunay");
   progress.stage("reading " + o.input.path);
   const Stopwatch read_clock;

@@ -20,6 +20,7 @@ struct VoronoiOptions {
   std::vector<double> box;
   std::string clip;
   std::string cell_format = "%i %v %n";  // 3D: each line of a .txt output (--format is the output format)
+  unsigned threads = 0;                   // 3D: 0 = one per core
 };
 
 // The points' bounding box grown on every side by 10% of its larger side, so that the
@@ -70,12 +71,13 @@ int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& forma
                                         : ClipRegion3::box(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
   progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
   const Stopwatch build_clock;
-  const Delaunay3 dt(points.coordinates);
+  const Delaunay3 dt(points.coordinates, Delaunay3Options{.seed = 0, .threads = o.threads});
   const double build_ms = build_clock.ms();
   progress.stage("clipping the Voronoi cells");
   const Stopwatch cells_clock;
   Voronoi3Options options;
   options.geometry = geometry;
+  options.threads = o.threads;
   const Voronoi3 cells(dt, box, options);
   const double cells_ms = cells_clock.ms();
   const Stopwatch write_clock;
@@ -120,10 +122,11 @@ int run_voronoi(const VoronoiOptions& o) {
   const PointSet points = read_input(o.input);
   if (points.dimension == 3) return run_voronoi3(o, formats, points, read_clock.ms(), progress);
   for (std::size_t k = 0; k < formats.size(); ++k)
-    if (formats[k] == OutputFormat::node || formats[k] == OutputFormat::ele || formats[k] == OutputFormat::neigh ||
-        formats[k] == OutputFormat::edge || formats[k] == OutputFormat::txt)
+    if (formats[k] != OutputFormat::svg && formats[k] != OutputFormat::geojson && formats[k] != OutputFormat::off &&
+        formats[k] != OutputFormat::ply && formats[k] != OutputFormat::ply_binary && formats[k] != OutputFormat::obj &&
+        formats[k] != OutputFormat::vtu)
       throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
-                       " files hold triangulations or graphs; write Voronoi cells as .svg .geojson .off .ply .obj or .vtu");
+                       " files do not hold Voronoi cells; write them as .svg .geojson .off .ply .obj or .vtu");
   if (!o.box.empty() && (o.box.size() != 4 || !(o.box[0] < o.box[2]) || !(o.box[1] < o.box[3])))
     throw UsageError("--box needs finite XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX");
   std::vector<double> polygon;
@@ -208,6 +211,10 @@ Command add_voronoi(CLI::App& parent) {
                               "(default: the points' bounding box grown by 10% of its larger side on every side)")
                   ->expected(4, 6)
                   ->allow_extra_args(true);
+  app->add_option("--threads", options->threads,
+                  "x y z points: threads for the tetrahedralization and the cells (default: one per core; the "
+                  "result is the same)")
+      ->check(CLI::Range(1, 63));
   app->add_option("--cell-format", options->cell_format,
                   "x y z points, .txt outputs: one line per point from this voro++-style format (default "
                   "\"%i %v %n\"): %i id, %x %y %z %q position, %v volume, %F area, %c %C centroid (relative, "
