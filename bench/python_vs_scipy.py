@@ -2,7 +2,7 @@
 """tessera's Python module against scipy.spatial (Qhull), same points, one run each.
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_vs_scipy.py \
-        [--n 1000000] [--n3 1000000] [--grid 50] [--dims 2,3]
+        [--n 1000000] [--n3 1000000] [--nv3 100000] [--grid 50] [--dims 2,3]
 
 Prints a markdown table. Each time is the whole call as a user sees it, including the
 numpy results:
@@ -12,6 +12,8 @@ numpy results:
 - Voronoi (2D): tessera with clip= (the cells clipped to the unit square) and .areas,
   against scipy's unclipped Voronoi (vertices, ridges, regions: it computes no cells or
   areas).
+- Voronoi (3D, --nv3 points in the unit cube): tessera's cells clipped to the cube and
+  .volumes, against scipy's unclipped Voronoi (vertices, ridges, regions; no volumes).
 - The --grid^3 integer grid in 3D: both times, and the number of zero-volume tetrahedra in
   each result (exact: integer determinants).
 scipy is used here and in python/tests only, as the reference.
@@ -101,6 +103,18 @@ def rows_3d(args, notes):
                  f"{'the same tetrahedra' if same else 'DIFFERENT tetrahedra'}")
     del simplices, scipy_simplices
 
+    cloud = np.random.default_rng(args.seed + 1).random((args.nv3, 3))
+
+    def scipy_voronoi3():
+        vor = scipy.spatial.Voronoi(cloud)
+        return vor.vertices, vor.ridge_points, vor.regions
+
+    t_ours_v, volumes = timed(lambda: tessera.Voronoi(cloud, clip=(0, 0, 0, 1, 1, 1)).volumes)
+    t_scipy_v, _ = timed(scipy_voronoi3)
+    rows.append((f"Voronoi, {args.nv3:,} 3D points: tessera clipped cells + .volumes, scipy unclipped",
+                 t_ours_v, t_scipy_v, "faster"))
+    notes.append(f"3D cell volumes sum to {volumes.sum():.15g}")
+
     k = args.grid
     x, y, z = np.meshgrid(*(np.arange(k, dtype=float),) * 3, indexing="ij")
     grid = np.column_stack([x.ravel(), y.ravel(), z.ravel()])
@@ -117,6 +131,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=1_000_000, help="number of 2D points (default 10^6)")
     parser.add_argument("--n3", type=int, default=1_000_000, help="number of 3D points (default 10^6)")
+    parser.add_argument("--nv3", type=int, default=100_000, help="number of 3D Voronoi points (default 10^5)")
     parser.add_argument("--grid", type=int, default=50, help="side of the 3D integer grid (default 50)")
     parser.add_argument("--dims", default="2,3", help="which rows: 2, 3 or 2,3 (default)")
     parser.add_argument("--seed", type=int, default=1)
