@@ -113,6 +113,15 @@ public:
     return id >= vertex_of_input_.size() || vertex_of_input_[id] == kNone;
   }
 
+  // Takes the storage out, leaving an empty object: the coordinates, vertex_of_input, and
+  // the raw triangles and adjacency (raw_triangles(), raw_adjacency()); for structures
+  // built on a Delaunay triangulation (Cdt2), without copying it.
+  struct Storage {
+    std::vector<double> points;
+    std::vector<std::uint32_t> vertex_of_input, triangles, adjacency;
+  };
+  Storage release() &&;
+
   // Half-edges pack a triangle index in 30 bits: at most this many points.
   static constexpr std::size_t kMaxPoints = (std::size_t{1} << 29) - 4;
 

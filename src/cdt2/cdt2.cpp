@@ -34,9 +34,10 @@ Cdt2::Cdt2(std::span<const double> xy, std::span<const std::uint32_t> segments, 
 }
 
 void Cdt2::build(std::vector<double> xy) {
-  const Delaunay2 dt{std::span<const double>(xy)};  // checks the range, merges duplicates
+  Delaunay2 dt(std::move(xy));  // checks the range, merges duplicates; keeps xy in input order
   dimension_ = dt.dimension();
-  points_ = std::move(xy);
+  Delaunay2::Storage storage = std::move(dt).release();
+  points_ = std::move(storage.points);
   for (const double v : points_) {
     const double m = std::abs(v);
     if (m == 0.0) continue;
@@ -44,7 +45,7 @@ void Cdt2::build(std::vector<double> xy) {
     largest_magnitude_ = std::max(largest_magnitude_, m);
   }
   const std::size_t n = points_.size() / 2;
-  vertex_of_input_.assign(dt.vertex_of_input().begin(), dt.vertex_of_input().end());
+  vertex_of_input_ = std::move(storage.vertex_of_input);
   vertex_segment_.assign(n, kNone);
   vertex_tri_.assign(n, kNone);
   tri_.clear();
@@ -58,8 +59,8 @@ void Cdt2::build(std::vector<double> xy) {
       report_.degenerate_segments.push_back(static_cast<std::uint32_t>(s));
   if (dimension_ < 2) return;
 
-  tri_.assign(dt.raw_triangles().begin(), dt.raw_triangles().end());
-  adj_.assign(dt.raw_adjacency().begin(), dt.raw_adjacency().end());
+  tri_ = std::move(storage.triangles);
+  adj_ = std::move(storage.adjacency);
   const std::size_t slots = tri_.size() / 3;
   constraint_.assign(tri_.size(), kNone);
   region_.assign(slots, -1);

@@ -176,4 +176,10 @@ std::vector<std::uint32_t> Delaunay2::vertex_triangle() const {
   return out;
 }
 
+Delaunay2::Storage Delaunay2::release() && {
+  Storage storage{std::move(points_), std::move(vertex_of_input_), std::move(tri_), std::move(adj_)};
+  *this = Delaunay2();
+  return storage;
+}
+
 }  // namespace tessera
