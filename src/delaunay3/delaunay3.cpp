@@ -289,8 +289,7 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
   walk_start_ = hint;
   finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_cells_) + builder.finite_delta_);
   vertex_count_ += count - builder.merged_;
-  // Slots freed by this insertion stay in the free list; mark them for the exports.
-  for (const std::uint32_t f : free_slots_) tet_[4 * std::size_t{f}] = kFree;
+  // (Slots freed by the insertion are marked kFree by it, for the exports.)
   return first;
 }
 
