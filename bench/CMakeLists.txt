@@ -51,6 +51,13 @@ target_include_directories(optimality_experiments PRIVATE ${PROJECT_SOURCE_DIR}/
 add_executable(memory_delaunay2 memory_delaunay2.cpp)
 target_link_libraries(memory_delaunay2 PRIVATE tessera tessera_options)
 
+add_executable(bench_dynamic3 bench_dynamic3.cpp)
+target_link_libraries(bench_dynamic3 PRIVATE tessera benchmark::benchmark tessera_options)
+if(CGAL_FOUND)
+  target_link_libraries(bench_dynamic3 PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_dynamic3 PRIVATE TESSERA_HAVE_CGAL=1)
+endif()
+
 add_executable(bench_delaunay3 bench_delaunay3.cpp)
 target_link_libraries(bench_delaunay3 PRIVATE tessera benchmark::benchmark tessera_options)
 if(CGAL_FOUND)

@@ -996,7 +996,7 @@ public:
     return adopt(std::move(out), {ssize(q.size() / 3), k});
   }
 
-  // ---- changes (insertion only: Delaunay3 has no removal yet)
+  // ---- changes
   Index insert(const Points& points) {
     const auto xyz = coordinates_of(points, "points", Check::shape, 3);
     try {
@@ -1008,6 +1008,20 @@ public:
       coordinates_of(points, "points", Check::points, 3);  // the new points alone; else the library's message
       throw;
     }
+  }
+  void remove(py::ssize_t i) {
+    locked([&] {
+      const Index id = checked_id(i, dt_.input_size(), "remove");
+      changed();
+      dt_.remove(id);
+    });
+  }
+  void move(py::ssize_t i, double x, double y, double z) {
+    locked([&] {
+      const Index id = checked_id(i, dt_.input_size(), "move");
+      changed();
+      dt_.move(id, x, y, z);
+    });
   }
 
   std::vector<std::string> validate() {
@@ -1357,6 +1371,8 @@ PYBIND11_MODULE(_tessera, m) {
       .def("nearest_vertex", &Triangulation3::nearest_vertex, py::arg("xi"))
       .def("nearest_vertices", &Triangulation3::nearest_vertices, py::arg("xi"), py::arg("k"))
       .def("insert", &Triangulation3::insert, py::arg("points"))
+      .def("remove", &Triangulation3::remove, py::arg("i"))
+      .def("move", &Triangulation3::move, py::arg("i"), py::arg("x"), py::arg("y"), py::arg("z"))
       .def("validate", &Triangulation3::validate)
       .def("dimension", &Triangulation3::dimension)
       .def("plane_axis", &Triangulation3::plane_axis)

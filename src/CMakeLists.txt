@@ -24,6 +24,7 @@ add_library(tessera
   delaunay3/insert.cpp
   delaunay3/parallel.cpp
   delaunay3/locate.cpp
+  delaunay3/remove.cpp
   delaunay3/validate.cpp
   proximity/delaunay_graph.cpp
   proximity/edges.cpp

@@ -39,6 +39,7 @@ tessera_test(test_largest_empty_sphere voronoi3/test_largest_empty_sphere.cpp)
 tessera_test(test_voronoi3 voronoi3/test_voronoi3.cpp)
 tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
+tessera_test(test_delaunay3_dynamic delaunay3/test_dynamic.cpp)
 tessera_test(test_cdt2 cdt2/test_cdt2.cpp)
 tessera_test(test_refine cdt2/test_refine.cpp)
 

@@ -24,7 +24,8 @@
 // hull is then no special case. The public arrays list finite tetrahedra only.
 //
 // Vertex ids are input indices. A point equal to an earlier one is merged onto the first
-// occurrence: vertex_of_input()[i] names the vertex that represents input point i.
+// occurrence: vertex_of_input()[i] names the vertex that represents input point i, or is
+// kNone once the point is removed.
 //
 // Degenerate dimensions are valid results: all points on one plane give the 2D Delaunay
 // triangulation of that plane (dimension 2; triangles()), on one line the vertices in order
@@ -99,21 +100,32 @@ public:
   // ---- Dynamic operations. Ids stay input indices: an inserted point gets the next one.
   // Insertion is exact and keeps the triangulation the unique (perturbed) Delaunay
   // triangulation of the points. Throws InputError for coordinates that are not finite or
-  // leave the kernel's range together with the existing points. (Removal: not yet.)
+  // leave the kernel's range together with the existing points. Removal is exact too: the
+  // result is the triangulation a build without the point would give.
 
   // Inserts one point; returns its id. A point equal to a vertex is merged onto it.
   std::uint32_t insert(double x, double y, double z);
   // Inserts many (interleaved x, y, z), in a spatial order; returns the id of the first.
   std::uint32_t insert(std::span<const double> xyz);
+  // Removes the vertex of input point `id` (and every input merged onto it): their
+  // vertex_of_input() becomes kNone. The dimension may drop (the rest coplanar, ...).
+  void remove(std::uint32_t id);
+  // Moves input point `id` to (x, y, z), keeping its id; other inputs merged onto its
+  // vertex stay where they were.
+  void move(std::uint32_t id, double x, double y, double z);
+  // Whether input point `id` is removed (ids beyond input_size() count as removed).
+  bool removed(std::uint32_t id) const {
+    return id >= vertex_of_input_.size() || vertex_of_input_[id] == kNone;
+  }
 
   // Cells pack their index in 30 bits (about 6.7 cells per point for uniform data; inputs
   // with more than 2^30 cells throw Error).
   static constexpr std::size_t kMaxPoints = (std::size_t{1} << 27) - 8;
 
-  // ---- Queries (exact). `hint` (a vertex id near the query) is accepted as in Delaunay2
-  // but not used: no vertex-to-cell map is kept (it would cost 4 B per point); each walk
-  // starts where the previous query's ended, so queries in a spatially coherent order are
-  // fast.
+  // ---- Queries (exact). `hint` (a vertex id near the query) is used once a removal has
+  // made the vertex-to-cell map (4 B per point, not kept by a build alone); otherwise each
+  // walk starts where the previous query's ended, so queries in a spatially coherent order
+  // are fast.
   Location3 locate(double x, double y, double z, std::uint32_t hint = kNone) const;
   // The vertex nearest to (x, y, z); among equidistant ones, the smallest id. kNone if empty.
   std::uint32_t nearest_vertex(double x, double y, double z, std::uint32_t hint = kNone) const;
@@ -141,8 +153,14 @@ public:
 
 private:
   friend struct Delaunay3Builder;
-  // Rebuilds everything from all the points (a change of dimension).
+  // Rebuilds everything from the points not removed, keeping their ids (a change of
+  // dimension).
   void rebuild();
+  // Takes vertex v out of a triangulation of dimension 2 or 3 (vertex_of_input updated);
+  // false when the rest has a lower dimension, which only a rebuild gives.
+  bool remove_vertex(std::uint32_t v);
+  // Input `id` takes over vertex v (an equal point) as its representative.
+  void rename_vertex(std::uint32_t v, std::uint32_t id);
   void check_query(const double* p) const;
   // A walk for queries from near `hint`: a cell containing p (closed) or an infinite cell
   // whose hull triangle p is strictly beyond.
@@ -157,6 +175,10 @@ private:
   std::vector<std::uint32_t> tet_;
   std::vector<std::uint32_t> adj_;
   std::vector<std::uint32_t> chain_;  // dimension <= 1: the vertices along the line
+  // From the first removal on: per vertex, a cell that had it when it was written. Checked
+  // before use (insertions leave stale entries), a walk otherwise.
+  std::vector<std::uint32_t> vertex_cell_;
+  void note_cell(std::uint32_t t);  // the map's entries for t's vertices, if it is kept
   // Insertion state: recycled cell slots, and the marks of the cavity search, two bits per
   // cell (in the cavity; tested and not in conflict), packed: 1 byte per 4 cells.
   std::vector<std::uint32_t> free_slots_;
@@ -177,6 +199,7 @@ private:
   };
   mutable LastQuery last_query_;
   std::size_t vertex_count_ = 0;
+  std::size_t live_inputs_ = 0;  // input points not removed
   std::size_t finite_cells_ = 0;
   int dimension_ = -1;
   int plane_axis_ = -1;

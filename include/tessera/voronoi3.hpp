@@ -33,7 +33,8 @@
 // the cell of the vertex it was merged onto (representative()[i] != i), so it is counted
 // twice in a sum over all inputs; its neighbours are representatives. A point outside the
 // region gets the part of its Voronoi cell inside the region, which is often empty (no
-// faces, volume 0, centroid NaN); the cells of the distinct points still partition it.
+// faces, volume 0, centroid NaN); the cells of the distinct points still partition it. A
+// point removed from the triangulation (representative kNone) has an empty cell too.
 #pragma once
 
 #include <array>
@@ -117,7 +118,7 @@ public:
   }
   // The neighbour id of each face of cell i (see kWallXMin), in the order of cell(i)'s faces.
   std::span<const std::int32_t> neighbors(std::size_t i) const noexcept {
-    const Record& r = records_[representative_[i]];
+    const Record& r = record(i);
     return std::span<const std::int32_t>(face_neighbor_).subspan(r.face_begin, r.face_count);
   }
   std::span<const double> volumes() const noexcept { return volume_; }
@@ -133,6 +134,11 @@ private:
     std::uint32_t vertex_count = 0, face_count = 0;
   };
   std::vector<Record> records_;
+  // Input i's record: its vertex's, or an empty one for a removed point.
+  const Record& record(std::size_t i) const noexcept {
+    static constexpr Record kEmpty{};
+    return representative_[i] == kNone ? kEmpty : records_[representative_[i]];
+  }
   std::vector<std::uint32_t> representative_;
   std::vector<double> volume_, area_, centroid_;
   std::vector<double> vertices_;

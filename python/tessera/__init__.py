@@ -19,8 +19,7 @@ ids) raises ValueError naming the offending entry.
 
 2D and 3D points: ``Delaunay``, ``Voronoi`` and ``ConvexHull`` take (n, 2) or (n, 3) arrays.
 3D Voronoi gives the cells clipped to a box (volumes, vertices, faces, neighbours), not
-scipy's unbounded diagram. 3D points cannot be removed or moved yet (the library's Delaunay3
-has insertion only). ``threads=`` (Delaunay, Voronoi) sets the threads of the 3D build and
+scipy's unbounded diagram. ``threads=`` (Delaunay, Voronoi) sets the threads of the 3D build and
 cells (None or 0: one per core; the result is identical for every count); the 2D build is
 sequential and ignores it.
 """
@@ -138,7 +137,7 @@ class Delaunay:
     3) as in 2D, ``convex_hull`` the planar hull edges (k, 2), and ``find_simplex`` answers
     triangle indices (-1 off the plane). Collinear or coincident points
     (``dimension <= 1``): no simplices (shape (0, 4)); ``vertex_neighbor_vertices`` links
-    consecutive points along the line. 3D points cannot be removed or moved yet.
+    consecutive points along the line.
     """
 
     def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
@@ -243,19 +242,15 @@ class Delaunay:
 
     # ---- beyond scipy
     def remove(self, i):
-        """Removes input point i (and the duplicates merged onto it); ids stay the same (2D)."""
-        self._two_dimensional("remove")
+        """Removes input point i (and the duplicates merged onto it); ids stay the same."""
         self._change(self._core.remove, _index(i))
 
-    def move(self, i, x, y):
-        """Moves input point i to (x, y), keeping its id (2D)."""
-        self._two_dimensional("move")
-        self._change(self._core.move, _index(i), float(x), float(y))
-
-    def _two_dimensional(self, what):
-        if self.ndim != 2:
-            raise NotImplementedError(f"tessera.Delaunay.{what}: 3D points cannot be removed or moved "
-                                      "yet (the library's Delaunay3 has insertion only)")
+    def move(self, i, x, y, z=None):
+        """Moves input point i to (x, y) in 2D or (x, y, z) in 3D, keeping its id."""
+        if (z is None) != (self.ndim == 2):
+            raise ValueError(f"tessera.Delaunay.move: {self.ndim}D points take {self.ndim} coordinates")
+        coords = (float(x), float(y)) if z is None else (float(x), float(y), float(z))
+        self._change(self._core.move, _index(i), *coords)
 
     def nearest_vertex(self, xi):
         """The vertex nearest to each point of xi (shape (ndim,) gives an int, (..., ndim) an

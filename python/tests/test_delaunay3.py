@@ -404,10 +404,10 @@ def test_errors():
         tri.add_points([[0.5, 0.5, 0.5], [np.nan, 0.5, 0.5]])
     with pytest.raises(ValueError, match="shape"):
         tri.add_points([[0.5, 0.5]])
-    with pytest.raises(NotImplementedError, match="3D points cannot be removed"):
-        tri.remove(3)
-    with pytest.raises(NotImplementedError, match="3D points cannot be removed or moved"):
+    with pytest.raises(ValueError, match="3D points take 3 coordinates"):
         tri.move(3, 0.5, 0.5)
+    with pytest.raises(ValueError, match="no point 1000000 to remove"):
+        tri.remove(10**6)
     with pytest.raises(ValueError, match="2D only"):
         tessera.Delaunay(uniform3(10, 4), algorithm="lawson_flip")
     with pytest.raises(ValueError, match="unknown algorithm"):
@@ -428,3 +428,36 @@ def test_threads_give_the_same_triangulation():
         tessera.Delaunay(p, threads=-2)
     with pytest.raises(TypeError):
         tessera.Delaunay(p, threads=1.5)
+
+
+# ---- removal and moving
+
+def test_remove_and_move_give_the_fresh_triangulation():
+    p = uniform3(800, 31)
+    tri = tessera.Delaunay(p)
+    removed = [0, 5, 77, 123, 400, 799]
+    for i in removed:
+        tri.remove(i)
+    keep = np.setdiff1d(np.arange(800), removed)
+    fresh = tessera.Delaunay(p[keep])
+    assert canonical(tri.simplices) == canonical(keep[fresh.simplices])
+    assert tri.vertex_of_input[removed].tolist() == [-1] * len(removed)
+    assert tri.vertex_to_simplex[removed].tolist() == [-1] * len(removed)
+    tri.move(10, 0.5, 0.25, 0.75)
+    moved = p.copy()
+    moved[10] = [0.5, 0.25, 0.75]
+    fresh = tessera.Delaunay(moved[keep])
+    assert canonical(tri.simplices) == canonical(keep[fresh.simplices])
+    assert tri.validate() == []
+    with pytest.raises(ValueError, match="point 5 is already removed"):
+        tri.remove(5)
+
+
+def test_removal_on_a_grid_down_to_a_plane():
+    """Cospherical holes and flat links everywhere; the last layer left is a plane."""
+    p = grid3(4)
+    tri = tessera.Delaunay(p)
+    for i in np.flatnonzero(p[:, 2] > 0):
+        tri.remove(int(i))
+        assert tri.validate() == []
+    assert tri.dimension == 2 and len(tri.simplices) == 18

@@ -77,6 +77,7 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
   check_range(xyz, 3);
   track_magnitudes(xyz);
   const std::size_t n = xyz.size() / 3;
+  live_inputs_ = n;
   if (n == 0) return;
 
   std::vector<std::uint32_t> order = brio_order_3d(xyz, options.seed);
@@ -227,8 +228,35 @@ std::vector<std::uint32_t> Delaunay3::triangles() const {
 }
 
 void Delaunay3::rebuild() {
-  const std::vector<double> xyz = points_;
-  *this = Delaunay3(xyz);
+  // The points not removed, in id order: vertex k of the new triangulation is live[k].
+  std::vector<std::uint32_t> live;
+  std::vector<double> xyz;
+  live.reserve(live_inputs_);
+  xyz.reserve(3 * live_inputs_);
+  for (std::uint32_t i = 0; i < input_size(); ++i)
+    if (vertex_of_input_[i] != kNone) {
+      live.push_back(i);
+      xyz.insert(xyz.end(), point(i), point(i) + 3);
+    }
+  Delaunay3 sub(xyz);
+  auto global = [&](std::uint32_t v) { return v < kApex ? live[v] : v; };
+  tet_.resize(sub.tet_.size());
+  std::transform(sub.tet_.begin(), sub.tet_.end(), tet_.begin(), global);
+  chain_.resize(sub.chain_.size());
+  std::transform(sub.chain_.begin(), sub.chain_.end(), chain_.begin(), global);
+  for (std::size_t k = 0; k < live.size(); ++k) vertex_of_input_[live[k]] = live[sub.vertex_of_input_[k]];
+  adj_ = std::move(sub.adj_);
+  free_slots_ = std::move(sub.free_slots_);
+  cell_marks_ = {};
+  vertex_cell_ = {};
+  std::copy(sub.apex_, sub.apex_ + 3, apex_);
+  walk_start_ = 0;
+  last_query_.cell.store(kNone, std::memory_order_relaxed);
+  vertex_count_ = sub.vertex_count_;
+  finite_cells_ = sub.finite_cells_;
+  dimension_ = sub.dimension_;
+  plane_axis_ = sub.plane_axis_;
+  apex_below_ = sub.apex_below_;
 }
 
 std::uint32_t Delaunay3::insert(double x, double y, double z) {
@@ -257,6 +285,7 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
   track_magnitudes(xyz);
   points_.insert(points_.end(), xyz.begin(), xyz.end());
   for (std::size_t k = 0; k < count; ++k) vertex_of_input_.push_back(first + static_cast<std::uint32_t>(k));
+  live_inputs_ += count;
   bool rebuild_needed = dimension_ < 2;
   if (dimension_ == 2) {
     // Off the plane of a planar triangle: the dimension grows.
@@ -281,10 +310,15 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
     hint = 0;
     while (tet_[4 * std::size_t{hint}] == kFree) ++hint;
   }
+  if (!vertex_cell_.empty()) vertex_cell_.resize(input_size(), kNone);
+  auto insert_one = [&](std::uint32_t v) {
+    hint = builder.insert(v, hint);
+    if (!vertex_cell_.empty()) vertex_cell_[v] = hint;  // (unless v was merged: checked on use)
+  };
   if (count == 1) {
-    hint = builder.insert(first, hint);
+    insert_one(first);
   } else {
-    for (const std::uint32_t k : brio_order_3d(xyz)) hint = builder.insert(first + k, hint);
+    for (const std::uint32_t k : brio_order_3d(xyz)) insert_one(first + k);
   }
   walk_start_ = hint;
   finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_cells_) + builder.finite_delta_);

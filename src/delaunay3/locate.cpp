@@ -57,9 +57,10 @@ void for_each_neighbour(std::span<const std::uint32_t> tet, std::span<const std:
 }  // namespace
 
 std::uint32_t Delaunay3::walk(const double* p, std::uint32_t hint) const {
-  (void)hint;  // no vertex-to-cell map is kept: the walk starts near the last query
   auto live = [&](std::uint32_t t) { return t < tet_.size() / 4 && tet_[4 * std::size_t{t}] != kFree; };
-  std::uint32_t start = last_query_.cell.load(std::memory_order_relaxed);
+  // Near the hint's vertex if the map is kept, else near the last query.
+  std::uint32_t start = hint < vertex_cell_.size() ? vertex_cell_[hint] : kNone;
+  if (!live(start)) start = last_query_.cell.load(std::memory_order_relaxed);
   if (!live(start)) start = walk_start_;
   if (!live(start)) {
     start = 0;
@@ -82,7 +83,22 @@ void Delaunay3::check_query(const double* p) const {
     throw InputError("query point: " + issue->message);
 }
 
+void Delaunay3::note_cell(std::uint32_t t) {
+  if (vertex_cell_.empty()) return;
+  for (int i = 0; i < 4; ++i) {
+    const std::uint32_t v = tet_[4 * std::size_t{t} + static_cast<std::size_t>(i)];
+    if (real_vertex(v)) vertex_cell_[v] = t;
+  }
+}
+
 std::uint32_t Delaunay3::cell_with_vertex(std::uint32_t v) const {
+  if (v < vertex_cell_.size()) {
+    const std::uint32_t t = vertex_cell_[v];
+    if (t < tet_.size() / 4 && tet_[4 * std::size_t{t}] != kFree) {
+      const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+      if (c[0] == v || c[1] == v || c[2] == v || c[3] == v) return t;
+    }
+  }
   // The walk towards v's own position ends in a closed cell containing it: one of the
   // cells having v as a vertex.
   const std::uint32_t s = walk(point(v), kNone);

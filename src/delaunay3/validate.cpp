@@ -62,9 +62,11 @@ Validation validate(const Delaunay3& dt) {
   };
   const auto vertex_of_input = dt.vertex_of_input();
 
-  // Every input point is a vertex or merged onto an equal earlier vertex that is its own.
+  // Every input point is removed, a vertex, or merged onto an equal earlier vertex that is
+  // its own. (A removed vertex in a cell is reported with the cells.)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t r = vertex_of_input[i];
+    if (r == kNone) continue;
     if (r >= n || vertex_of_input[r] != r || !same_point(P(r), P(static_cast<std::uint32_t>(i))) || r > i)
       problem("input point " + std::to_string(i) + " is merged onto " + std::to_string(r) +
               ", which is not an equal earlier vertex");
@@ -74,8 +76,8 @@ Validation validate(const Delaunay3& dt) {
   if (dt.dimension() < 2) {
     const auto chain = dt.chain();
     for (std::size_t k = 0; k < chain.size(); ++k) {
-      if (chain[k] >= n) {
-        problem("chain holds an unknown vertex");
+      if (chain[k] >= n || vertex_of_input[chain[k]] != chain[k]) {
+        problem("chain holds an unknown, merged or removed vertex");
         continue;
       }
       used[chain[k]] = 1;

@@ -708,7 +708,7 @@ Voronoi3::Voronoi3(const Delaunay3& dt, const ClipRegion3& region, const Voronoi
   // representative_); their measures are copied.
   for (std::size_t i = 0; i < representative_.size(); ++i) {
     const std::uint32_t v = representative_[i];
-    if (v == i) continue;
+    if (v == i || v == kNone) continue;  // (a removed point keeps its empty cell)
     volume_[i] = volume_[v];
     area_[i] = area_[v];
     for (int a = 0; a < 3; ++a) centroid_[3 * i + a] = centroid_[3 * std::size_t{v} + a];
@@ -717,7 +717,7 @@ Voronoi3::Voronoi3(const Delaunay3& dt, const ClipRegion3& region, const Voronoi
 
 Cell3 Voronoi3::cell(std::size_t i) const {
   if (!geometry_) throw Error("Voronoi3::cell: the cells were computed without geometry");
-  const Record& r = records_[representative_[i]];
+  const Record& r = record(i);
   Cell3 c;
   c.vertices = std::span<const double>(vertices_).subspan(3 * r.vertex_begin, 3 * std::size_t{r.vertex_count});
   c.face_ends = std::span<const std::uint32_t>(face_end_).subspan(r.face_begin, r.face_count);

@@ -1,0 +1,394 @@
+// Removal and moving of vertices of a Delaunay3.
+//
+// Removal (seed 001, and CGAL's approach): the cells of DT(P \ v) inside the star of v
+// are cells of the Delaunay triangulation of v's link alone. A cell of DT(P \ v) has an
+// empty sphere, hence empty of link vertices too; the link facets are facets of cells
+// outside the star, which stay, so they are faces of both. The link is therefore
+// triangulated on its own, with the same exact predicates and the same perturbation
+// (lexicographic, so ids do not matter), and the cells inside the hole are copied in:
+// those reached from the link facets, on v's side, without crossing a link facet. For a
+// hull vertex the infinite vertex belongs to the link, and the small triangulation's own
+// infinite cells fill the part of the hole outside the new hull.
+//
+// When the finite link vertices are coplanar (a hull vertex over a flat link, as at the
+// corners of a grid) nothing finite fills the hole: the link's finite facets become hull
+// triangles, and each finite cell of the star turns into the infinite cell beyond its
+// facet. The same holds in dimension 2, where the cells are cones from the apex.
+#include <algorithm>
+#include <cassert>
+#include <tuple>
+
+#include "builder.hpp"
+#include "tessera/error.hpp"
+#include "tessera/range.hpp"
+
+namespace tessera {
+namespace {
+
+constexpr std::uint32_t kInf = Delaunay3::kInfinite;
+constexpr std::uint32_t kApex = Delaunay3::kApex;
+constexpr std::uint32_t kFree = Delaunay3::kFree;
+
+int index_of(const std::uint32_t* c, std::uint32_t v) {
+  return c[0] == v ? 0 : c[1] == v ? 1 : c[2] == v ? 2 : 3;
+}
+
+// An oriented triangle with its smallest id first: the same key for the three rotations.
+struct OrientedFacet {
+  std::uint32_t a, b, c;
+  std::uint32_t cell, facet;  // where it was found
+  bool same(const OrientedFacet& o) const { return a == o.a && b == o.b && c == o.c; }
+};
+
+OrientedFacet oriented_facet(const std::uint32_t* c, std::uint32_t i, std::uint32_t cell) {
+  const std::uint8_t* f = Delaunay3::kFacetVertex[i];
+  std::uint32_t a = c[f[0]], b = c[f[1]], d = c[f[2]];
+  if (b < a && b < d) std::tie(a, b, d) = std::make_tuple(b, d, a);
+  else if (d < a && d < b) std::tie(a, b, d) = std::make_tuple(d, a, b);
+  return {a, b, d, cell, i};
+}
+
+bool collinear3(const double* a, const double* b, const double* c) {
+  // Zero cross product, exactly: the three projections onto the coordinate planes.
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+    const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
+    if (orient2d(pa, pb, pc) != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void Delaunay3::remove(std::uint32_t id) {
+  if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to remove");
+  const std::uint32_t v = vertex_of_input_[id];
+  if (v == kNone) throw InputError("point " + std::to_string(id) + " is already removed");
+  // The vertex and every input merged onto it go. A scan only when duplicates exist.
+  std::size_t gone = 1;
+  if (live_inputs_ > vertex_count_) {
+    gone = 0;
+    for (auto& r : vertex_of_input_)
+      if (r == v) {
+        r = kNone;
+        ++gone;
+      }
+  } else {
+    vertex_of_input_[v] = kNone;
+  }
+  live_inputs_ -= gone;
+  --vertex_count_;
+  if (dimension_ < 2) {
+    // Along the line: the chain loses the vertex, its order stays.
+    chain_.erase(std::find(chain_.begin(), chain_.end(), v));
+    dimension_ = chain_.empty() ? -1 : chain_.size() == 1 ? 0 : 1;
+    return;
+  }
+  if (!remove_vertex(v)) rebuild();
+}
+
+bool Delaunay3::remove_vertex(std::uint32_t v) {
+  const std::size_t cells = tet_.size() / 4;
+  if (vertex_cell_.empty()) {
+    // Removals find stars from a vertex: the map pays from the first.
+    vertex_cell_.assign(input_size(), kNone);
+    for (std::uint32_t t = 0; t < cells; ++t)
+      if (tet_[4 * std::size_t{t}] != kFree) note_cell(t);
+  }
+  cell_marks_.resize((cells + 31) / 32, 0);
+  auto marked = [&](std::uint32_t t) { return (cell_marks_[t >> 5] >> (2 * (t & 31)) & 1) != 0; };
+  auto set_mark = [&](std::uint32_t t) { cell_marks_[t >> 5] |= std::uint64_t{1} << (2 * (t & 31)); };
+  auto clear_mark = [&](std::uint32_t t) { cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31))); };
+
+  // The star of v, found across the facets that contain v, and its link: the facet
+  // opposite v of every star cell, with the cell beyond it.
+  std::vector<std::uint32_t> star{cell_with_vertex(v)};
+  set_mark(star[0]);
+  std::vector<std::uint32_t> link;  // the link's vertices (the infinite one, the apex included)
+  std::size_t finite_star = 0;
+  bool infinite_in_star = false;
+  for (std::size_t q = 0; q < star.size(); ++q) {
+    const std::uint32_t t = star[q];
+    const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+    bool infinite = false;
+    for (std::uint32_t i = 0; i < 4; ++i) {
+      if (c[i] == v) continue;
+      infinite |= c[i] == kInf;
+      link.push_back(c[i]);
+      const std::uint32_t n = adj_[4 * std::size_t{t} + i] >> 2;
+      if (!marked(n)) {
+        set_mark(n);
+        star.push_back(n);
+      }
+    }
+    finite_star += !infinite;
+    infinite_in_star |= infinite;
+  }
+  for (const std::uint32_t t : star) clear_mark(t);
+  std::sort(link.begin(), link.end());
+  link.erase(std::unique(link.begin(), link.end()), link.end());
+  if (link.back() == kInf) link.pop_back();  // (kInf is the largest id)
+
+  // Coplanar finite link vertices: v is a hull vertex over a flat link.
+  bool flat = link.size() < 4;
+  if (!flat) {
+    std::size_t k = 2;
+    while (k < link.size() && collinear3(point(link[0]), point(link[1]), point(link[k]))) ++k;
+    const std::uint32_t c = k < link.size() ? link[k] : kNone;
+    flat = true;
+    for (std::size_t j = 2; j < link.size() && flat && c != kNone; ++j)
+      flat = orient3d(point(link[0]), point(link[1]), point(c), point(link[j])) == 0;
+  }
+  const std::uint32_t finite_cells_before = static_cast<std::uint32_t>(finite_cells_);
+  if (flat) {
+    assert(infinite_in_star);
+    if (finite_star == finite_cells_before || !infinite_in_star) return false;  // the rest is flat
+    // Each finite star cell becomes the infinite cell beyond its link facet (v is strictly
+    // beyond it, so the infinite vertex takes v's place with the orientation kept); the
+    // infinite star cells go, their neighbours beyond the link meet the converted cells.
+    for (const std::uint32_t t : star) {
+      std::uint32_t* c = &tet_[4 * std::size_t{t}];
+      if (std::find(c, c + 4, kInf) != c + 4) continue;
+      c[index_of(c, v)] = kInf;
+    }
+    for (const std::uint32_t t : star) {
+      const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+      if (std::find(c, c + 4, v) != c + 4) continue;  // an infinite star cell, to go
+      for (std::uint32_t i = 0; i < 4; ++i) {
+        const std::uint32_t h = adj_[4 * std::size_t{t} + i];
+        const std::uint32_t* d = &tet_[4 * std::size_t{h >> 2}];
+        if (std::find(d, d + 4, v) == d + 4) continue;  // a converted cell or beyond the link
+        // d is an infinite star cell (v, x, y, inf): what lies beyond its link facet.
+        const std::uint32_t beyond = adj_[4 * std::size_t{h >> 2} + static_cast<std::uint32_t>(index_of(d, v))];
+        adj_[4 * std::size_t{t} + i] = beyond;
+        adj_[4 * std::size_t{beyond >> 2} + (beyond & 3)] = t << 2 | i;
+      }
+    }
+    for (const std::uint32_t t : star) {
+      std::uint32_t* c = &tet_[4 * std::size_t{t}];
+      if (std::find(c, c + 4, v) == c + 4) {
+        walk_start_ = t;
+        note_cell(t);
+        continue;
+      }
+      std::fill(c, c + 4, kFree);
+      free_slots_.push_back(t);
+    }
+    finite_cells_ -= finite_star;
+    last_query_.cell.store(kNone, std::memory_order_relaxed);
+    return true;
+  }
+
+  // The link's own Delaunay triangulation; its vertex k is link[k].
+  std::vector<double> xyz;
+  xyz.reserve(3 * link.size());
+  for (const std::uint32_t u : link) xyz.insert(xyz.end(), point(u), point(u) + 3);
+  Delaunay3Options options;
+  options.threads = 1;
+  const Delaunay3 sub(xyz, options);
+  if (sub.dimension_ != 3) return false;  // (cannot happen: the link is not flat)
+  auto global = [&](std::uint32_t u) { return u < kApex ? link[u] : u; };
+  const std::size_t sub_cells = sub.tet_.size() / 4;
+
+  // Match the link facets, as their star cells see them (from v's side), with the facets
+  // of the small triangulation's cells seen the same way: those cells are on v's side. The
+  // link facets go in a small open-addressing table.
+  std::vector<OrientedFacet> link_facets;
+  link_facets.reserve(star.size());
+  for (const std::uint32_t t : star) {
+    const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+    link_facets.push_back(oriented_facet(c, static_cast<std::uint32_t>(index_of(c, v)), t));
+  }
+  std::size_t mask = 15;
+  while (mask < 2 * link_facets.size()) mask = 2 * mask + 1;
+  auto slot = [mask](const OrientedFacet& f) {
+    return static_cast<std::size_t>((f.a * 0x9E3779B1u) ^ (f.b * 0x85EBCA77u) ^ (f.c * 0xC2B2AE3Du)) & mask;
+  };
+  std::vector<std::uint32_t> table(mask + 1, kNone);
+  for (std::uint32_t k = 0; k < link_facets.size(); ++k) {
+    std::size_t h = slot(link_facets[k]);
+    while (table[h] != kNone) h = (h + 1) & mask;
+    table[h] = k;
+  }
+  // Per sub cell facet: the index into link_facets of the link facet it is, or kNone.
+  std::vector<std::uint32_t> on_link(4 * sub_cells, kNone);
+  std::vector<std::uint32_t> inside;  // sub cells in the hole
+  std::vector<std::uint8_t> is_inside(sub_cells, 0);
+  std::size_t matched = 0;
+  for (std::uint32_t s = 0; s < sub_cells; ++s) {
+    const std::uint32_t* sc = &sub.tet_[4 * std::size_t{s}];
+    if (sc[0] == kFree) continue;
+    const std::uint32_t c[4] = {global(sc[0]), global(sc[1]), global(sc[2]), global(sc[3])};
+    for (std::uint32_t j = 0; j < 4; ++j) {
+      const OrientedFacet f = oriented_facet(c, j, s);
+      std::size_t h = slot(f);
+      while (table[h] != kNone && !link_facets[table[h]].same(f)) h = (h + 1) & mask;
+      if (table[h] == kNone) continue;
+      on_link[4 * std::size_t{s} + j] = table[h];
+      ++matched;
+      if (!is_inside[s]) {
+        is_inside[s] = 1;
+        inside.push_back(s);
+      }
+    }
+  }
+  if (matched != link_facets.size()) {
+    assert(!"Delaunay3::remove: a link facet is not in the link's triangulation");
+    return false;
+  }
+  // Fill the hole: the sub cells reached without crossing the link.
+  for (std::size_t q = 0; q < inside.size(); ++q) {
+    const std::uint32_t s = inside[q];
+    for (std::uint32_t j = 0; j < 4; ++j) {
+      if (on_link[4 * std::size_t{s} + j] != kNone) continue;
+      const std::uint32_t n = sub.adj_[4 * std::size_t{s} + j] >> 2;
+      if (!is_inside[n]) {
+        is_inside[n] = 1;
+        inside.push_back(n);
+      }
+    }
+  }
+
+  // The beyond-link neighbours, read before the star's slots are reused.
+  std::vector<std::uint32_t> beyond(link_facets.size());
+  for (std::size_t a = 0; a < link_facets.size(); ++a)
+    beyond[a] = adj_[4 * std::size_t{link_facets[a].cell} + link_facets[a].facet];
+  // Slots for the new cells: the star's, then free ones, then new ones.
+  std::vector<std::uint32_t> slot_of(sub_cells, kNone);
+  std::size_t reused = 0;
+  for (const std::uint32_t s : inside) {
+    std::uint32_t g;
+    if (reused < star.size()) {
+      g = star[reused++];
+    } else if (!free_slots_.empty()) {
+      g = free_slots_.back();
+      free_slots_.pop_back();
+    } else {
+      g = static_cast<std::uint32_t>(tet_.size() / 4);
+      if (g >= (std::size_t{1} << 30)) throw Error("Delaunay3: more than 2^30 cells");
+      tet_.resize(tet_.size() + 4);
+      adj_.resize(adj_.size() + 4, kNone);
+    }
+    slot_of[s] = g;
+  }
+  for (std::size_t k = reused; k < star.size(); ++k) {
+    std::fill(&tet_[4 * std::size_t{star[k]}], &tet_[4 * std::size_t{star[k]}] + 4, kFree);
+    free_slots_.push_back(star[k]);
+  }
+  std::size_t finite_new = 0;
+  for (const std::uint32_t s : inside) {
+    const std::uint32_t g = slot_of[s];
+    std::uint32_t* c = &tet_[4 * std::size_t{g}];
+    for (std::uint32_t j = 0; j < 4; ++j) c[j] = global(sub.tet_[4 * std::size_t{s} + j]);
+    finite_new += std::find(c, c + 4, kInf) == c + 4;
+    note_cell(g);
+    for (std::uint32_t j = 0; j < 4; ++j) {
+      const std::uint32_t a = on_link[4 * std::size_t{s} + j];
+      if (a != kNone) {
+        adj_[4 * std::size_t{g} + j] = beyond[a];
+        adj_[4 * std::size_t{beyond[a] >> 2} + (beyond[a] & 3)] = g << 2 | j;
+      } else {
+        const std::uint32_t h = sub.adj_[4 * std::size_t{s} + j];
+        adj_[4 * std::size_t{g} + j] = slot_of[h >> 2] << 2 | (h & 3);
+      }
+    }
+  }
+  finite_cells_ = finite_cells_ - finite_star + finite_new;
+  walk_start_ = slot_of[inside[0]];
+  last_query_.cell.store(kNone, std::memory_order_relaxed);
+  return true;
+}
+
+void Delaunay3::rename_vertex(std::uint32_t v, std::uint32_t id) {
+  for (auto& r : vertex_of_input_)
+    if (r == v) r = id;
+  if (dimension_ < 2) {
+    std::replace(chain_.begin(), chain_.end(), v, id);
+    return;
+  }
+  // The cells around v, across the facets that contain it.
+  std::vector<std::uint32_t> star{cell_with_vertex(v)};
+  for (std::size_t q = 0; q < star.size(); ++q) {
+    std::uint32_t* c = &tet_[4 * std::size_t{star[q]}];
+    for (std::uint32_t i = 0; i < 4; ++i) {
+      if (c[i] == v || c[i] == id) continue;
+      const std::uint32_t n = adj_[4 * std::size_t{star[q]} + i] >> 2;
+      if (std::find(star.begin(), star.end(), n) == star.end()) star.push_back(n);
+    }
+    c[index_of(c, v)] = id;
+  }
+  if (!vertex_cell_.empty()) vertex_cell_[id] = star[0];
+}
+
+void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
+  if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to move");
+  if (vertex_of_input_[id] == kNone) throw InputError("point " + std::to_string(id) + " is removed");
+  const double xyz[3] = {x, y, z};
+  {
+    double probe[5] = {x, y, z};
+    std::size_t count = 3;
+    if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
+    if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
+    if (auto issue = find_range_issue(std::span<const double>(probe, count), 3))
+      throw InputError("moving point " + std::to_string(id) + ": " + issue->message);
+  }
+  track_magnitudes(xyz);
+  // Take the point out alone: other inputs merged onto its vertex stay, under the
+  // smallest of their ids.
+  const std::uint32_t v = vertex_of_input_[id];
+  std::uint32_t heir = kNone;
+  if (live_inputs_ > vertex_count_)
+    for (std::uint32_t k = 0; k < input_size() && heir == kNone; ++k)
+      if (k != id && vertex_of_input_[k] == v) heir = k;
+  if (v != id) {
+    vertex_of_input_[id] = kNone;
+    --live_inputs_;
+  } else if (heir != kNone) {
+    rename_vertex(v, heir);
+    vertex_of_input_[id] = kNone;
+    --live_inputs_;
+  } else {
+    remove(id);
+  }
+  std::copy(xyz, xyz + 3, &points_[3 * std::size_t{id}]);
+  vertex_of_input_[id] = id;
+  ++live_inputs_;
+  if (dimension_ < 3) {
+    // A change of dimension is likely (off the plane or line) and rare to matter: rebuild.
+    bool stays = false;
+    if (dimension_ == 2) {
+      std::size_t t = 0;
+      while (tet_[4 * t] >= kFree || std::find(&tet_[4 * t], &tet_[4 * t] + 4, kInf) != &tet_[4 * t] + 4) ++t;
+      const double* q[3];
+      int m = 0;
+      for (int i = 0; i < 4; ++i)
+        if (tet_[4 * t + i] != kApex) q[m++] = point(tet_[4 * t + i]);
+      stays = orient3d(q[0], q[1], q[2], xyz) == 0;
+    }
+    if (!stays) {
+      rebuild();
+      return;
+    }
+  }
+  // An equal vertex with a larger id gives way to this one: the smallest id represents.
+  const Location3 at = locate(x, y, z);
+  if (at.kind == Location3Kind::on_vertex) {
+    const std::uint32_t w = at.vertices[0];
+    if (w > id) rename_vertex(w, id);
+    else vertex_of_input_[id] = w;
+    return;
+  }
+  cell_marks_.resize((tet_.size() / 4 + 31) / 32, 0);
+  Delaunay3Builder builder(*this);
+  std::uint32_t hint = walk_start_;
+  if (hint >= tet_.size() / 4 || tet_[4 * std::size_t{hint}] == kFree) {
+    hint = 0;
+    while (tet_[4 * std::size_t{hint}] == kFree) ++hint;
+  }
+  walk_start_ = builder.insert(id, hint);
+  if (!vertex_cell_.empty()) vertex_cell_[id] = walk_start_;
+  finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_cells_) + builder.finite_delta_);
+  vertex_count_ += 1 - builder.merged_;
+}
+
+}  // namespace tessera
