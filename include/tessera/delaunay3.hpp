@@ -161,6 +161,8 @@ private:
   bool remove_vertex(std::uint32_t v);
   // Input `id` takes over vertex v (an equal point) as its representative.
   void rename_vertex(std::uint32_t v, std::uint32_t id);
+  // The cells having vertex v (dimensions 2 and 3); makes the vertex-to-cell map.
+  std::vector<std::uint32_t> star_of(std::uint32_t v);
   void check_query(const double* p) const;
   // A walk for queries from near `hint`: a cell containing p (closed) or an infinite cell
   // whose hull triangle p is strictly beyond.

@@ -87,44 +87,50 @@ void Delaunay3::remove(std::uint32_t id) {
   if (!remove_vertex(v)) rebuild();
 }
 
-bool Delaunay3::remove_vertex(std::uint32_t v) {
+std::vector<std::uint32_t> Delaunay3::star_of(std::uint32_t v) {
   const std::size_t cells = tet_.size() / 4;
   if (vertex_cell_.empty()) {
-    // Removals find stars from a vertex: the map pays from the first.
+    // Removals and renames start from a vertex: the map pays from the first.
     vertex_cell_.assign(input_size(), kNone);
     for (std::uint32_t t = 0; t < cells; ++t)
       if (tet_[4 * std::size_t{t}] != kFree) note_cell(t);
   }
+  // Across the facets that contain v, with the insertion's cavity marks (left clear).
   cell_marks_.resize((cells + 31) / 32, 0);
   auto marked = [&](std::uint32_t t) { return (cell_marks_[t >> 5] >> (2 * (t & 31)) & 1) != 0; };
   auto set_mark = [&](std::uint32_t t) { cell_marks_[t >> 5] |= std::uint64_t{1} << (2 * (t & 31)); };
-  auto clear_mark = [&](std::uint32_t t) { cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31))); };
-
-  // The star of v, found across the facets that contain v, and its link: the facet
-  // opposite v of every star cell, with the cell beyond it.
   std::vector<std::uint32_t> star{cell_with_vertex(v)};
   set_mark(star[0]);
-  std::vector<std::uint32_t> link;  // the link's vertices (the infinite one, the apex included)
-  std::size_t finite_star = 0;
-  bool infinite_in_star = false;
   for (std::size_t q = 0; q < star.size(); ++q) {
     const std::uint32_t t = star[q];
-    const std::uint32_t* c = &tet_[4 * std::size_t{t}];
-    bool infinite = false;
     for (std::uint32_t i = 0; i < 4; ++i) {
-      if (c[i] == v) continue;
-      infinite |= c[i] == kInf;
-      link.push_back(c[i]);
+      if (tet_[4 * std::size_t{t} + i] == v) continue;
       const std::uint32_t n = adj_[4 * std::size_t{t} + i] >> 2;
       if (!marked(n)) {
         set_mark(n);
         star.push_back(n);
       }
     }
+  }
+  for (const std::uint32_t t : star) cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31)));
+  return star;
+}
+
+bool Delaunay3::remove_vertex(std::uint32_t v) {
+  // The star of v and its link: the facet opposite v of every star cell, with the cell
+  // beyond it.
+  const std::vector<std::uint32_t> star = star_of(v);
+  std::vector<std::uint32_t> link;  // the link's vertices (the infinite one, the apex included)
+  std::size_t finite_star = 0;
+  bool infinite_in_star = false;
+  for (const std::uint32_t t : star) {
+    const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+    const bool infinite = std::find(c, c + 4, kInf) != c + 4;
+    for (std::uint32_t i = 0; i < 4; ++i)
+      if (c[i] != v) link.push_back(c[i]);
     finite_star += !infinite;
     infinite_in_star |= infinite;
   }
-  for (const std::uint32_t t : star) clear_mark(t);
   std::sort(link.begin(), link.end());
   link.erase(std::unique(link.begin(), link.end()), link.end());
   if (link.back() == kInf) link.pop_back();  // (kInf is the largest id)
@@ -306,18 +312,12 @@ void Delaunay3::rename_vertex(std::uint32_t v, std::uint32_t id) {
     std::replace(chain_.begin(), chain_.end(), v, id);
     return;
   }
-  // The cells around v, across the facets that contain it.
-  std::vector<std::uint32_t> star{cell_with_vertex(v)};
-  for (std::size_t q = 0; q < star.size(); ++q) {
-    std::uint32_t* c = &tet_[4 * std::size_t{star[q]}];
-    for (std::uint32_t i = 0; i < 4; ++i) {
-      if (c[i] == v || c[i] == id) continue;
-      const std::uint32_t n = adj_[4 * std::size_t{star[q]} + i] >> 2;
-      if (std::find(star.begin(), star.end(), n) == star.end()) star.push_back(n);
-    }
+  const std::vector<std::uint32_t> star = star_of(v);
+  for (const std::uint32_t t : star) {
+    std::uint32_t* c = &tet_[4 * std::size_t{t}];
     c[index_of(c, v)] = id;
   }
-  if (!vertex_cell_.empty()) vertex_cell_[id] = star[0];
+  vertex_cell_[id] = star[0];
 }
 
 void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
