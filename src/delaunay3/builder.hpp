@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -88,7 +89,18 @@ struct Delaunay3Builder {
   static constexpr std::uint32_t kParallelRound = 8192;
   std::uint32_t insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads, std::uint32_t hint);
 
-  std::uint32_t new_cell();
+  // A free slot, else the next unused one; the arrays grow in the out-of-line part (the
+  // insertion loop takes about 27 cells per point: this stays inlined there).
+  std::uint32_t new_cell() {
+    if (!dt.free_slots_.empty()) [[likely]] {
+      const std::uint32_t t = dt.free_slots_.back();
+      dt.free_slots_.pop_back();
+      return t;
+    }
+    if (4 * (used_cells_ + 1) <= dt.tet_.size()) return static_cast<std::uint32_t>(used_cells_++);
+    return grow_cells();
+  }
+  std::uint32_t grow_cells();
   void link(std::uint32_t h, std::uint32_t g) {
     dt.adj_[(h >> 2) * std::size_t{4} + (h & 3)] = g;
     dt.adj_[(g >> 2) * std::size_t{4} + (g & 3)] = h;
@@ -102,7 +114,11 @@ struct Delaunay3Builder {
   // the top 2 while owned), this worker's tag, the cells it holds, its own free cells (kept
   // owned, so that nobody else walks into them), and the cells it may take from the shared
   // reserve [*next_cell_, cell_limit_).
-  std::atomic<std::uint8_t>* owner_ = nullptr;
+  // (Plain bytes reached through std::atomic_ref, so that the array can be mapped zeroed:
+  // the pages of cells a round never reaches are then never resident; parallel.cpp.)
+  std::uint8_t* owner_ = nullptr;
+  std::atomic_ref<std::uint8_t> owner(std::size_t t) const { return std::atomic_ref<std::uint8_t>(owner_[t]); }
+  bool out_of_cells_ = false;  // the round's reserve ran out (see insert_parallel)
   std::uint8_t tag_ = 0;
   std::vector<std::uint32_t> held_, own_free_;
   std::atomic<std::size_t>* next_cell_ = nullptr;
@@ -126,23 +142,23 @@ struct Delaunay3Builder {
   bool acquire(std::uint32_t t) {
     // A plain load first: most calls meet a cell this worker holds already, and a locked
     // instruction would wait for every load in flight.
-    std::uint8_t expected = owner_[t].load(std::memory_order_relaxed);
+    std::uint8_t expected = owner(t).load(std::memory_order_relaxed);
     if (expected != 0) return (expected & 63) == tag_;
-    if (owner_[t].compare_exchange_strong(expected, tag_, std::memory_order_acquire)) {
+    if (owner(t).compare_exchange_strong(expected, tag_, std::memory_order_acquire)) {
       held_.push_back(t);
       return true;
     }
     return (expected & 63) == tag_;
   }
   void release_held() {
-    for (const std::uint32_t t : held_) owner_[t].store(0, std::memory_order_release);
+    for (const std::uint32_t t : held_) owner(t).store(0, std::memory_order_release);
     held_.clear();
   }
   // Gives up an insertion during its cavity search: the marks go (also on cells kept from
   // earlier insertions), then what it took.
   void abandon() {
-    for (const std::uint32_t t : cavity_) owner_[t].store(tag_, std::memory_order_relaxed);
-    for (const std::uint32_t t : rejected_) owner_[t].store(tag_, std::memory_order_relaxed);
+    for (const std::uint32_t t : cavity_) owner(t).store(tag_, std::memory_order_relaxed);
+    for (const std::uint32_t t : rejected_) owner(t).store(tag_, std::memory_order_relaxed);
     release_held();
   }
   bool bulk_ = false;  // vertices numbered by insertion rank (else by input index)
@@ -155,17 +171,17 @@ struct Delaunay3Builder {
   // (A concurrent worker keeps them in the owner bytes of the cells it holds.)
   template <bool Concurrent = false>
   std::uint32_t mark(std::uint32_t t) const {
-    if constexpr (Concurrent) return owner_[t].load(std::memory_order_relaxed) >> 6;
+    if constexpr (Concurrent) return owner(t).load(std::memory_order_relaxed) >> 6;
     return static_cast<std::uint32_t>(dt.cell_marks_[t >> 5] >> (2 * (t & 31))) & 3;
   }
   template <bool Concurrent = false>
   void set_mark(std::uint32_t t, std::uint32_t m) {
-    if constexpr (Concurrent) owner_[t].store(static_cast<std::uint8_t>(tag_ | m << 6), std::memory_order_relaxed);
+    if constexpr (Concurrent) owner(t).store(static_cast<std::uint8_t>(tag_ | m << 6), std::memory_order_relaxed);
     else dt.cell_marks_[t >> 5] |= std::uint64_t{m} << (2 * (t & 31));
   }
   template <bool Concurrent = false>
   void clear_mark(std::uint32_t t) {
-    if constexpr (Concurrent) owner_[t].store(tag_, std::memory_order_relaxed);
+    if constexpr (Concurrent) owner(t).store(tag_, std::memory_order_relaxed);
     else dt.cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31)));
   }
   // Duplicates, bulk: (rank, rank of the vertex it was merged onto), in the order found;

@@ -62,12 +62,7 @@ std::uint32_t Delaunay3Builder::locate(const double* p, std::uint32_t t) {
       walk_random_);
 }
 
-std::uint32_t Delaunay3Builder::new_cell() {
-  if (!dt.free_slots_.empty()) {
-    const std::uint32_t t = dt.free_slots_.back();
-    dt.free_slots_.pop_back();
-    return t;
-  }
+std::uint32_t Delaunay3Builder::grow_cells() {
   const std::size_t t = used_cells_++;
   if (4 * used_cells_ > dt.tet_.size()) {
     if (t >= kMaxCells) throw Error("Delaunay3: more than 2^30 cells");
@@ -225,12 +220,13 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
         chunk_end_ = std::min(chunk_next_ + kChunk, cell_limit_);
         if (chunk_next_ >= cell_limit_) {
           chunk_next_ = chunk_end_ = 0;
+          out_of_cells_ = true;
           abandon();
           return kNone;
         }
       }
       const std::size_t t = chunk_next_++;
-      owner_[t].store(tag_, std::memory_order_relaxed);
+      owner(t).store(tag_, std::memory_order_relaxed);
       dt.tet_[4 * t] = kFree;
       own_free_.push_back(static_cast<std::uint32_t>(t));
     }
@@ -300,7 +296,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     finite_delta_ -= infinite_index(cell(t)) < 0;
     dt.tet_[4 * std::size_t{t}] = kFree;
     if constexpr (Concurrent) {
-      owner_[t].store(tag_, std::memory_order_relaxed);  // kept, without its mark
+      owner(t).store(tag_, std::memory_order_relaxed);  // kept, without its mark
       own_free_.push_back(t);
     } else {
       clear_mark(t);
@@ -311,8 +307,8 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     // The rest goes back, after every write (release order), except free cells and cells
     // inside the worker's slab.
     for (const std::uint32_t t : held_) {
-      if (dt.tet_[4 * std::size_t{t}] == kFree || in_slab(cell(t))) owner_[t].store(tag_, std::memory_order_relaxed);
-      else owner_[t].store(0, std::memory_order_release);
+      if (dt.tet_[4 * std::size_t{t}] == kFree || in_slab(cell(t))) owner(t).store(tag_, std::memory_order_relaxed);
+      else owner(t).store(0, std::memory_order_release);
     }
     held_.clear();
   }

@@ -1,7 +1,10 @@
 // Exact fallbacks of the 2D and 3D predicates, their symbolic perturbations, and the 2D/3D
 // power tests. All go through the determinant engine of determinant.hpp.
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "determinant.hpp"
 #include "tessera/predicates.hpp"
@@ -10,37 +13,73 @@ namespace tessera {
 namespace detail {
 namespace {
 
-// The fixed-size fast path. When every coordinate difference of a predicate is exact (no
-// round-off: always so on integer grids, and by Sterbenz's lemma for close points) the
-// determinant is a polynomial in those differences, evaluated exactly on small stack
-// arrays (Shewchuk's "stage B" with zero tails). Products of up to five differences stay
-// clear of overflow and of underflow (every component a multiple of 2^(5 (-150 - 52)),
-// above 2^-1074) when the nonzero differences lie in [2^-150, 2^150]; otherwise the
-// general path rescales first.
+// Whether every coordinate difference of a predicate is exact (no round-off: always so
+// on integer grids, and by Sterbenz's lemma for close points): then the determinant is a
+// polynomial in the computed differences, and the stages below work on those alone.
 template <std::size_t N>
-bool exact_and_moderate(const std::array<double, N>& diff, const double* const* minuend,
-                        const double* subtrahend, int dim) noexcept {
+bool exact_differences(const double* const* minuend, const double* subtrahend, int dim) noexcept {
+  bool exact = true;
   for (std::size_t i = 0; i < N; ++i) {
-    const double x = diff[i];
-    const double m = minuend[i / dim][i % dim], s = subtrahend[i % dim];
     double sum, tail;
-    two_sum(m, -s, sum, tail);
-    if (tail != 0.0) return false;
+    two_sum(minuend[i / dim][i % dim], -subtrahend[i % dim], sum, tail);
+    exact &= tail == 0.0;
+  }
+  return exact;
+}
+
+// The fixed-size fast path on exact differences: the determinant evaluated exactly on
+// small stack arrays (Shewchuk's "stage B" with zero tails). Products of up to five
+// differences stay clear of overflow and of underflow (every component a multiple of
+// 2^(5 (-150 - 52)), above 2^-1074) when the nonzero differences lie in [2^-150, 2^150];
+// otherwise the general path rescales first.
+template <std::size_t N>
+bool moderate(const std::array<double, N>& diff) noexcept {
+  for (const double x : diff) {
     const double mag = std::abs(x);
     if (mag != 0.0 && (mag < 0x1p-150 || mag > 0x1p150)) return false;
   }
   return true;
 }
 
-// Integer grids (pixels, survey coordinates, lattices) make many predicates exactly zero,
-// where the filter cannot decide. When every difference is an integer of at most
-// `limit` in magnitude, every product and sum of the evaluation is an integer below 2^53,
-// so the plain floating-point determinant is exact, whatever the order of operations.
+// The binary exponent of a nonzero finite x (std::ilogb without the library call for
+// normal numbers).
+inline int exponent_of(double x) noexcept {
+  const int biased = static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff);
+  return biased != 0 ? biased - 1023 : std::ilogb(x);
+}
+
+// Integer grids (pixels, survey coordinates, lattices, and their images under a scaling by
+// a power of two) make many predicates exactly zero, where the filter cannot decide. When
+// the differences are exact and, multiplied by one power of two 2^s, all integers below
+// 2^bits in magnitude, every product and sum of the plain floating-point evaluation of the
+// determinant on the scaled differences is an integer below 2^53 for the `bits` each
+// predicate states: that evaluation is exact, whatever the order of operations, and its
+// sign is the determinant's (the determinant is homogeneous: scaling by 2^s changes no
+// sign). On success `scaled` holds the differences times 2^s.
+//
+// 2^s is chosen to bring the largest difference into [2^(bits-1), 2^bits); a scaled
+// value is then an integer iff it equals its truncation, which the conversion to a 64-bit
+// integer computes (|value| < 2^bits <= 2^25: no overflow). The product x 2^s is exact
+// unless it is subnormal or zero; neither is a nonzero integer, so both fail the test.
 template <std::size_t N>
-bool small_integers(const std::array<double, N>& diff, double limit) noexcept {
-  for (const double x : diff)
-    if (!(std::abs(x) <= limit) || x != std::trunc(x)) return false;
-  return true;
+bool scaled_small_integers(const std::array<double, N>& diff, int bits,
+                           std::array<double, N>& scaled) noexcept {
+  double largest = 0.0;
+  for (const double x : diff) largest = std::max(largest, std::abs(x));
+  if (largest == 0.0) {
+    scaled = diff;
+    return true;
+  }
+  const int s = bits - 1 - exponent_of(largest);
+  if (s < -1000 || s > 1000) return false;  // 2^s a normal double
+  const double factor = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + s) << 52);
+  bool integral = true;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double x = diff[i] * factor;
+    integral &= static_cast<double>(static_cast<std::int64_t>(x)) == x && (x == 0.0) == (diff[i] == 0.0);
+    scaled[i] = x;
+  }
+  return integral;
 }
 
 inline int last_sign(const double* e, int n) noexcept { return n == 0 ? 0 : (e[n - 1] > 0 ? 1 : -1); }
@@ -82,13 +121,15 @@ inline int times_lift(const double* e, int n, const double* coords, int dim, dou
 int orient2d_exact(const double* a, const double* b, const double* c) noexcept {
   const std::array<double, 4> d = {a[0] - c[0], a[1] - c[1], b[0] - c[0], b[1] - c[1]};
   const double* minuend[] = {a, b};
-  // |terms| <= 2^50: exact.
-  if (small_integers(d, 0x1p25) && exact_and_moderate(d, minuend, c, 2))
-    return sign_of(d[0] * d[3] - d[1] * d[2]);
-  if (exact_and_moderate(d, minuend, c, 2)) {
-    double h[4];
-    const int n = cross(d[0], d[3], d[1], d[2], h);
-    return last_sign(h, n);
+  if (exact_differences<4>(minuend, c, 2)) {
+    // |terms| <= 2^50: exact.
+    std::array<double, 4> z;
+    if (scaled_small_integers(d, 25, z)) return sign_of(z[0] * z[3] - z[1] * z[2]);
+    if (moderate(d)) {
+      double h[4];
+      const int n = cross(d[0], d[3], d[1], d[2], h);
+      return last_sign(h, n);
+    }
   }
   const double* p[] = {a, b, c};
   return exact_sign<2, false, false>(p, nullptr);
@@ -98,21 +139,24 @@ int orient3d_exact(const double* a, const double* b, const double* c, const doub
   const std::array<double, 9> q = {a[0] - d[0], a[1] - d[1], a[2] - d[2], b[0] - d[0], b[1] - d[1],
                                    b[2] - d[2], c[0] - d[0], c[1] - d[1], c[2] - d[2]};
   const double* minuend[] = {a, b, c};
-  // Six products of three differences of at most 2^16: below 2^51, exact.
-  if (small_integers(q, 0x1p16) && exact_and_moderate(q, minuend, d, 3))
-    return sign_of(q[2] * (q[3] * q[7] - q[6] * q[4]) + q[5] * (q[6] * q[1] - q[0] * q[7]) +
-                   q[8] * (q[0] * q[4] - q[3] * q[1]));
-  if (exact_and_moderate(q, minuend, d, 3)) {
-    // adz (bdx cdy - cdx bdy) + bdz (cdx ady - adx cdy) + cdz (adx bdy - bdx ady)
-    double bc[4], ca[4], ab[4], t1[8], t2[8], t3[8], t12[16], det[24];
-    const int nbc = cross(q[3], q[7], q[6], q[4], bc);
-    const int nca = cross(q[6], q[1], q[0], q[7], ca);
-    const int nab = cross(q[0], q[4], q[3], q[1], ab);
-    const int n1 = scale_expansion(bc, nbc, q[2], t1);
-    const int n2 = scale_expansion(ca, nca, q[5], t2);
-    const int n3 = scale_expansion(ab, nab, q[8], t3);
-    const int n12 = expansion_sum(t1, n1, t2, n2, t12);
-    return last_sign(det, expansion_sum(t12, n12, t3, n3, det));
+  if (exact_differences<9>(minuend, d, 3)) {
+    // Differences below 2^16: 2x2 minors below 2^33, three products below 2^49 each: exact.
+    std::array<double, 9> z;
+    if (scaled_small_integers(q, 16, z))
+      return sign_of(z[2] * (z[3] * z[7] - z[6] * z[4]) + z[5] * (z[6] * z[1] - z[0] * z[7]) +
+                     z[8] * (z[0] * z[4] - z[3] * z[1]));
+    if (moderate(q)) {
+      // adz (bdx cdy - cdx bdy) + bdz (cdx ady - adx cdy) + cdz (adx bdy - bdx ady)
+      double bc[4], ca[4], ab[4], t1[8], t2[8], t3[8], t12[16], det[24];
+      const int nbc = cross(q[3], q[7], q[6], q[4], bc);
+      const int nca = cross(q[6], q[1], q[0], q[7], ca);
+      const int nab = cross(q[0], q[4], q[3], q[1], ab);
+      const int n1 = scale_expansion(bc, nbc, q[2], t1);
+      const int n2 = scale_expansion(ca, nca, q[5], t2);
+      const int n3 = scale_expansion(ab, nab, q[8], t3);
+      const int n12 = expansion_sum(t1, n1, t2, n2, t12);
+      return last_sign(det, expansion_sum(t12, n12, t3, n3, det));
+    }
   }
   const double* p[] = {a, b, c, d};
   return exact_sign<3, false, false>(p, nullptr);
@@ -122,24 +166,28 @@ int incircle_exact(const double* a, const double* b, const double* c, const doub
   const std::array<double, 6> q = {a[0] - d[0], a[1] - d[1], b[0] - d[0],
                                    b[1] - d[1], c[0] - d[0], c[1] - d[1]};
   const double* minuend[] = {a, b, c};
-  // Lifts and 2x2 minors below 2^25 each, three products below 3 * 2^50: exact.
-  if (small_integers(q, 0x1p12) && exact_and_moderate(q, minuend, d, 2)) {
-    const double alift = q[0] * q[0] + q[1] * q[1], blift = q[2] * q[2] + q[3] * q[3];
-    const double clift = q[4] * q[4] + q[5] * q[5];
-    return sign_of(alift * (q[2] * q[5] - q[4] * q[3]) + blift * (q[4] * q[1] - q[0] * q[5]) +
-                   clift * (q[0] * q[3] - q[2] * q[1]));
-  }
-  if (exact_and_moderate(q, minuend, d, 2)) {
-    // alift (bdx cdy - cdx bdy) + blift (cdx ady - adx cdy) + clift (adx bdy - bdx ady)
-    double bc[4], ca[4], ab[4], ta[32], tb[32], tc[32], tab[64], det[96];
-    const int nbc = cross(q[2], q[5], q[4], q[3], bc);
-    const int nca = cross(q[4], q[1], q[0], q[5], ca);
-    const int nab = cross(q[0], q[3], q[2], q[1], ab);
-    const int na = times_lift(bc, nbc, &q[0], 2, ta);
-    const int nb = times_lift(ca, nca, &q[2], 2, tb);
-    const int nc = times_lift(ab, nab, &q[4], 2, tc);
-    const int nab2 = expansion_sum(ta, na, tb, nb, tab);
-    return last_sign(det, expansion_sum(tab, nab2, tc, nc, det));
+  if (exact_differences<6>(minuend, d, 2)) {
+    // Differences below 2^12: lifts and 2x2 minors below 2^25 each, three products below
+    // 2^50 each: exact.
+    std::array<double, 6> z;
+    if (scaled_small_integers(q, 12, z)) {
+      const double alift = z[0] * z[0] + z[1] * z[1], blift = z[2] * z[2] + z[3] * z[3];
+      const double clift = z[4] * z[4] + z[5] * z[5];
+      return sign_of(alift * (z[2] * z[5] - z[4] * z[3]) + blift * (z[4] * z[1] - z[0] * z[5]) +
+                     clift * (z[0] * z[3] - z[2] * z[1]));
+    }
+    if (moderate(q)) {
+      // alift (bdx cdy - cdx bdy) + blift (cdx ady - adx cdy) + clift (adx bdy - bdx ady)
+      double bc[4], ca[4], ab[4], ta[32], tb[32], tc[32], tab[64], det[96];
+      const int nbc = cross(q[2], q[5], q[4], q[3], bc);
+      const int nca = cross(q[4], q[1], q[0], q[5], ca);
+      const int nab = cross(q[0], q[3], q[2], q[1], ab);
+      const int na = times_lift(bc, nbc, &q[0], 2, ta);
+      const int nb = times_lift(ca, nca, &q[2], 2, tb);
+      const int nc = times_lift(ab, nab, &q[4], 2, tc);
+      const int nab2 = expansion_sum(ta, na, tb, nb, tab);
+      return last_sign(det, expansion_sum(tab, nab2, tc, nc, det));
+    }
   }
   const double* p[] = {a, b, c, d};
   return exact_sign<2, true, false>(p, nullptr);
@@ -151,7 +199,27 @@ int insphere_exact(const double* a, const double* b, const double* c, const doub
                                     b[1] - e[1], b[2] - e[2], c[0] - e[0], c[1] - e[1],
                                     c[2] - e[2], d[0] - e[0], d[1] - e[1], d[2] - e[2]};
   const double* minuend[] = {a, b, c, d};
-  if (exact_and_moderate(q, minuend, e, 3)) {
+  const bool exact = exact_differences<12>(minuend, e, 3);
+  std::array<double, 12> z;
+  if (exact && scaled_small_integers(q, 9, z)) {
+    // Differences of at most M = 2^9 - 1: products of two below M^2, 2x2 minors below
+    // 2 M^2, 3x3 minors below 6 M^3, lifts below 3 M^2, and the four terms of the sum below
+    // 18 M^5 each: |every partial result| <= 72 M^5 < 2^51.2, all integers: exact.
+    const double *pa = &z[0], *pb = &z[3], *pc = &z[6], *pd = &z[9];
+    const double ab = pa[0] * pb[1] - pb[0] * pa[1], bc = pb[0] * pc[1] - pc[0] * pb[1];
+    const double cd = pc[0] * pd[1] - pd[0] * pc[1], da = pd[0] * pa[1] - pa[0] * pd[1];
+    const double ac = pa[0] * pc[1] - pc[0] * pa[1], bd = pb[0] * pd[1] - pd[0] * pb[1];
+    const double abc = pa[2] * bc - pb[2] * ac + pc[2] * ab;
+    const double bcd = pb[2] * cd - pc[2] * bd + pd[2] * bc;
+    const double cda = pc[2] * da + pd[2] * ac + pa[2] * cd;
+    const double dab = pd[2] * ab + pa[2] * bd + pb[2] * da;
+    const double alift = pa[0] * pa[0] + pa[1] * pa[1] + pa[2] * pa[2];
+    const double blift = pb[0] * pb[0] + pb[1] * pb[1] + pb[2] * pb[2];
+    const double clift = pc[0] * pc[0] + pc[1] * pc[1] + pc[2] * pc[2];
+    const double dlift = pd[0] * pd[0] + pd[1] * pd[1] + pd[2] * pd[2];
+    return sign_of((dlift * abc - clift * dab) + (blift * cda - alift * bcd));
+  }
+  if (exact && moderate(q)) {
     const double *pa = &q[0], *pb = &q[3], *pc = &q[6], *pd = &q[9];
     // 2x2 minors of the x, y columns, then the 3x3 minors with z (as in insphere's filter).
     double ab[4], bc[4], cd[4], da[4], ac[4], bd[4];

@@ -2,6 +2,8 @@
 // tests/support/predicate_cases.hpp. The long run (long_predicates.cpp) does 10^6 cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "predicate_cases.hpp"
 
 namespace tessera::test {
@@ -124,6 +126,136 @@ TEST(Predicates, MixedMagnitudesWithinTheSpread) {
     ASSERT_EQ(incircle(q[0], q[1], q[2], q[3]), oracle_lifted(p, 2)) << t;
     ASSERT_EQ(orient2d(q[0], q[1], q[2]), oracle_orient(std::span(p, 3), 2)) << t;
   }
+}
+
+// The exact fallbacks' integer stage (src/kernel/predicates.cpp): differences that are,
+// after one power-of-two scaling, integers below 2^bits (orient2d 25, incircle 12,
+// orient3d 16, insphere 9) are evaluated in plain floating point. Around each boundary
+// (largest difference 2^bits - 1, 2^bits, 2^bits + 1, odd or even so that the scaling does
+// or does not leave integers), with extreme differences (every partial result near its
+// bound), exact zeros (coplanar, cospherical), and the whole case scaled by powers of two
+// (2^+-600, where the scaling itself must be exact) and by 1e+-200 (inexact: other stages),
+// every predicate and the lexicographic perturbed forms agree with GMP.
+TEST(Predicates, IntegerStageBoundaries) {
+  Random rng(14);
+  // Lexicographic priorities as ids, ties to the earlier argument (predicate_cases.hpp).
+  auto lex_ids = [](std::span<const double* const> p, int d) {
+    std::vector<std::uint32_t> ids(p.size(), 0);
+    auto less = [&](std::size_t i, std::size_t j) {
+      return std::lexicographical_compare(p[i], p[i] + d, p[j], p[j] + d);
+    };
+    auto equal = [&](std::size_t i, std::size_t j) { return std::equal(p[i], p[i] + d, p[j]); };
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = 0; j < p.size(); ++j)
+        if (less(j, i) || (j > i && equal(i, j))) ++ids[i];
+    return ids;
+  };
+  const double scales[] = {1.0, 0x1p600, 0x1p-600, 1e200, 1e-200, 0.5, 3.0};
+  int checked = 0, zeros = 0;
+  for (int bits : {9, 12, 16, 25}) {
+    for (int t = 0; t < 6000; ++t) {
+      const long limit = (1l << bits) + (t % 3) - 1;  // 2^bits - 1, 2^bits, 2^bits + 1
+      const double scale = scales[(t / 3) % 7];
+      // Offsets from the last point: extremes +-limit (or +-limit/2, +-limit/4: even
+      // differences that scale down to integers) most of the time.
+      double q[5][3];
+      const double base[3] = {static_cast<double>(rng.integer(-1000, 1000)), t % 2 ? 0x1p40 : 0.0,
+                              static_cast<double>(rng.integer(-5, 5))};
+      const int shape = rng.integer(0, 3);
+      for (int i = 0; i < 5; ++i)
+        for (int k = 0; k < 3; ++k) {
+          long o = 0;
+          switch (rng.integer(0, 4)) {
+            case 0: o = limit; break;
+            case 1: o = -limit; break;
+            case 2: o = limit / 2 * (rng.integer(0, 1) ? 1 : -1); break;
+            case 3: o = rng.integer(-1000, 1000) % (limit + 1); break;
+            default: o = 0; break;
+          }
+          q[i][k] = i == 4 ? base[k] : base[k] + static_cast<double>(o);
+        }
+      if (shape == 1) {
+        // Coplanar (z = base) and, in 2D, collinear along x: exact zeros of the orientations.
+        for (int i = 0; i < 5; ++i) q[i][2] = base[2];
+        q[2][1] = q[0][1];
+        q[3][1] = q[0][1];
+        q[4][1] = q[0][1];
+      } else if (shape >= 2) {
+        // On a sphere about the last point's base: distinct signed permutations of one
+        // (a, b, c) with |a|, |b|, |c| up to limit / 2, so that differences reach the limit
+        // and the partial results are large while the determinant is zero; shape 3 then
+        // moves one coordinate by 1 (a small nonzero determinant among large terms).
+        const long h = limit / 2;
+        const long v[3] = {h - rng.integer(0, 1), h - rng.integer(0, 3), rng.integer(1, static_cast<int>(std::min(h, 1000l)))};
+        int made = 0;
+        for (int perm = 0; perm < 48 && made < 5; ++perm) {
+          if (rng.integer(0, 2) != 0 && perm < 40) continue;
+          static constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+          const int* pm = kPerm[perm % 6];
+          const int signs = perm / 6;
+          double cand[3];
+          for (int k = 0; k < 3; ++k)
+            cand[k] = base[k] + static_cast<double>((signs >> k) & 1 ? -v[pm[k]] : v[pm[k]]);
+          bool fresh = true;
+          for (int i = 0; i < made; ++i) fresh &= !std::equal(cand, cand + 3, q[i]);
+          if (!fresh) continue;
+          std::copy(cand, cand + 3, q[made++]);
+        }
+        if (made == 5) {
+          // The sphere's centre is base: shift so that the last point is the subtrahend and
+          // keep the others as they are (still cospherical).
+          if (shape == 3) q[4][rng.integer(0, 2)] += rng.integer(0, 1) ? 1 : -1;
+        }
+      }
+      for (auto& point : q)
+        for (double& x : point) x *= scale;
+      const double* p[] = {q[0], q[1], q[2], q[3], q[4]};
+      std::vector<double> flat;
+      for (const auto& point : q) flat.insert(flat.end(), point, point + 3);
+      if (find_range_issue(flat, 3)) continue;  // 2^40 next to 1 times 1e-200: past the spread
+      // 2D on (x, y), in the same points.
+      double r2[5][2];
+      for (int i = 0; i < 5; ++i) {
+        r2[i][0] = q[i][0];
+        r2[i][1] = q[i][1];
+      }
+      const double* p2[] = {r2[0], r2[1], r2[2], r2[3], r2[4]};
+      ASSERT_EQ(orient2d(r2[0], r2[1], r2[2]), oracle_orient(std::span(p2, 3), 2)) << bits << " " << t;
+      ASSERT_EQ(orient3d(q[0], q[1], q[2], q[3]), oracle_orient(std::span(p, 4), 3)) << bits << " " << t;
+      const int circle = oracle_lifted(std::span(p2, 4), 2);
+      ASSERT_EQ(incircle(r2[0], r2[1], r2[2], r2[3]), circle) << bits << " " << t;
+      const int sphere = oracle_lifted(p, 3);
+      ASSERT_EQ(insphere(q[0], q[1], q[2], q[3], q[4]), sphere) << bits << " " << t;
+      zeros += sphere == 0;
+      const int circle_sos = circle != 0 ? circle : oracle_lifted_perturbed(std::span(p2, 4), 2, {}, lex_ids(std::span(p2, 4), 2));
+      ASSERT_EQ(incircle_sos(r2[0], r2[1], r2[2], r2[3]), circle_sos) << bits << " " << t;
+      const int sphere_sos = sphere != 0 ? sphere : oracle_lifted_perturbed(p, 3, {}, lex_ids(p, 3));
+      ASSERT_EQ(insphere_sos(q[0], q[1], q[2], q[3], q[4]), sphere_sos) << bits << " " << t;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20000);
+  EXPECT_GT(zeros, 1000);
+}
+
+// The largest partial results of the insphere integer stage: every difference +-(2^9 - 1)
+// (so 72 M^5 is approached), against GMP, at unit scale and scaled by 2^+-600.
+TEST(Predicates, InsphereIntegerStageExtremes) {
+  const double m = 511;
+  int checked = 0;
+  for (unsigned pattern = 0; pattern < (1u << 12); pattern += 7) {
+    for (const double scale : {1.0, 0x1p600, 0x1p-600}) {
+      double q[5][3] = {};
+      for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 3; ++k)
+          q[i][k] = ((pattern >> (3 * i + k)) & 1 ? 1 : -1) * (m - ((pattern + 5 * i + k) % 3)) * scale;
+      const double* p[] = {q[0], q[1], q[2], q[3], q[4]};
+      ASSERT_EQ(insphere(q[0], q[1], q[2], q[3], q[4]), oracle_lifted(p, 3)) << pattern;
+      ASSERT_EQ(orient3d(q[0], q[1], q[2], q[3]), oracle_orient(std::span(p, 4), 3)) << pattern;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1500);
 }
 
 TEST(Predicates, CompareDistanceIsExact) {
