@@ -19,6 +19,7 @@ struct MeshCliOptions {
   double max_area = -1.0;
   std::size_t max_steiner = 0;  // 0: no budget
   bool conforming = false;
+  std::string no_steiner_on;  // "", boundary, segments
 };
 
 int run_mesh(const MeshCliOptions& o) {
@@ -42,6 +43,9 @@ int run_mesh(const MeshCliOptions& o) {
   mesh.min_angle = o.min_angle;
   mesh.max_area = o.max_area;
   if (o.max_steiner != 0) mesh.max_steiner = o.max_steiner;
+  mesh.segment_splits = o.no_steiner_on == "boundary"   ? MeshOptions::SegmentSplits::interior_only
+                        : o.no_steiner_on == "segments" ? MeshOptions::SegmentSplits::none
+                                                        : MeshOptions::SegmentSplits::all;
   const Stopwatch refine_clock;
   // --conforming alone (--min-angle 0, no area limit): conforming Delaunay; with a bound: both.
   const MeshReport report = refine_mesh(cdt, mesh, o.conforming);
@@ -81,6 +85,10 @@ Command add_mesh(CLI::App& parent) {
                   "Largest triangle area (default: none; regions of a .poly add their own limits)");
   app->add_option("--max-steiner", options->max_steiner, "At most this many Steiner points (default: no limit)")
       ->check(CLI::PositiveNumber);
+  app->add_option("--no-steiner-on", options->no_steiner_on,
+                  "Keep segments whole: 'boundary' (those with the domain on one side, Triangle's -Y) or "
+                  "'segments' (all of them, -YY); triangles this leaves bad are reported")
+      ->check(CLI::IsMember({"boundary", "segments"}));
   app->add_flag("--conforming", options->conforming,
                 "Conforming Delaunay: every edge Delaunay, not only constrained Delaunay (with the quality bounds "
                 "unless --min-angle 0)");

@@ -36,6 +36,7 @@ std::string domain_rule_name(DomainRule rule) {
 Cdt2 build_cdt(const Pslg& pslg, DomainRule rule, bool split_crossings, bool use_holes, bool use_regions,
                bool region_areas) {
   Cdt2 cdt(pslg.xy, pslg.segments, pslg.segment_markers, Cdt2Options{.split_crossings = split_crossings});
+  if (pslg.attribute_count != 0) cdt.set_vertex_attributes(pslg.attribute_count, pslg.point_attributes);
   Domain2 domain{rule, {}, {}};
   if (use_holes) domain.holes = pslg.holes;
   if (use_regions)
@@ -82,6 +83,7 @@ MeshReport refine_mesh(Cdt2& cdt, const MeshOptions& options, bool conforming) {
   MeshOptions gabriel;
   gabriel.conforming = true;
   gabriel.max_steiner = options.max_steiner;
+  gabriel.segment_splits = options.segment_splits;
   const bool quality = options.min_angle > 0 || options.max_area > 0 || options.max_area_at ||
                        std::any_of(cdt.domain().regions.begin(), cdt.domain().regions.end(),
                                    [](const Region2& r) { return r.max_area > 0; });

@@ -3,8 +3,9 @@
 // FILE.1.edge (-e), FILE.1.neigh (-n), as Triangle names and formats them.
 //
 // Switches (Triangle's meaning): p q[angle] a[area] (a number: global; without: the .poly's
-// regional limits; both may be given) A c D e n z Q V S[count] B P N E O. Every other
-// Triangle switch is refused by name rather than ignored.
+// regional limits; both may be given) A c D e n z Q V S[count] B P N E O Y (no Steiner points
+// on boundary segments; YY: on any segment). Every other Triangle switch is refused by name
+// rather than ignored.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -20,6 +21,7 @@ struct Switches {
   double angle = 20.0, area = -1.0;
   std::size_t steiner = 0;
   bool steiner_set = false;
+  int Y = 0;  // how many times -Y was given
 };
 
 const char* triangle_meaning(char c) {
@@ -30,7 +32,6 @@ const char* triangle_meaning(char c) {
     case 'g': return "write an OFF file";
     case 'j': return "jettison unused vertices";
     case 'o': return "second-order (6-node) triangles";
-    case 'Y': return "no Steiner points on the boundary";
     case 'I': return "no iteration numbers";
     case 'X': return "no exact arithmetic";
     case 'i': return "incremental algorithm";
@@ -102,6 +103,9 @@ Switches parse_switches(const std::vector<std::string>& args) {
         case 'N': sw.N = true; break;
         case 'E': sw.E = true; break;
         case 'O': sw.O = true; break;
+        case 'Y':
+          if (++sw.Y > 2) throw UsageError("-Y at most twice (-YY: no Steiner points on any segment)");
+          break;
         default:
           if (const char* what = triangle_meaning(c))
             throw UsageError(std::string("Triangle's switch -") + c + " (" + what + ") is not implemented");
@@ -158,6 +162,9 @@ int run_triangle(const TriangleArgs& a) {
     mesh.min_angle = sw.q ? sw.angle : 0.0;
     mesh.max_area = sw.fixed_area ? sw.area : -1.0;
     if (sw.steiner_set) mesh.max_steiner = sw.steiner;
+    mesh.segment_splits = sw.Y == 0   ? MeshOptions::SegmentSplits::all
+                          : sw.Y == 1 ? MeshOptions::SegmentSplits::interior_only
+                                      : MeshOptions::SegmentSplits::none;
     report = refine_mesh(cdt, mesh, sw.D);  // -D alone: conforming Delaunay only
   } else {
     report.quality = mesh_quality(cdt);
@@ -216,7 +223,8 @@ Command add_triangle(CLI::App& parent) {
                   "(regional attributes in .ele), c (keep the convex hull), D (conforming Delaunay), e (write .edge), n "
                   "(write .neigh), z (number from 0 where the input does not say), Q (quiet), V (statistics), S[count] "
                   "(at most count Steiner points), B (no boundary markers), P (no .poly), N (no .node), E (no .ele), O "
-                  "(ignore holes). Any other switch is an error.\n\n") +
+                  "(ignore holes), Y (no Steiner points on boundary segments; YY: on any segment). Any other switch is "
+                  "an error.\n\n") +
               kExitCodeHelp);
   return {app, [app, args] {
             args->raw = app->remaining();

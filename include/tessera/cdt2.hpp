@@ -22,6 +22,9 @@
 //     (Cdt2Options::split_crossings = false turns a crossing into an InputError instead).
 // Vertex ids: input points keep their index; vertices added later (crossings, refinement)
 // get the next ids.
+// Vertex attributes (Triangle's .node attributes), if set, are interpolated linearly for the
+// vertices added later, as Triangle does: along the edge for a point that splits one (a
+// segment split), barycentrically in the triangle holding it otherwise.
 #pragma once
 
 #include <cstdint>
@@ -86,6 +89,15 @@ public:
   // a segment index out of range, or (split_crossings false) two crossing segments.
   Cdt2(std::span<const double> xy, std::span<const std::uint32_t> segments,
        std::span<const int> segment_markers = {}, const Cdt2Options& options = {});
+
+  // Sets `count` attributes per input point (values: count * input_size(), point by point).
+  // Vertices already added (at crossings) get them interpolated along their input segment;
+  // later ones as they are inserted. Throws InputError for a wrong number of values or one
+  // that is not finite, std::logic_error once Steiner points off the segments were inserted.
+  void set_vertex_attributes(std::size_t count, std::span<const double> values);
+  std::size_t attribute_count() const noexcept { return attribute_count_; }
+  // attribute_count() values per vertex, for every vertex (point_count()).
+  std::span<const double> vertex_attributes() const noexcept { return attributes_; }
 
   // Classifies the triangles (the default after construction is DomainRule::hull with no
   // holes). Throws InputError if a hole or region seed lies outside the convex hull.
@@ -153,6 +165,8 @@ private:
   std::vector<std::int32_t> region_;
   std::vector<std::uint32_t> vertex_tri_;      // one triangle slot per vertex (kNone if unused)
   std::vector<std::uint32_t> vertex_segment_;  // see raw_vertex_segments()
+  std::size_t attribute_count_ = 0;
+  std::vector<double> attributes_;             // attribute_count_ per vertex
   std::vector<std::uint32_t> free_slots_;
   std::uint32_t last_slot_ = 0;  // near the last change: where walks start
   Domain2 domain_{DomainRule::hull, {}, {}};

@@ -119,7 +119,8 @@ TriangleSet parse_ele(std::string_view text, const std::string& name, std::size_
 // ---------------------------------------------------------------------------------------
 // Planar straight-line graphs: the input of constrained triangulations and meshes (cdt2.hpp)
 //
-//   poly     .poly (Triangle): "n 2 attributes markers" and n vertex lines (n = 0: the
+//   poly     .poly (Triangle): "n 2 attributes markers" and n vertex lines "number x y
+//            [attributes] [marker]" (n = 0: the
 //            vertices are in the .node file beside it), "m markers" and m segment lines
 //            "number a b [marker]", "h" and h hole lines "number x y", and optionally "r" and r
 //            region lines "number x y attribute [max_area]" (without max_area, Triangle's
@@ -138,6 +139,8 @@ struct PslgRegion {
 struct Pslg {
   std::vector<double> xy;                 // x, y per vertex
   std::vector<int> point_markers;         // one per vertex (0 where the file has none)
+  std::size_t attribute_count = 0;        // vertex attributes of a .poly/.node, per vertex
+  std::vector<double> point_attributes;   // attribute_count per vertex, vertex by vertex
   std::vector<std::uint32_t> segments;    // endpoint pairs, 0-based
   std::vector<int> segment_markers;       // one per segment (0 where the file has none)
   std::vector<double> holes;              // hole seed points, x, y interleaved
@@ -256,7 +259,8 @@ void write_interpolated(const std::string& path, std::span<const double> queries
 // Writes a constrained triangulation's domain (cdt.triangles()): Triangle's node ele neigh
 // edge poly (numbered from options.first_index; boundary markers as Triangle writes them: a
 // vertex or edge on a segment gets its marker, one on the domain's boundary without one gets
-// 1; .ele gets the regional attribute column with options.attributes; .poly lists the
+// 1; .node carries the vertex attributes (Cdt2::vertex_attributes, interpolated for the
+// Steiner points); .ele gets the regional attribute column with options.attributes; .poly lists the
 // constrained edges, the holes and the regions; .edge every edge of the domain), vtu (cell
 // data "region"), mesh (medit: vertices with their markers, the constrained edges, the
 // triangles with their region), svg (the domain's edges, the constrained ones bolder), off ply

@@ -7,8 +7,13 @@
 //      vertex before refinement, at the power-of-two distance from it nearest to half its
 //      length (concentric shells, which keep small input angles from cascading);
 //   2. a bad triangle (smallest angle below the bound, or area above the limit that applies)
-//      gets its circumcentre inserted, unless the circumcentre encroaches a subsegment: then
-//      those subsegments are split instead (rule 1).
+//      gets its circumcentre inserted, or, for a small angle, Üngör's off-centre when that is
+//      nearer its shortest edge, unless the point encroaches a subsegment: then those
+//      subsegments are split instead (rule 1). Bad triangles are taken shortest edge first
+//      (Triangle's order).
+// A split point is rounded, so it may lie an ulp off its segment: the subsegment is then
+// re-routed through it (the triangles stay positively oriented under exact predicates, and
+// the sliver between the point and the old line joins the other side).
 // Triangles that cannot be improved are left alone and reported: an angle between two input
 // segments smaller than the bound, and "seditious" edges (Shewchuk): a shortest edge joining
 // two segments that meet at a small input angle, on the same concentric shell around the
@@ -16,6 +21,9 @@
 // input angles far below one degree.
 // Constructions (circumcentres, split points) are computed in double; whether to insert them
 // and where is decided by exact predicates (orient2d, incircle_sos, dot_sign2d).
+// The angle bound: termination is proven up to about 20.7 degrees; in practice ordinary
+// inputs (without input angles below the bound) reach 34. Above that refinement may not
+// end by itself: max_steiner bounds it.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +44,12 @@ struct MeshOptions {
   // (<= 0 there: no limit).
   std::function<double(double x, double y)> max_area_at;
   std::size_t max_steiner = std::numeric_limits<std::size_t>::max();  // Steiner point budget
+  // Which subsegments may be split (Triangle's -Y and -YY): all; none on the boundary (a
+  // constrained edge with the domain on one side only); none. A circumcentre that encroaches
+  // only subsegments that may not be split is inserted anyway (as Triangle does); one beyond
+  // such a subsegment leaves its triangle bad, reported.
+  enum class SegmentSplits { all, interior_only, none };
+  SegmentSplits segment_splits = SegmentSplits::all;
   // Conforming Delaunay instead of quality: split subsegments (both sides, domain or not)
   // until every one is a Gabriel edge; no triangle is split and the other options are unused.
   bool conforming = false;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "kernel.hpp"
@@ -48,6 +49,7 @@ void Cdt2::build(std::vector<double> xy) {
   vertex_of_input_ = std::move(storage.vertex_of_input);
   vertex_segment_.assign(n, kNone);
   vertex_tri_.assign(n, kNone);
+  attributes_.resize(n * attribute_count_);
   tri_.clear();
   adj_.clear();
   constraint_.clear();
@@ -94,6 +96,27 @@ void Cdt2::build(std::vector<double> xy) {
   }
 }
 
+void Cdt2::set_vertex_attributes(std::size_t count, std::span<const double> values) {
+  if (values.size() != count * input_points_)
+    throw InputError("vertex attributes: " + std::to_string(values.size()) + " values for " + std::to_string(input_points_) +
+                     " points with " + std::to_string(count) + " each");
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (!std::isfinite(values[k]))
+      throw InputError("attribute " + std::to_string(k % count) + " of point " + std::to_string(k / count) + " is not finite");
+  attribute_count_ = count;
+  attributes_.assign(count * point_count(), 0.0);
+  std::copy(values.begin(), values.end(), attributes_.begin());
+  Cdt2Kernel kernel(*this);
+  for (std::size_t v = input_points_; v < point_count() && count != 0; ++v) {
+    const std::uint32_t s = vertex_segment_[v];
+    if (vertex_of_input_[v] != v) continue;
+    if (s >= segment_count())
+      throw std::logic_error("Cdt2::set_vertex_attributes: call it before inserting Steiner points");
+    kernel.interpolate_on_edge(static_cast<std::uint32_t>(v), vertex_of_input_[segments_[2 * s]],
+                               vertex_of_input_[segments_[2 * s + 1]]);
+  }
+}
+
 bool Cdt2::in_range(double x, double y) const {
   double probe[4] = {x, y};
   std::size_t count = 2;
@@ -113,6 +136,15 @@ std::uint32_t Cdt2::insert(double x, double y) {
     xy.push_back(y);
     const std::size_t inputs = input_points_;
     const Domain2 domain = domain_;
+    if (attribute_count_ != 0 && !points_.empty()) {
+      // Off the line of the others no linear interpolation exists: the nearest vertex's values.
+      std::size_t nearest = 0;
+      for (std::size_t v = 1; v < point_count(); ++v)
+        if (std::hypot(points_[2 * v] - x, points_[2 * v + 1] - y) <
+            std::hypot(points_[2 * nearest] - x, points_[2 * nearest + 1] - y))
+          nearest = v;
+      for (std::size_t j = 0; j < attribute_count_; ++j) attributes_.push_back(attributes_[attribute_count_ * nearest + j]);
+    }
     build(std::move(xy));
     input_points_ = inputs;
     if (dimension_ == 2) set_domain(domain);

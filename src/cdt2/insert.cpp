@@ -1,5 +1,6 @@
 // Point insertion into a CDT: split the triangle or edge holding the point, then Lawson
 // flips of the unconstrained edges opposite it (see kernel.hpp).
+#include <algorithm>
 #include <stdexcept>
 
 #include "kernel.hpp"
@@ -49,6 +50,7 @@ std::uint32_t Cdt2Kernel::add_point(const double* p) {
   c.vertex_of_input_.push_back(v);
   c.vertex_tri_.push_back(kNone);
   c.vertex_segment_.push_back(kNone);
+  c.attributes_.resize(c.attributes_.size() + c.attribute_count_, 0.0);
   return v;
 }
 
@@ -57,6 +59,44 @@ void Cdt2Kernel::drop_last_point() {
   c.vertex_of_input_.pop_back();
   c.vertex_tri_.pop_back();
   c.vertex_segment_.pop_back();
+  c.attributes_.resize(c.attributes_.size() - c.attribute_count_);
+}
+
+void Cdt2Kernel::interpolate_on_edge(std::uint32_t v, std::uint32_t a, std::uint32_t b) {
+  const std::size_t k = c.attribute_count_;
+  if (k == 0) return;
+  const double* p = point(v);
+  const double* pa = point(a);
+  const double* pb = point(b);
+  const double dx = pb[0] - pa[0], dy = pb[1] - pa[1];
+  const double s = std::clamp(((p[0] - pa[0]) * dx + (p[1] - pa[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  double* out = &c.attributes_[k * v];
+  const double* x = &c.attributes_[k * a];
+  const double* y = &c.attributes_[k * b];
+  for (std::size_t j = 0; j < k; ++j) out[j] = (1 - s) * x[j] + s * y[j];
+}
+
+void Cdt2Kernel::interpolate_in_triangle(std::uint32_t v, std::uint32_t t) {
+  const std::size_t k = c.attribute_count_;
+  if (k == 0) return;
+  const std::uint32_t a = vertex(t, 0), b = vertex(t, 1), d = vertex(t, 2);
+  if (a == kInf || b == kInf || d == kInf) {
+    const std::uint32_t i = a == kInf ? 0 : b == kInf ? 1 : 2;
+    interpolate_on_edge(v, vertex(t, next3(i)), vertex(t, prev3(i)));
+    return;
+  }
+  const double* p = point(v);
+  const double* pa = point(a);
+  const double* pb = point(b);
+  const double* pd = point(d);
+  auto twice_area = [](const double* x, const double* y, const double* z) {
+    return (y[0] - x[0]) * (z[1] - x[1]) - (y[1] - x[1]) * (z[0] - x[0]);
+  };
+  const double whole = twice_area(pa, pb, pd);
+  const double wa = twice_area(p, pb, pd) / whole, wb = twice_area(pa, p, pd) / whole, wd = 1 - wa - wb;
+  double* out = &c.attributes_[k * v];
+  for (std::size_t j = 0; j < k; ++j)
+    out[j] = wa * c.attributes_[k * a + j] + wb * c.attributes_[k * b + j] + wd * c.attributes_[k * d + j];
 }
 
 std::uint32_t Cdt2Kernel::locate(const double* p, std::uint32_t start) {
@@ -105,6 +145,7 @@ std::uint32_t Cdt2Kernel::insert_in(std::uint32_t v, std::uint32_t t) {
 }
 
 void Cdt2Kernel::split_triangle(std::uint32_t t, std::uint32_t v) {
+  interpolate_in_triangle(v, t);
   const std::uint32_t a = vertex(t, 0), b = vertex(t, 1), d = vertex(t, 2);
   const std::uint32_t out[3] = {twin(half_edge(t, 0)), twin(half_edge(t, 1)), twin(half_edge(t, 2))};
   const std::uint32_t cons[3] = {c.constraint_[3 * std::size_t{t}], c.constraint_[3 * std::size_t{t} + 1],
@@ -149,6 +190,7 @@ bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
     return orient2d(point(apex), point(from), p) > 0 && orient2d(point(apex), p, point(to)) > 0;
   };
   if (!side_ok(a, b, d_) || !side_ok(e, d_, b)) return false;
+  interpolate_on_edge(v, b, d_);
 
   const std::uint32_t id = c.constraint_[slot(h)];
   const std::uint32_t t_ab = twin(half_edge(t, prev3(i)));  // outside a -> b
@@ -190,6 +232,32 @@ bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
   flip_stack_.push_back(half_edge(t2, 1));
   flip_stack_.push_back(half_edge(n1, 2));
   flip_stack_.push_back(half_edge(n2, 1));
+  return true;
+}
+
+bool Cdt2Kernel::split_constrained_off(std::uint32_t h, std::uint32_t v) {
+  const std::uint32_t id = c.constraint_[slot(h)];
+  const double* p = point(v);
+  const int side = orient2d(point(tail(h)), point(head(h)), p);
+  if (id == kNone || side == 0) return false;
+  // The half-edge whose triangle (to its left) holds v.
+  const std::uint32_t g = side > 0 ? h : twin(h);
+  const std::uint32_t t = g >> 2, i = g & 3;
+  if (is_infinite(t)) return false;
+  const std::uint32_t apex = vertex(t, i), b = tail(g), d = head(g);
+  if (orient2d(point(d), point(apex), p) <= 0 || orient2d(point(apex), point(b), p) <= 0) return false;
+  const std::uint32_t outer = twin(g);
+  const std::int32_t beyond = is_infinite(outer >> 2) ? -1 : c.region_[outer >> 2];
+  split_triangle(t, v);
+  // split_triangle replaces corner i by v in the triangle over edge g: that is the sliver
+  // (v, b, d), now on the far side of the constraint b - v - d.
+  const std::uint32_t sliver = twin(outer) >> 2;
+  set_constraint(half_edge(sliver, i), kNone);
+  set_constraint(half_edge(sliver, next3(i)), id);
+  set_constraint(half_edge(sliver, prev3(i)), id);
+  c.region_[sliver] = beyond;
+  if (c.vertex_segment_[v] == kNone) c.vertex_segment_[v] = id;
+  interpolate_on_edge(v, b, d);  // a segment split, whichever triangle took the point
   return true;
 }
 

@@ -62,6 +62,10 @@ struct Cdt2Kernel {
   std::uint32_t add_point(const double* p);
   // Removes the last point added (in no triangle).
   void drop_last_point();
+  // Vertex v's attributes, linear along edge a-b (at v's projection, clamped to the edge) or
+  // barycentric in triangle slot t (along the hull edge for an infinite one).
+  void interpolate_on_edge(std::uint32_t v, std::uint32_t a, std::uint32_t b);
+  void interpolate_in_triangle(std::uint32_t v, std::uint32_t t);
 
   // The triangle containing p (closed), or an infinite one whose hull edge p is beyond.
   std::uint32_t locate(const double* p, std::uint32_t start);
@@ -76,6 +80,12 @@ struct Cdt2Kernel {
   // triangles are positively oriented; returns false, changing nothing, otherwise). The two
   // halves keep the edge's constraint.
   bool split_edge(std::uint32_t h, std::uint32_t v);
+  // Splits constrained edge h at a vertex v strictly inside one of its two triangles (a
+  // rounded split point off the edge, where a thin triangle on the other side could not take
+  // it): that triangle is split at v, the constraint re-routed through v, and the sliver
+  // between v and the old edge joins the other side's region. Returns false, changing
+  // nothing, when v is in neither triangle.
+  bool split_constrained_off(std::uint32_t h, std::uint32_t v);
   void split_triangle(std::uint32_t t, std::uint32_t v);
   // Lawson flips from the queued half-edges (each opposite the new vertex in its triangle).
   void legalize();

@@ -2,7 +2,6 @@
 // seditious-edge rule; see mesh2.hpp) and conforming Delaunay by subsegment splitting.
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <numbers>
 #include <string>
 
@@ -47,6 +46,7 @@ struct Cdt2Refiner {
   MeshReport report;
   std::uint32_t n0 = 0;      // vertices before refinement: the apexes of concentric shells
   double sin2 = 0.0;         // sin^2 of the angle bound
+  double off_constant = 0.0;  // off-centre height over the shortest edge, in its lengths
   double floor2 = 0.0;       // squared length below which nothing is split
   struct Sub {
     std::uint32_t a, b;
@@ -55,7 +55,38 @@ struct Cdt2Refiner {
   struct Entry {
     std::uint32_t t, a, b, c;
   };
-  std::deque<Entry> bad;
+  // Skinny triangles in buckets by the binary exponent of their shortest edge's square, the
+  // shortest first, first in first out within a bucket (Triangle's queue); after them, in
+  // one FIFO bucket, those only too large. Against one FIFO queue for all: the small
+  // features are resolved before the big triangles around them fill the domain with points
+  // that those would make redundant (2 to 5 times fewer triangles at 33 degrees, and the 34
+  // degree meshes of the tests terminate); the area-driven sweep keeps its locality and its
+  // count (by shortest edge it made 2% more triangles, 20% slower).
+  struct Bucket {
+    std::vector<Entry> entries;
+    std::size_t head = 0;
+  };
+  static constexpr int kLowestExponent = -1100;  // below ilogb of the smallest subnormal
+  std::vector<Bucket> buckets = std::vector<Bucket>(2200);
+  std::size_t lowest = buckets.size(), queued = 0;
+  // Queues t, bad for reason `why` (badness).
+  void push_bad(std::uint32_t t, int why) {
+    const std::size_t b = why == 2 ? buckets.size() - 1 : static_cast<std::size_t>(std::ilogb(shortest_edge2(t)) - kLowestExponent);
+    buckets[b].entries.push_back({t, k.vertex(t, 0), k.vertex(t, 1), k.vertex(t, 2)});
+    lowest = std::min(lowest, b);
+    ++queued;
+  }
+  Entry pop_bad() {
+    while (buckets[lowest].head == buckets[lowest].entries.size()) ++lowest;
+    Bucket& b = buckets[lowest];
+    const Entry e = b.entries[b.head++];
+    if (b.head == b.entries.size()) {
+      b.entries.clear();
+      b.head = 0;
+    }
+    --queued;
+    return e;
+  }
   std::vector<std::uint32_t> stamp, cavity, encroached;
   std::uint32_t stamp_value = 0;
 
@@ -137,10 +168,16 @@ struct Cdt2Refiner {
     return 0;
   }
 
-  void queue_if_bad(std::uint32_t t) {
-    if (badness(t) != 0) bad.push_back({t, k.vertex(t, 0), k.vertex(t, 1), k.vertex(t, 2)});
+  double shortest_edge2(std::uint32_t t) const {
+    const double* a = P(k.vertex(t, 0));
+    const double* b = P(k.vertex(t, 1));
+    const double* c = P(k.vertex(t, 2));
+    return std::min({dist2(b, c), dist2(c, a), dist2(a, b)});
   }
 
+  void queue_if_bad(std::uint32_t t) {
+    if (const int why = badness(t); why != 0) push_bad(t, why);
+  }
   // Why a triangle bad by its angle cannot be improved; empty if it can.
   std::string unsplittable(std::uint32_t t) {
     const std::uint32_t v[3] = {k.vertex(t, 0), k.vertex(t, 1), k.vertex(t, 2)};
@@ -185,6 +222,7 @@ struct Cdt2Refiner {
       const double a2 = std::atan2(P(ccw)[1] - o[1], P(ccw)[0] - o[0]);
       double wedge = (a2 - a1) / kDegree;
       if (wedge < 0) wedge += 360.0;
+      if (ccw == cw) wedge = 360.0;  // one segment ends at the apex: both walks met it
       if (wedge < opt.min_angle * 1.0001)
         return "angle " + format_angle(wedge) + " deg between input segments " + segment_name(seg_cw) + " and " +
                segment_name(seg_ccw) + " at vertex " + std::to_string(apex);
@@ -220,15 +258,15 @@ struct Cdt2Refiner {
     if (dist2(P(s.a), P(s.b)) < floor2) return false;
     return std::find(refused.begin(), refused.end(), std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}) == refused.end();
   }
-  // Subsegments whose split point the flat triangles beside them could not take (rare: a
-  // rounded point off the edge by more than they allow); never tried again.
+  // Subsegments whose split point neither triangle beside them could take, a few ulps either
+  // way (both of them slivers); never tried again.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> refused;
 
   void split(const Sub& s) {
     const std::uint32_t h = k.find_edge(s.a, s.b);
-    if (h == kNone || !k.constrained(h) || !splittable(s)) return;
-    const double* a = P(s.a);
-    const double* b = P(s.b);
+    if (h == kNone || !k.constrained(h) || !may_split(h) || !splittable(s)) return;
+    // Copies: adding the split point may move the point array.
+    const double a[2] = {P(s.a)[0], P(s.a)[1]}, b[2] = {P(s.b)[0], P(s.b)[1]};
     double p[2];
     const bool apex_a = s.a < n0, apex_b = s.b < n0;
     if (apex_a != apex_b) {
@@ -246,16 +284,24 @@ struct Cdt2Refiner {
     }
     const std::size_t before = cdt.point_count();
     const std::uint32_t w = (p[0] == a[0] && p[1] == a[1]) || (p[0] == b[0] && p[1] == b[1]) ? kNone : k.add_point(p);
-    bool done = w != kNone && k.split_edge(h, w);
-    // The rounded point may fall on the wrong side of a sliver beside the subsegment (left
-    // outside the domain by earlier rounded splits): nudge it across the line by a few ulps,
-    // each side in turn, until the exact orientations accept it.
-    for (int nudge = 0; w != kNone && !done && nudge < 16; ++nudge) {
-      const double scale = std::ldexp(std::sqrt(dist2(a, b)), -52 + nudge / 2) * (nudge % 2 == 0 ? 1 : -1);
-      const double nx = -(b[1] - a[1]), ny = b[0] - a[0], norm = std::hypot(nx, ny);
-      cdt.points_[2 * std::size_t{w}] = p[0] + scale * nx / norm;
-      cdt.points_[2 * std::size_t{w} + 1] = p[1] + scale * ny / norm;
-      done = k.split_edge(h, w);
+    // The rounded point is off the line by up to an ulp, and a sliver beside the subsegment
+    // (left by earlier rounded splits, outside the domain against a bent boundary) may be
+    // too thin to take it. Then the point goes strictly inside a triangle beside the
+    // subsegment, stepped one ulp at a time towards the domain side first, and the constraint
+    // is re-routed through it (split_constrained_off).
+    const double nx = -(b[1] - a[1]), ny = b[0] - a[0];  // towards the triangle left of h
+    const int prefer = cdt.region_[h >> 2] >= 0 ? 1 : -1;
+    bool done = false;
+    for (int attempt = 0; w != kNone && !done && attempt <= 8; ++attempt) {
+      const int steps = (attempt + 1) / 2, direction = attempt % 2 == 1 ? prefer : -prefer;
+      double q[2] = {p[0], p[1]};
+      for (int j = 0; j < steps; ++j) {
+        if (nx != 0) q[0] = std::nextafter(q[0], direction * nx > 0 ? INFINITY : -INFINITY);
+        if (ny != 0) q[1] = std::nextafter(q[1], direction * ny > 0 ? INFINITY : -INFINITY);
+      }
+      cdt.points_[2 * std::size_t{w}] = q[0];
+      cdt.points_[2 * std::size_t{w} + 1] = q[1];
+      done = k.split_edge(h, w) || k.split_constrained_off(h, w);
     }
     if (!done) {
       if (w != kNone) k.drop_last_point();
@@ -300,6 +346,56 @@ struct Cdt2Refiner {
     return kNone;
   }
 
+  // Whether refinement may split constrained edge h (MeshOptions::segment_splits).
+  bool may_split(std::uint32_t h) const {
+    if (opt.segment_splits == MeshOptions::SegmentSplits::all) return true;
+    if (opt.segment_splits == MeshOptions::SegmentSplits::none) return false;
+    return (cdt.region_[h >> 2] >= 0) == (cdt.region_[k.twin(h) >> 2] >= 0);
+  }
+
+  // The point that improves bad triangle t (why: badness); false if it cannot be computed.
+  bool insertion_point(std::uint32_t t, int why, double* centre) const {
+    const double* a = P(k.vertex(t, 0));
+    const double* b = P(k.vertex(t, 1));
+    const double* cc = P(k.vertex(t, 2));
+    const double bx = b[0] - a[0], by = b[1] - a[1], cx = cc[0] - a[0], cy = cc[1] - a[1];
+    const double d = 2 * (bx * cy - by * cx);
+    const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    centre[0] = a[0] + (cy * b2 - by * c2) / d;
+    centre[1] = a[1] + (bx * c2 - cx * b2) / d;
+    // Skinny triangles take Üngör's off-centre instead when it is nearer their shortest edge:
+    // the point on that edge's bisector that makes a triangle just meeting the bound with it
+    // (Triangle's constant 0.475 cot(angle / 2)). Fewer points than circumcentres: 9181
+    // instead of 22625 triangles for the square with a circular hole at 33 degrees.
+    if (why == 1) {
+      const std::uint32_t v[3] = {k.vertex(t, 0), k.vertex(t, 1), k.vertex(t, 2)};
+      const double l[3] = {dist2(P(v[1]), P(v[2])), dist2(P(v[2]), P(v[0])), dist2(P(v[0]), P(v[1]))};
+      const int s = l[0] <= l[1] && l[0] <= l[2] ? 0 : l[1] <= l[2] ? 1 : 2;
+      const double* p = P(v[(s + 1) % 3]);
+      const double* q = P(v[(s + 2) % 3]);
+      const double m[2] = {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])};
+      const double off[2] = {m[0] - off_constant * (q[1] - p[1]), m[1] + off_constant * (q[0] - p[0])};
+      if (dist2(off, m) < dist2(centre, m)) {
+        centre[0] = off[0];
+        centre[1] = off[1];
+      }
+    }
+    return std::isfinite(centre[0]) && std::isfinite(centre[1]) && cdt.in_range(centre[0], centre[1]);
+  }
+
+  // For a triangle left bad: the subsegment that may not be split between it and its
+  // insertion point, if that is why.
+  std::string beyond_kept_subsegment(std::uint32_t t, int why) {
+    double centre[2];
+    std::uint32_t blocked = kNone;
+    if (!insertion_point(t, why, centre) || walk_to(t, centre, blocked) != kNone || blocked == kNone || may_split(blocked))
+      return {};
+    return "its circumcentre lies beyond subsegment " + std::to_string(k.tail(blocked)) + "-" +
+           std::to_string(k.head(blocked)) + " of segment " + segment_name(cdt.constraint_[Cdt2Kernel::slot(blocked)]) +
+           ", which may not be split (no Steiner points on " +
+           (opt.segment_splits == MeshOptions::SegmentSplits::none ? "segments)" : "the boundary)");
+  }
+
   void process(const Entry& e) {
     const std::uint32_t t = e.t;
     if (!live(t) || k.vertex(t, 0) != e.a || k.vertex(t, 1) != e.b || k.vertex(t, 2) != e.c || cdt.region_[t] < 0)
@@ -307,14 +403,8 @@ struct Cdt2Refiner {
     const int why = badness(t);
     if (why == 0) return;
     if (why == 1 && !unsplittable(t).empty()) return;
-    const double* a = P(e.a);
-    const double* b = P(e.b);
-    const double* cc = P(e.c);
-    const double bx = b[0] - a[0], by = b[1] - a[1], cx = cc[0] - a[0], cy = cc[1] - a[1];
-    const double d = 2 * (bx * cy - by * cx);
-    const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    double centre[2] = {a[0] + (cy * b2 - by * c2) / d, a[1] + (bx * c2 - cx * b2) / d};
-    if (!std::isfinite(centre[0]) || !std::isfinite(centre[1]) || !cdt.in_range(centre[0], centre[1])) return;
+    double centre[2];
+    if (!insertion_point(t, why, centre)) return;
     std::uint32_t blocked = kNone;
     const std::uint32_t at = walk_to(t, centre, blocked);
     encroached.clear();
@@ -346,18 +436,28 @@ struct Cdt2Refiner {
         }
       }
     }
-    if (!encroached.empty() || at == kNone) {
-      ++report.rejected_circumcentres;
-      bool any = false;
-      for (const std::uint32_t h : encroached) {
-        const Sub s{k.tail(h), k.head(h)};
-        if (splittable(s)) {
-          subsegments.push_back(s);
-          any = true;
-        }
+    bool any = false, stuck = at == kNone;
+    for (const std::uint32_t h : encroached) {
+      if (!may_split(h)) continue;  // encroached it stays: the point goes in anyway (if it can)
+      const Sub s{k.tail(h), k.head(h)};
+      if (splittable(s)) {
+        subsegments.push_back(s);
+        any = true;
+      } else {
+        stuck = true;
       }
-      if (any) bad.push_back(e);  // retried once the subsegments are split
+    }
+    if (any || stuck) {
+      ++report.rejected_circumcentres;
+      if (any) push_bad(t, why);  // retried once the subsegments are split
       return;
+    }
+    for (std::uint32_t i = 0; i < 3; ++i) {  // exactly on a subsegment that may not be split
+      const std::uint32_t h = Cdt2Kernel::half_edge(at, i);
+      if (k.constrained(h) && !may_split(h) && orient2d(P(k.tail(h)), P(k.head(h)), centre) == 0) {
+        ++report.rejected_circumcentres;
+        return;
+      }
     }
     const std::size_t before = cdt.point_count();
     const std::uint32_t w = k.insert_in(k.add_point(centre), at);
@@ -374,6 +474,7 @@ struct Cdt2Refiner {
     if (cdt.dimension() < 2) return;
     n0 = static_cast<std::uint32_t>(cdt.point_count());
     sin2 = sq(std::sin(opt.min_angle * kDegree));
+    if (opt.min_angle > 0) off_constant = 0.475 / std::tan(0.5 * opt.min_angle * kDegree);
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (std::size_t v = 0; v < cdt.point_count(); ++v)
       for (int j = 0; j < 2; ++j) {
@@ -406,10 +507,8 @@ struct Cdt2Refiner {
         const Sub s = subsegments.back();
         subsegments.pop_back();
         split(s);
-      } else if (!bad.empty()) {
-        const Entry e = bad.front();
-        bad.pop_front();
-        process(e);
+      } else if (queued != 0) {
+        process(pop_bad());
       } else {
         break;
       }
@@ -440,6 +539,7 @@ struct Cdt2Refiner {
       const double* c2 = P(b.vertices[2]);
       b.area = 0.5 * ((c1[0] - a[0]) * (c2[1] - a[1]) - (c1[1] - a[1]) * (c2[0] - a[0]));
       if (why == 1) b.reason = unsplittable(static_cast<std::uint32_t>(t));
+      if (b.reason.empty()) b.reason = beyond_kept_subsegment(static_cast<std::uint32_t>(t), why);
       if (b.reason.empty())
         b.reason = report.budget_exhausted ? "Steiner point budget exhausted"
                    : why == 2               ? "area above the limit: the split points are too close to vertices"

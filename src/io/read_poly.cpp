@@ -121,6 +121,7 @@ void read_vertices(Records& r, Pslg& g, std::vector<Placed>& placed, bool first_
   const std::string layout = "number, x, y" + (attributes ? ", " + std::to_string(attributes) + " attributes" : std::string()) +
                              (markers ? ", boundary marker" : "");
   g.xy.reserve(2 * static_cast<std::size_t>(std::min<std::uint64_t>(n, 1u << 24)));
+  g.attribute_count = static_cast<std::size_t>(attributes);
   for (std::uint64_t row = 0; row < n; ++row) {
     const auto& f = r.next("vertex " + std::to_string(g.first_index + row) + " of " + std::to_string(n));
     if (row == 0) {
@@ -134,6 +135,7 @@ void read_vertices(Records& r, Pslg& g, std::vector<Placed>& placed, bool first_
       g.xy.push_back(r.number(f[static_cast<std::size_t>(k)]));
       placed.push_back({&r.source(), f[static_cast<std::size_t>(k)].start});
     }
+    for (std::size_t k = 0; k < attributes; ++k) g.point_attributes.push_back(r.number(f[3 + k]));
     g.point_markers.push_back(markers ? static_cast<int>(r.integer(f[width - 1], "a boundary marker")) : 0);
   }
 }

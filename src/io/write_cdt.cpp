@@ -68,9 +68,13 @@ void write_triangle_files(const std::string& path, OutputFormat format, const Cd
       const auto xy = cdt.points();
       const std::size_t n = cdt.point_count();
       const std::vector<int> markers = vertex_markers(cdt, o.point_markers);
-      out.integer(static_cast<std::int64_t>(n)).text(o.markers ? " 2 0 1\n" : " 2 0 0\n");
+      // The vertex attributes (interpolated for Steiner points), as Triangle writes them.
+      const std::size_t k = cdt.attribute_count();
+      const auto attributes = cdt.vertex_attributes();
+      out.integer(static_cast<std::int64_t>(n)).text(" 2 ").integer(static_cast<std::int64_t>(k)).text(o.markers ? " 1\n" : " 0\n");
       for (std::size_t v = 0; v < n; ++v) {
         out.integer(static_cast<std::int64_t>(v) + base).ch(' ').real(xy[2 * v]).ch(' ').real(xy[2 * v + 1]);
+        for (std::size_t j = 0; j < k; ++j) out.ch(' ').real(attributes[k * v + j]);
         if (o.markers) out.ch(' ').integer(markers[v]);
         out.ch('\n');
       }

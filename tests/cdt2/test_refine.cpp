@@ -2,8 +2,10 @@
 // CDT validator and by the angle, area and domain-area properties the options promise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "comb.hpp"
 #include "random.hpp"
@@ -53,23 +55,228 @@ void letter_a(std::vector<double>& xy, std::vector<std::uint32_t>& seg) {
   add_ring(xy, seg, {1.3, 2.4, 1.9, 2.4, 1.6, 3.2});
 }
 
-TEST(Refine, LetterAt33Degrees) {
+struct Named {
+  std::string name;
   std::vector<double> xy;
   std::vector<std::uint32_t> seg;
-  letter_a(xy, seg);
+  Domain2 domain{DomainRule::enclosed, {}, {}};
+};
+
+// Ordinary inputs: no input angle below 33.4 degrees.
+std::vector<Named> ordinary_inputs() {
+  std::vector<Named> all;
+  Named a{"letter A", {}, {}, {DomainRule::enclosed, {1.6, 2.7}, {}}};
+  letter_a(a.xy, a.seg);  // 33.4 degrees between the legs
+  all.push_back(a);
+  Named spiral{"spiral", {}, {}, {}};
+  add_ring(spiral.xy, spiral.seg, {-20, -20, 20, -20, 20, 20, -20, 20});
+  const auto first = static_cast<std::uint32_t>(spiral.xy.size() / 2);
+  for (std::uint32_t k = 0; k < 400; ++k) {  // an open polyline: both ends dangle
+    const double angle = 0.1 * k, r = 0.04 * k + 0.1;
+    spiral.xy.insert(spiral.xy.end(), {r * std::cos(angle), r * std::sin(angle)});
+    if (k > 0) spiral.seg.insert(spiral.seg.end(), {first + k - 1, first + k});
+  }
+  all.push_back(spiral);
+  Named lake{"lake", {}, {}, {}};
+  add_ring(lake.xy, lake.seg, circle(0, 0, 10, 64));
+  Random rng(4);
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const double cx = -6 + 1.3 * i + 0.2 * rng.uniform(), cy = -6 + 1.3 * j + 0.2 * rng.uniform();
+      add_ring(lake.xy, lake.seg, circle(cx, cy, 0.3 + 0.2 * rng.uniform(), 5 + (i + j) % 5));
+      lake.domain.holes.insert(lake.domain.holes.end(), {cx, cy});
+    }
+  all.push_back(lake);
+  Named holes{"polygon with holes", {}, {}, {}};
+  add_ring(holes.xy, holes.seg, {0, 0, 7.3, 0, 10, 4.1, 8.2, 9.7, 1.3, 8.8, -1.7, 4.4});
+  add_ring(holes.xy, holes.seg, {1.1, 1.3, 2.9, 1.1, 2.7, 2.9, 1.2, 2.6});
+  add_ring(holes.xy, holes.seg, {5.5, 1.5, 7.1, 2.2, 5.9, 3.3});
+  add_ring(holes.xy, holes.seg, circle(4.3, 6.1, 1.7, 7));
+  add_ring(holes.xy, holes.seg, circle(7.6, 6.3, 0.9, 11));
+  holes.domain.holes = {2, 2, 6.1, 2.3, 4.3, 6.1, 7.6, 6.3};
+  all.push_back(holes);
+  return all;
+}
+
+TEST(Refine, OrdinaryInputsReach33DegreesAnd34Terminates) {
+  // The letter A used to keep 2 bad triangles at 33 degrees: split points rounded off their
+  // boundary segment left slivers outside the domain too thin to take the next split point
+  // there; the subsegment is now re-routed through a point inside the triangle beside it.
+  for (const Named& input : ordinary_inputs())
+    for (const double bound : {33.0, 34.0}) {
+      const std::string what = input.name + " at " + std::to_string(bound);
+      Cdt2 cdt(input.xy, input.seg);
+      cdt.set_domain(input.domain);
+      const double before = area_of(cdt);
+      MeshOptions options;
+      options.min_angle = bound;
+      options.max_steiner = 100000;  // a failure to terminate shows as the budget, not a hang
+      const MeshReport r = refine(cdt, options);
+      expect_valid(cdt, what);
+      EXPECT_NEAR(area_of(cdt), before, 1e-9 * before) << what;
+      EXPECT_FALSE(r.budget_exhausted) << what;
+      EXPECT_EQ(r.remaining_count, 0u) << what << ": " << (r.remaining.empty() ? "" : r.remaining.front().reason);
+      EXPECT_GE(r.quality.min_angle, bound - 1e-9) << what;
+      expect_angles(cdt, r, bound);
+    }
+}
+
+TEST(Refine, SmallFeaturesFirstKeepTheMeshSmall) {
+  // The square with a circular hole of 200 segments at 33 degrees: the shortest-edge-first
+  // queue with off-centres makes about 1/5 of the triangles a FIFO queue of circumcentres made.
+  std::vector<double> xy;
+  std::vector<std::uint32_t> seg;
+  add_ring(xy, seg, {0, 0, 1, 0, 1, 1, 0, 1});
+  add_ring(xy, seg, circle(0.5, 0.5, 0.25, 200));
   Cdt2 cdt(xy, seg);
-  cdt.set_domain({DomainRule::enclosed, {1.6, 2.7}, {}});
-  const double before = area_of(cdt);
+  cdt.set_domain({DomainRule::enclosed, {0.5, 0.5}, {}});
   MeshOptions options;
   options.min_angle = 33.0;
   const MeshReport r = refine(cdt, options);
-  expect_valid(cdt, "letter A");
-  EXPECT_NEAR(area_of(cdt), before, 1e-9 * before);
+  expect_valid(cdt, "square with a hole");
+  EXPECT_EQ(r.remaining_count, 0u);
+  EXPECT_GE(r.quality.min_angle, 33.0 - 1e-9);
+  // Lower bound: the 200 hole edges and 4 corners need triangles of their size at least.
+  EXPECT_GT(r.quality.triangles, 400u);
+  EXPECT_LT(r.quality.triangles, 4000u);
+}
+
+// The constrained edges of the domain's boundary, and all of them, as sorted vertex pairs.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> constrained_pairs(const Cdt2& cdt, bool boundary_only) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+  const auto tri = cdt.raw_triangles();
+  const auto con = cdt.raw_constraints();
+  const auto adj = cdt.raw_adjacency();
+  const auto reg = cdt.raw_regions();
+  for (std::size_t s = 0; s < con.size(); ++s) {
+    if (con[s] == kNone || tri[s - s % 3] == Cdt2::kFree) continue;
+    const std::size_t t = s / 3, i = s % 3;
+    const std::uint32_t a = tri[3 * t + (i + 1) % 3], b = tri[3 * t + (i + 2) % 3];
+    if (a > b) continue;
+    if (boundary_only && (reg[t] >= 0) == (reg[adj[s] >> 2] >= 0)) continue;
+    out.emplace_back(a, b);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Refine, NoSteinerPointsOnBoundaryOrOnAnySegment) {
+  // Triangle's -Y and -YY: a square with a square hole and an interior segment.
+  std::vector<double> xy;
+  std::vector<std::uint32_t> seg;
+  add_ring(xy, seg, {0, 0, 4, 0, 4, 4, 0, 4});
+  add_ring(xy, seg, {1.5, 1.5, 2.5, 1.5, 2.5, 2.5, 1.5, 2.5});
+  add_ring(xy, seg, {0.3, 3.0, 3.7, 3.5});  // an interior segment (its ring's closing edge repeats it)
+  seg.resize(seg.size() - 2);
+  for (const auto splits : {MeshOptions::SegmentSplits::all, MeshOptions::SegmentSplits::interior_only,
+                            MeshOptions::SegmentSplits::none}) {
+    Cdt2 cdt(xy, seg);
+    cdt.set_domain({DomainRule::enclosed, {2, 2}, {}});
+    const auto boundary_before = constrained_pairs(cdt, true);
+    const auto all_before = constrained_pairs(cdt, false);
+    MeshOptions options;
+    options.min_angle = 30.0;
+    options.max_area = 0.05;
+    options.segment_splits = splits;
+    const MeshReport r = refine(cdt, options);
+    expect_valid(cdt, "kept segments");
+    EXPECT_NEAR(area_of(cdt), 15.0, 1e-9);
+    EXPECT_FALSE(r.budget_exhausted);
+    EXPECT_GT(r.steiner_points, 0u);
+    const auto boundary_after = constrained_pairs(cdt, true);
+    const auto all_after = constrained_pairs(cdt, false);
+    if (splits == MeshOptions::SegmentSplits::all) {
+      EXPECT_GT(boundary_after.size(), boundary_before.size());
+    } else {
+      EXPECT_EQ(boundary_after, boundary_before);  // not one boundary edge split
+    }
+    if (splits == MeshOptions::SegmentSplits::none) {
+      EXPECT_EQ(all_after, all_before);
+    } else {
+      EXPECT_GT(all_after.size(), all_before.size());  // the interior segment is split
+    }
+    // No Steiner point lies on a kept segment; what stays bad says why.
+    const auto on = cdt.raw_vertex_segments();
+    for (std::size_t v = xy.size() / 2; v < cdt.point_count(); ++v) {
+      if (splits == MeshOptions::SegmentSplits::none) {
+        EXPECT_EQ(on[v], kNone);
+      }
+      if (splits == MeshOptions::SegmentSplits::interior_only) {
+        EXPECT_TRUE(on[v] == kNone || on[v] == 8u) << v;  // segment 8: the interior one
+      }
+    }
+    for (const BadTriangle& b : r.remaining) EXPECT_FALSE(b.reason.empty());
+  }
+}
+
+TEST(Refine, KeptBoundaryLeavesTrianglesReportedWithTheReason) {
+  // A long thin rectangle with -YY: the triangles along its long sides cannot be improved
+  // without points on them; each is reported, naming the subsegment in the way.
+  std::vector<double> xy;
+  std::vector<std::uint32_t> seg;
+  add_ring(xy, seg, {0, 0, 10, 0, 10, 1, 0, 1});
+  Cdt2 cdt(xy, seg);
+  cdt.set_domain({DomainRule::enclosed, {}, {}});
+  MeshOptions options;
+  options.min_angle = 30.0;
+  options.segment_splits = MeshOptions::SegmentSplits::none;
+  const MeshReport r = refine(cdt, options);
+  expect_valid(cdt, "thin rectangle");
   EXPECT_FALSE(r.budget_exhausted);
-  expect_angles(cdt, r, 33.0);
-  // Known weakness: a boundary split can be refused where earlier rounded splits left a
-  // sliver outside the domain; the few triangles it leaves are reported, never hidden.
-  EXPECT_LE(r.remaining_count, 4u);
+  EXPECT_EQ(cdt.constrained_edges().size(), 8u);  // the 4 sides, whole
+  ASSERT_GT(r.remaining_count, 0u);
+  for (const BadTriangle& b : r.remaining) EXPECT_NE(b.reason.find("may not be split"), std::string::npos) << b.reason;
+}
+
+TEST(Refine, VertexAttributesAreInterpolatedLinearly) {
+  // Two attributes per input point: a linear function (reproduced exactly by linear
+  // interpolation, so every Steiner point must carry its value there) and arbitrary values
+  // (the input points keep them bit for bit; Steiner points get convex combinations).
+  std::vector<double> xy;
+  std::vector<std::uint32_t> seg;
+  letter_a(xy, seg);
+  xy.insert(xy.end(), {2.0, 0.5, 1.0, 3.9});  // and two crossing segments: crossing vertices
+  seg.insert(seg.end(), {10, 11, 0, 4});
+  const std::size_t n = xy.size() / 2;
+  auto linear = [](const double* p) { return 2 * p[0] - 3 * p[1] + 1; };
+  std::vector<double> attributes;
+  Random rng(12);
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t v = 0; v < n; ++v) {
+    const double arbitrary = rng.uniform(-5, 5);
+    lo = std::min(lo, arbitrary);
+    hi = std::max(hi, arbitrary);
+    attributes.insert(attributes.end(), {linear(&xy[2 * v]), arbitrary});
+  }
+  Cdt2 cdt(xy, seg);
+  ASSERT_FALSE(cdt.report().crossings.empty());
+  cdt.set_vertex_attributes(2, attributes);
+  cdt.set_domain({DomainRule::enclosed, {1.6, 2.7}, {}});
+  MeshOptions options;
+  options.min_angle = 30.0;
+  options.max_area = 0.05;
+  const MeshReport r = refine(cdt, options);
+  expect_valid(cdt, "attributes");
+  ASSERT_GT(r.steiner_points, 20u);
+  ASSERT_EQ(cdt.attribute_count(), 2u);
+  const auto a = cdt.vertex_attributes();
+  const auto p = cdt.points();
+  ASSERT_EQ(a.size(), 2 * cdt.point_count());
+  for (std::size_t v = 0; v < n; ++v) {
+    EXPECT_EQ(a[2 * v], attributes[2 * v]);
+    EXPECT_EQ(a[2 * v + 1], attributes[2 * v + 1]);
+  }
+  for (std::size_t v = n; v < cdt.point_count(); ++v) {
+    EXPECT_NEAR(a[2 * v], linear(&p[2 * v]), 1e-12) << v;
+    EXPECT_GE(a[2 * v + 1], lo - 1e-12) << v;
+    EXPECT_LE(a[2 * v + 1], hi + 1e-12) << v;
+  }
+  EXPECT_THROW(cdt.set_vertex_attributes(2, std::vector<double>(3, 0.0)), InputError);
+  std::vector<double> bad = attributes;
+  bad[5] = NAN;
+  Cdt2 fresh(xy, seg);
+  EXPECT_THROW(fresh.set_vertex_attributes(2, bad), InputError);
+  EXPECT_THROW(cdt.set_vertex_attributes(2, attributes), std::logic_error);  // Steiner points already in
 }
 
 TEST(Refine, AreaLimitsGlobalRegionalAndSizeFunction) {

@@ -551,7 +551,7 @@ TEST_F(Cli, TriangleSwitchesWriteTrianglesFiles) {
   EXPECT_EQ(run("triangle -Q " + poly), 3);
   EXPECT_FALSE(fs::exists(path("out/sq.1.node")));
   // Switches that are not implemented are refused, not ignored.
-  for (const char* sw : {"-pY", "-pr", "-pv", "-pK"}) {
+  for (const char* sw : {"-pYYY", "-pr", "-pv", "-pK"}) {
     EXPECT_EQ(run(std::string("triangle ") + sw + " " + poly), 2) << sw;
     EXPECT_EQ(count_of(err_, "\n"), 1u) << err_;
   }
@@ -562,6 +562,70 @@ TEST_F(Cli, TriangleSwitchesWriteTrianglesFiles) {
     EXPECT_EQ(run(std::string(sub) + " --help"), 0);
     EXPECT_NE(out_.find("3  input error"), std::string::npos);
   }
+}
+
+// A square with a square hole whose vertices carry two attributes: 2x - 3y + 1 (linear, so
+// interpolation must reproduce it at every Steiner point) and an arbitrary one.
+const char* const kAttributedPoly =
+    "8 2 2 0\n1 0 0 1 0.5\n2 4 0 9 -2\n3 4 4 -3 7\n4 0 4 -11 1.25\n5 1.5 1.5 -0.5 3\n6 2.5 1.5 1.5 -1\n"
+    "7 2.5 2.5 -1.5 0\n8 1.5 2.5 -3.5 2\n"
+    "8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n"
+    "1\n1 2 2\n";
+
+// The lines of a Triangle file after its header, split into numbers.
+std::vector<std::vector<double>> records(const std::string& file) {
+  std::istringstream in(slurp(file));
+  std::vector<std::vector<double>> out;
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<double> r;
+    for (double v; fields >> v;) r.push_back(v);
+    out.push_back(r);
+  }
+  return out;
+}
+
+TEST_F(Cli, TriangleCarriesVertexAttributesAndKeepsSegmentsWithY) {
+  const std::string poly = write("out/at.poly", kAttributedPoly);
+  ASSERT_EQ(run("triangle -pq30a0.1Q " + poly), 0) << err_;
+  const std::string node = path("out/at.1.node");
+  const std::string header = slurp(node).substr(0, slurp(node).find('\n'));
+  EXPECT_EQ(header.substr(header.size() - 6), " 2 2 1");  // 2 attributes and the markers
+  const auto rows = records(node);
+  ASSERT_GT(rows.size(), 30u);
+  const auto input = records(write("in.node", kAttributedPoly));  // the input's vertex lines come first
+  for (std::size_t v = 0; v < rows.size(); ++v) {
+    ASSERT_EQ(rows[v].size(), 6u) << v;  // number x y a0 a1 marker
+    const double x = rows[v][1], y = rows[v][2];
+    if (v < 8) {
+      EXPECT_EQ(rows[v][3], input[v][3]) << v;  // bit for bit
+      EXPECT_EQ(rows[v][4], input[v][4]) << v;
+    } else {
+      EXPECT_NEAR(rows[v][3], 2 * x - 3 * y + 1, 1e-9) << v;
+      EXPECT_GE(rows[v][4], -2 - 1e-12) << v;  // a convex combination of the inputs' values
+      EXPECT_LE(rows[v][4], 7 + 1e-12) << v;
+    }
+  }
+  // -Y: no Steiner point on the boundary (all 8 segments bound the domain here): the
+  // output .poly lists the 8 segments whole; without -Y they are split.
+  auto segments_out = [&] { return tessera::read_pslg(path("out/at.1.poly")).segments.size() / 2; };
+  EXPECT_GT(segments_out(), 8u);
+  for (const char* sw : {"-pq30a0.1YQ", "-pq30a0.1YYQ"}) {
+    ASSERT_EQ(run(std::string("triangle ") + sw + " " + poly), 0) << err_;
+    EXPECT_EQ(segments_out(), 8u) << sw;
+    EXPECT_NEAR(checked_area(node, path("out/at.1.ele")), 15.0, 1e-9) << sw;
+  }
+  // The same through tessera mesh.
+  ASSERT_EQ(run("mesh " + poly + " --min-angle 30 --max-area 0.1 --no-steiner-on boundary -o " + path("out/m.poly") +
+                " -o " + path("out/m.node")),
+            0)
+      << err_;
+  EXPECT_EQ(tessera::read_pslg(path("out/m.poly")).segments.size(), 16u);
+  EXPECT_EQ(tessera::read_pslg(path("out/m.node")).attribute_count, 2u);
+  EXPECT_EQ(run("mesh " + poly + " --no-steiner-on holes"), 2);
 }
 
 TEST_F(Cli, MalformedPslgExits3AtItsLineWithoutOutput) {
@@ -580,6 +644,8 @@ TEST_F(Cli, MalformedPslgExits3AtItsLineWithoutOutput) {
       {"open.geojson", R"({"type": "MultiPolygon", "coordinates": [[[[0,0],[1,0],[1,1],[0,0]]], [[[5,5],[6,5],[6,6]]]]})",
        ":1:72: ring 1 of polygon 2 is not closed"},
       {"nan.poly", "3 2 0 0\n1 0 0\n2 nan 0\n3 0 1\n0 0\n0\n", ":3:3:"},
+      {"attribute.poly", "3 2 1 0\n1 0 0 0.5\n2 1 0 x\n3 0 1 1\n0 0\n0\n", ":3:7:"},
+      {"attributes.poly", "3 2 2 0\n1 0 0 0.5 1\n2 1 0 1\n3 0 1 1 2\n0 0\n0\n", ":3:8: expected 5 fields"},
   };
   for (const Case& c : cases) {
     const std::string input = write(c.name, c.text);

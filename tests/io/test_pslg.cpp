@@ -54,6 +54,28 @@ TEST(Pslg, PolyWithHolesRegionsAndMarkers) {
   EXPECT_EQ(cdt.triangle_count(), 8u);
 }
 
+TEST(Pslg, VertexAttributesAreReadAndWritten) {
+  const char* text = "3 2 2 1\n0 0 0 1.5 -2 1\n1 1 0 2.5 0 1\n2 0 1 3.5 4 0\n3 0\n0 0 1\n1 1 2\n2 2 0\n0\n";
+  const Pslg g = parse_pslg(text, "t.poly");
+  ASSERT_EQ(g.attribute_count, 2u);
+  EXPECT_EQ(g.point_attributes, (std::vector<double>{1.5, -2, 2.5, 0, 3.5, 4}));
+  EXPECT_EQ(g.point_markers, (std::vector<int>{1, 1, 0}));
+  Cdt2 cdt(g.xy, g.segments);
+  cdt.set_vertex_attributes(g.attribute_count, g.point_attributes);
+  cdt.insert(0.25, 0.25);  // barycentric: (1 - 0.25 - 0.25, 0.25, 0.25)
+  const fs::path dir = fs::temp_directory_path() / ("tessera-attr-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_cdt((dir / "t.node").string(), cdt);
+  const Pslg back = read_pslg((dir / "t.node").string());
+  fs::remove_all(dir);
+  ASSERT_EQ(back.attribute_count, 2u);
+  ASSERT_EQ(back.point_attributes.size(), 8u);
+  EXPECT_EQ(std::vector<double>(back.point_attributes.begin(), back.point_attributes.begin() + 6), g.point_attributes);
+  EXPECT_NEAR(back.point_attributes[6], 0.5 * 1.5 + 0.25 * 2.5 + 0.25 * 3.5, 1e-15);
+  EXPECT_NEAR(back.point_attributes[7], 0.5 * -2 + 0.25 * 0 + 0.25 * 4, 1e-15);
+  EXPECT_NE(error_of("2 2 1 0\n0 0 0 inf\n1 1 0 1\n0 0\n0\n", "a.poly").find("a.poly:2:7:"), std::string::npos);
+}
+
 TEST(Pslg, MalformedPolyNamesLineAndColumn) {
   // Wrong vertex count (one line short): the segment header is read as a vertex.
   EXPECT_EQ(error_of("3 2 0 0\n1 0 0\n2 1 0\n1 0\n0\n", "a.poly").rfind("a.poly:4:1: vertex number 1 out of sequence", 0), 0u)
