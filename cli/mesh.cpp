@@ -26,7 +26,7 @@ int run_mesh(const MeshCliOptions& o) {
   const std::vector<OutputFormat> formats = output_formats(o.output);
   check_cdt_formats(o.output, formats);
   if (o.hull && !o.domain.empty() && o.domain != "hull") throw UsageError("--hull and --domain " + o.domain + " contradict");
-  if (!(o.min_angle >= 0 && o.min_angle < 60)) throw UsageError("--min-angle must be in [0, 60) degrees");
+  if (!(o.min_angle >= 0 && o.min_angle <= 60)) throw UsageError("--min-angle must be in [0, 60] degrees");
   if (std::isnan(o.max_area)) throw UsageError("--max-area must be a number");
   Progress progress("tessera mesh");
   progress.stage("reading " + o.input);
@@ -80,7 +80,7 @@ Command add_mesh(CLI::App& parent) {
       ->check(CLI::IsMember({"json", "text"}));
   add_domain_options(*app, options->domain, options->hull);
   app->add_flag("--reject-crossings", options->reject_crossings, "Crossing segments are an input error");
-  app->add_option("--min-angle", options->min_angle, "Smallest angle wanted, in degrees, below 60 (default 20; 0: none)");
+  app->add_option("--min-angle", options->min_angle, "Smallest angle wanted, in degrees, at most 60 (default 20; 0: none; above 34 what can be reached is reported)");
   app->add_option("--max-area", options->max_area,
                   "Largest triangle area (default: none; regions of a .poly add their own limits)");
   app->add_option("--max-steiner", options->max_steiner, "At most this many Steiner points (default: no limit)")

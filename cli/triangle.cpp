@@ -112,7 +112,7 @@ Switches parse_switches(const std::vector<std::string>& args) {
           throw UsageError(std::string("unknown switch -") + c + " in '" + arg + "'");
       }
     }
-  if (sw.q && !(sw.angle >= 0 && sw.angle < 60)) throw UsageError("-q: the angle must be below 60 degrees");
+  if (sw.q && !(sw.angle >= 0 && sw.angle <= 60)) throw UsageError("-q: the angle must be at most 60 degrees");
   return sw;
 }
 

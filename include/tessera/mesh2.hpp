@@ -1,7 +1,7 @@
 // Quality mesh generation on a Cdt2: Delaunay refinement (Ruppert; Shewchuk's Triangle;
 // seed 002) and conforming Delaunay triangulation.
 //
-// Rules, applied until nothing applies or the Steiner budget is spent:
+// Rules, applied until nothing applies (or a Steiner budget, if set, is spent):
 //   1. a subsegment whose diametral circle holds a vertex of an adjacent domain triangle
 //      (it is "encroached") is split: at its midpoint, or, when exactly one endpoint was a
 //      vertex before refinement, at the power-of-two distance from it nearest to half its
@@ -17,13 +17,26 @@
 // Triangles that cannot be improved are left alone and reported: an angle between two input
 // segments smaller than the bound, and "seditious" edges (Shewchuk): a shortest edge joining
 // two segments that meet at a small input angle, on the same concentric shell around the
-// apex. Together with the budget this makes refinement terminate on every input, also with
-// input angles far below one degree.
+// apex.
+// The refinement floor makes it terminate for every angle bound in [0, 60] and every input,
+// with no budget: no point (circumcentre, off-centre, split point) goes in nearer to a vertex
+// than a fraction of a local size field that is bounded below by a positive 1-Lipschitz
+// function, so the vertices pack and their number is bounded (Ruppert's and Shewchuk's
+// insertion-radius argument, with lfs replaced by that size field). Area-driven points are
+// exempt (a triangle of area above A has a circumradius of at least 0.877 sqrt(A)).
 // Constructions (circumcentres, split points) are computed in double; whether to insert them
 // and where is decided by exact predicates (orient2d, incircle_sos, dot_sign2d).
-// The angle bound: termination is proven up to about 20.7 degrees; in practice ordinary
-// inputs (without input angles below the bound) reach 34. Above that refinement may not
-// end by itself: max_steiner bounds it.
+// The angle bound: up to 34 degrees, one pass; the size field is the input's local feature
+// size estimate (shortest edge and smallest altitude at each input vertex of the CDT) and
+// the floor 1/4096 of it, a safeguard that does not change the meshes of ordinary inputs
+// (those without input angles below the bound reach 34 with no bad triangle left; the
+// angle guarantee itself is proven up to about 20.7). Above 34 degrees, a second pass
+// starts from the 34 degree mesh: its edge lengths are the size field, the floor a quarter
+// of them, and a point that would make a triangle with an angle below 34 is not inserted.
+// So a bound above 34 ends with at most a constant times the vertices of the 34 degree mesh
+// (about 1.1 to 1.5 times on the test inputs), never a smaller angle than that mesh, and
+// the triangles below the bound listed in MeshReport::remaining, with the reason (the
+// floor, or the 34 degree guard, "beyond what refinement can guarantee").
 #pragma once
 
 #include <cstdint>
@@ -37,13 +50,14 @@
 namespace tessera {
 
 struct MeshOptions {
-  double min_angle = 20.0;  // degrees, below 60; 0: no angle bound
+  double min_angle = 20.0;  // degrees, at most 60; 0: no angle bound
   double max_area = -1.0;   // <= 0: no global limit
   // Per-region limits (Region2::max_area) apply when set; `max_area_at`, if given, is a
   // size function: the largest area wanted for a triangle whose centroid is at (x, y)
   // (<= 0 there: no limit).
   std::function<double(double x, double y)> max_area_at;
-  std::size_t max_steiner = std::numeric_limits<std::size_t>::max();  // Steiner point budget
+  // Steiner point budget; not needed for termination (the refinement floor above).
+  std::size_t max_steiner = std::numeric_limits<std::size_t>::max();
   // Which subsegments may be split (Triangle's -Y and -YY): all; none on the boundary (a
   // constrained edge with the domain on one side only); none. A circumcentre that encroaches
   // only subsegments that may not be split is inserted anyway (as Triangle does); one beyond
@@ -79,6 +93,7 @@ struct BadTriangle {
 struct MeshReport {
   std::size_t steiner_points = 0;     // vertices added
   std::size_t segment_splits = 0, circumcentres = 0, rejected_circumcentres = 0;
+  std::size_t below_floor = 0;        // points not inserted: nearer a vertex than the floor allows
   bool budget_exhausted = false;
   std::vector<BadTriangle> remaining;  // at most 1000 listed; remaining_count counts all
   std::size_t remaining_count = 0;
@@ -87,7 +102,7 @@ struct MeshReport {
 };
 
 // Refines the domain of `cdt` (Cdt2::set_domain; hull edges bounding the domain become
-// boundary segments). Throws InputError for a min_angle outside [0, 60) or a max_area that is
+// boundary segments). Throws InputError for a min_angle outside [0, 60] or a max_area that is
 // not a number.
 MeshReport refine(Cdt2& cdt, const MeshOptions& options = {});
 

@@ -13,6 +13,15 @@ namespace tessera {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+// Up to this bound refinement runs in one pass, as tuned on the test inputs (termination is
+// proven up to about 20.7 degrees; ordinary inputs reach 34). Above it, a second pass starts
+// from the mesh made at this bound (mesh2.hpp).
+constexpr double kGuaranteedAngle = 34.0;
+// The floor, as a fraction of the local size: of the input's local feature size estimate in
+// the first pass (a safeguard far below the edges refinement makes there), of the first
+// pass's edge lengths in the second.
+constexpr double kFirstPassFloor = 1.0 / 4096;
+constexpr double kSecondPassFloor = 0.25;
 
 double sq(double x) { return x * x; }
 double dist2(const double* a, const double* b) { return sq(a[0] - b[0]) + sq(a[1] - b[1]); }
@@ -48,6 +57,17 @@ struct Cdt2Refiner {
   double sin2 = 0.0;         // sin^2 of the angle bound
   double off_constant = 0.0;  // off-centre height over the shortest edge, in its lengths
   double floor2 = 0.0;       // squared length below which nothing is split
+  // The refinement floor (mesh2.hpp). size[v] is a local length at vertex v, never below
+  // g(v) = min over seed vertices u of (seed size(u) + |u - v|), a positive 1-Lipschitz
+  // function; no point goes in nearer than floor_factor * size (at its place) to a vertex.
+  // Every vertex added is then at least floor_factor * g from the earlier ones, so disks of
+  // radius floor_factor * g / 2 (g changes little over them) around them are disjoint, and
+  // the number of vertices is bounded by the integral of 1 / (floor_factor * g)^2 over the
+  // domain: refinement terminates for every angle bound.
+  std::vector<double> size;
+  double floor_factor = 0.0;
+  bool beyond_guarantee = false;  // the second pass, at a bound above kGuaranteedAngle
+  double guard_sin2 = 0.0;        // sin^2 kGuaranteedAngle
   struct Sub {
     std::uint32_t a, b;
   };
@@ -91,6 +111,28 @@ struct Cdt2Refiner {
   std::uint32_t stamp_value = 0;
 
   const double* P(std::uint32_t v) const { return k.point(v); }
+
+  // The local size at p from the vertices around it, and the nearest of them.
+  struct Reach {
+    double size = INFINITY, radius = INFINITY;
+    std::uint32_t nearest = kNone;
+    void add(const double* p, std::uint32_t v, const double* q, double s) {
+      const double d = std::sqrt(dist2(p, q));
+      this->size = std::min(this->size, s + d);
+      if (d < radius) {
+        radius = d;
+        nearest = v;
+      }
+    }
+    bool below(double factor) const { return radius < factor * this->size; }
+  };
+  void reach_add(Reach& r, const double* p, std::uint32_t v) const {
+    if (v != Cdt2::kInfinite) r.add(p, v, P(v), v < size.size() ? size[v] : INFINITY);
+  }
+  void set_size(std::uint32_t w, double s) {
+    if (size.size() <= w) size.resize(std::size_t{w} + 1, INFINITY);
+    size[w] = s;
+  }
   bool live(std::uint32_t t) const { return cdt.tri_[3 * std::size_t{t}] != Cdt2::kFree; }
   bool side(std::uint32_t t) const {
     return opt.conforming ? live(t) && !k.is_infinite(t) : cdt.region_[t] >= 0;
@@ -254,20 +296,10 @@ struct Cdt2Refiner {
     return id == Cdt2::kHullSegment ? std::string("(hull)") : std::to_string(id);
   }
 
-  bool splittable(const Sub& s) const {
-    if (dist2(P(s.a), P(s.b)) < floor2) return false;
-    return std::find(refused.begin(), refused.end(), std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}) == refused.end();
-  }
-  // Subsegments whose split point neither triangle beside them could take, a few ulps either
-  // way (both of them slivers); never tried again.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> refused;
-
-  void split(const Sub& s) {
-    const std::uint32_t h = k.find_edge(s.a, s.b);
-    if (h == kNone || !k.constrained(h) || !may_split(h) || !splittable(s)) return;
-    // Copies: adding the split point may move the point array.
-    const double a[2] = {P(s.a)[0], P(s.a)[1]}, b[2] = {P(s.b)[0], P(s.b)[1]};
-    double p[2];
+  // Where subsegment s is split (concentric shells or midpoint).
+  void split_point(const Sub& s, double* p) const {
+    const double* a = P(s.a);
+    const double* b = P(s.b);
     const bool apex_a = s.a < n0, apex_b = s.b < n0;
     if (apex_a != apex_b) {
       // Concentric shells: a power-of-two distance from the old vertex.
@@ -282,6 +314,78 @@ struct Cdt2Refiner {
       p[0] = 0.5 * (a[0] + b[0]);
       p[1] = 0.5 * (a[1] + b[1]);
     }
+  }
+  // Second pass: whether triangle a, b, c would have an angle below kGuaranteedAngle (the
+  // first pass's bound). A point that would make one is not inserted, so the second pass
+  // never leaves a smaller angle than the first (Delaunay flips after a split only raise the
+  // smallest angle, so checking the triangles before them is enough).
+  bool worse(const double* a, const double* b, const double* c) const {
+    const double l[3] = {dist2(b, c), dist2(c, a), dist2(a, b)};
+    const double twice_area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    const int s = l[0] <= l[1] && l[0] <= l[2] ? 0 : l[1] <= l[2] ? 1 : 2;
+    return sq(twice_area) < guard_sin2 * l[(s + 1) % 3] * l[(s + 2) % 3];
+  }
+  bool split_worsens(const Sub& s, const double* p) const {
+    if (!beyond_guarantee) return false;
+    const std::uint32_t h = k.find_edge(s.a, s.b);
+    if (h == kNone) return false;
+    for (const std::uint32_t g : {h, k.twin(h)}) {
+      const std::uint32_t t = g >> 2, apex = k.vertex(t, g & 3);
+      if (apex == Cdt2::kInfinite || !side(t)) continue;
+      const double* o = P(apex);
+      const double* x = P(k.tail(g));
+      const double* y = P(k.head(g));
+      if (worse(x, p, o) || worse(p, y, o)) return true;
+    }
+    return false;
+  }
+  bool cavity_worsens(const double* centre) const {
+    if (!beyond_guarantee) return false;
+    for (const std::uint32_t s : cavity)
+      for (std::uint32_t i = 0; i < 3; ++i) {
+        const std::uint32_t h = Cdt2Kernel::half_edge(s, i);
+        const std::uint32_t u = k.twin(h) >> 2;
+        if (!k.constrained(h) && stamp[u] == stamp_value) continue;  // inside the cavity
+        if (cdt.region_[s] >= 0 && worse(P(k.tail(h)), P(k.head(h)), centre)) return true;
+      }
+    return false;
+  }
+
+  // The split point's reach: its endpoints and the apexes beside it (the vertices that can
+  // be nearest to a point on a CDT edge).
+  Reach split_reach(const Sub& s, const double* p) const {
+    Reach r;
+    reach_add(r, p, s.a);
+    reach_add(r, p, s.b);
+    const std::uint32_t h = k.find_edge(s.a, s.b);
+    if (h != kNone)
+      for (const std::uint32_t g : {h, k.twin(h)}) reach_add(r, p, k.vertex(g >> 2, g & 3));
+    return r;
+  }
+  bool below_floor(const Sub& s) const {
+    if (floor_factor == 0.0) return false;
+    double p[2];
+    split_point(s, p);
+    return split_reach(s, p).below(floor_factor) || split_worsens(s, p);
+  }
+
+  bool splittable(const Sub& s) const {
+    if (dist2(P(s.a), P(s.b)) < floor2) return false;
+    if (below_floor(s)) return false;
+    return std::find(refused.begin(), refused.end(), std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}) == refused.end();
+  }
+  // Subsegments whose split point neither triangle beside them could take, a few ulps either
+  // way (both of them slivers); never tried again.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> refused;
+
+  void split(const Sub& s) {
+    const std::uint32_t h = k.find_edge(s.a, s.b);
+    if (h == kNone || !k.constrained(h) || !may_split(h) || !splittable(s)) return;
+    // Copies: adding the split point may move the point array.
+    const double a[2] = {P(s.a)[0], P(s.a)[1]}, b[2] = {P(s.b)[0], P(s.b)[1]};
+    double p[2];
+    split_point(s, p);
+    const double local_size = split_reach(s, p).size;
     const std::size_t before = cdt.point_count();
     const std::uint32_t w = (p[0] == a[0] && p[1] == a[1]) || (p[0] == b[0] && p[1] == b[1]) ? kNone : k.add_point(p);
     // The rounded point is off the line by up to an ulp, and a sliver beside the subsegment
@@ -311,6 +415,7 @@ struct Cdt2Refiner {
     k.legalize();
     ++report.segment_splits;
     report.steiner_points += cdt.point_count() - before;
+    set_size(w, local_size);
     check_around(w);
   }
 
@@ -396,18 +501,14 @@ struct Cdt2Refiner {
            (opt.segment_splits == MeshOptions::SegmentSplits::none ? "segments)" : "the boundary)");
   }
 
-  void process(const Entry& e) {
-    const std::uint32_t t = e.t;
-    if (!live(t) || k.vertex(t, 0) != e.a || k.vertex(t, 1) != e.b || k.vertex(t, 2) != e.c || cdt.region_[t] < 0)
-      return;
-    const int why = badness(t);
-    if (why == 0) return;
-    if (why == 1 && !unsplittable(t).empty()) return;
-    double centre[2];
-    if (!insertion_point(t, why, centre)) return;
+  // The triangle holding centre (kNone if a constrained edge is in the way), and, in
+  // `encroached`, the subsegments it encroaches (or the one in the way); in `cavity`, the
+  // triangles it would replace.
+  std::uint32_t locate_candidate(std::uint32_t t, const double* centre) {
     std::uint32_t blocked = kNone;
     const std::uint32_t at = walk_to(t, centre, blocked);
     encroached.clear();
+    cavity.clear();
     if (at == kNone) {
       if (blocked != kNone) encroached.push_back(blocked);
     } else {
@@ -434,6 +535,75 @@ struct Cdt2Refiner {
             cavity.push_back(u);
           }
         }
+      }
+    }
+    return at;
+  }
+
+  // The candidate's reach over the cavity's vertices (its nearest visible vertices).
+  Reach candidate_reach(const double* centre) const {
+    Reach r;
+    for (const std::uint32_t s : cavity)
+      for (std::uint32_t i = 0; i < 3; ++i) reach_add(r, centre, k.vertex(s, i));
+    return r;
+  }
+
+  // For a triangle left bad: its insertion point, or the split point of a subsegment it
+  // encroaches, lies below the refinement floor, if that is why.
+  std::string below_floor_reason(std::uint32_t t, int why) {
+    double centre[2];
+    if (floor_factor == 0.0 || why != 1 || !insertion_point(t, why, centre)) return {};
+    const std::uint32_t at = locate_candidate(t, centre);
+    const std::string beyond = beyond_guarantee ? " (the angle bound " + format_angle(opt.min_angle) +
+                                                      " deg is beyond what refinement can guarantee, " +
+                                                      format_angle(kGuaranteedAngle) + ")"
+                                                : " (a feature of the input far smaller than the mesh around it)";
+    auto describe = [&](const Reach& r) {
+      char text[96];
+      std::snprintf(text, sizeof text, "%.3g from vertex %u, below the refinement floor %.3g", r.radius, r.nearest,
+                    floor_factor * r.size);
+      return std::string(text);
+    };
+    if (at != kNone) {
+      const Reach r = candidate_reach(centre);
+      if (r.below(floor_factor)) return "its circumcentre would lie " + describe(r) + beyond;
+      if (cavity_worsens(centre))
+        return "its circumcentre would make a triangle with an angle below " + format_angle(kGuaranteedAngle) +
+               " deg" + beyond;
+    }
+    for (const std::uint32_t h : encroached) {
+      const Sub s{k.tail(h), k.head(h)};
+      if (!may_split(h) || !below_floor(s)) continue;
+      double p[2];
+      split_point(s, p);
+      const Reach r = split_reach(s, p);
+      return "its circumcentre encroaches subsegment " + std::to_string(s.a) + "-" + std::to_string(s.b) +
+             ", whose split point would " +
+             (r.below(floor_factor) ? "lie " + describe(r)
+                                    : "make a triangle with an angle below " + format_angle(kGuaranteedAngle) + " deg") +
+             beyond;
+    }
+    return {};
+  }
+
+  void process(const Entry& e) {
+    const std::uint32_t t = e.t;
+    if (!live(t) || k.vertex(t, 0) != e.a || k.vertex(t, 1) != e.b || k.vertex(t, 2) != e.c || cdt.region_[t] < 0)
+      return;
+    const int why = badness(t);
+    if (why == 0) return;
+    if (why == 1 && !unsplittable(t).empty()) return;
+    double centre[2];
+    if (!insertion_point(t, why, centre)) return;
+    const std::uint32_t at = locate_candidate(t, centre);
+    Reach reach;
+    if (at != kNone) {
+      reach = candidate_reach(centre);
+      // Area-driven points are exempt: a triangle larger than A has a circumradius of at
+      // least 0.877 sqrt(A), which bounds them below by itself; their size is their radius.
+      if (why == 1 && (reach.below(floor_factor) || cavity_worsens(centre))) {
+        ++report.below_floor;
+        return;
       }
     }
     bool any = false, stuck = at == kNone;
@@ -464,17 +634,58 @@ struct Cdt2Refiner {
     if (cdt.point_count() == before) return;  // the centre rounded onto a vertex
     ++report.circumcentres;
     ++report.steiner_points;
+    set_size(w, why == 2 ? std::min(reach.size, reach.radius) : reach.size);
     check_around(w);
   }
 
+  void set_bound(double degrees) {
+    sin2 = sq(std::sin(degrees * kDegree));
+    if (degrees > 0) off_constant = 0.475 / std::tan(0.5 * degrees * kDegree);
+  }
+
+  // Sizes at the vertices there are: the shortest edge at each and, for the input, also the
+  // smallest altitude of a triangle around it (a vertex near a segment it is not joined to,
+  // the other kind of local feature).
+  void seed_sizes(bool altitudes) {
+    size.assign(cdt.point_count(), INFINITY);
+    for (std::size_t t = 0; t < cdt.region_.size(); ++t) {
+      if (!live(static_cast<std::uint32_t>(t)) || k.is_infinite(static_cast<std::uint32_t>(t))) continue;
+      const std::uint32_t v[3] = {k.vertex(static_cast<std::uint32_t>(t), 0), k.vertex(static_cast<std::uint32_t>(t), 1),
+                                  k.vertex(static_cast<std::uint32_t>(t), 2)};
+      const double* a = P(v[0]);
+      const double* b = P(v[1]);
+      const double* c = P(v[2]);
+      const double l[3] = {std::sqrt(dist2(b, c)), std::sqrt(dist2(c, a)), std::sqrt(dist2(a, b))};
+      const double twice_area = std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+      for (int i = 0; i < 3; ++i) {
+        double s = std::min(l[(i + 1) % 3], l[(i + 2) % 3]);
+        if (altitudes && l[i] > 0) s = std::min(s, twice_area / l[i]);
+        size[v[i]] = std::min(size[v[i]], s);
+      }
+    }
+  }
+
+  void drain() {
+    while (budget_left()) {
+      if (!subsegments.empty()) {
+        const Sub s = subsegments.back();
+        subsegments.pop_back();
+        split(s);
+      } else if (queued != 0) {
+        process(pop_bad());
+      } else {
+        break;
+      }
+    }
+  }
+
   void run() {
-    if (!(opt.min_angle >= 0.0 && opt.min_angle < 60.0))
-      throw InputError("minimum angle must be in [0, 60) degrees, got " + format_angle(opt.min_angle));
+    if (!(opt.min_angle >= 0.0 && opt.min_angle <= 60.0))
+      throw InputError("minimum angle must be in [0, 60] degrees, got " + format_angle(opt.min_angle));
     if (std::isnan(opt.max_area)) throw InputError("maximum area is not a number");
     if (cdt.dimension() < 2) return;
     n0 = static_cast<std::uint32_t>(cdt.point_count());
-    sin2 = sq(std::sin(opt.min_angle * kDegree));
-    if (opt.min_angle > 0) off_constant = 0.475 / std::tan(0.5 * opt.min_angle * kDegree);
+    set_bound(std::min(opt.min_angle, kGuaranteedAngle));
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (std::size_t v = 0; v < cdt.point_count(); ++v)
       for (int j = 0; j < 2; ++j) {
@@ -502,16 +713,23 @@ struct Cdt2Refiner {
       }
       if (!opt.conforming && cdt.region_[t] >= 0) queue_if_bad(static_cast<std::uint32_t>(t));
     }
-    while (budget_left()) {
-      if (!subsegments.empty()) {
-        const Sub s = subsegments.back();
-        subsegments.pop_back();
-        split(s);
-      } else if (queued != 0) {
-        process(pop_bad());
-      } else {
-        break;
-      }
+    if (!opt.conforming) seed_sizes(true);
+    floor_factor = opt.conforming ? 0.0 : kFirstPassFloor;
+    drain();
+    if (!opt.conforming && opt.min_angle > kGuaranteedAngle && !report.budget_exhausted) {
+      // Second pass: the first pass's mesh is graded to the input's features; its edge
+      // lengths are the size field now, and the floor a quarter of them, so the pass adds at
+      // most a constant times as many vertices as the first made (the packing bound above).
+      beyond_guarantee = true;
+      guard_sin2 = sq(std::sin(kGuaranteedAngle * kDegree));
+      set_bound(opt.min_angle);
+      seed_sizes(false);
+      floor_factor = kSecondPassFloor;
+      for (std::size_t t = 0; t < cdt.region_.size(); ++t)
+        if (live(static_cast<std::uint32_t>(t)) && !k.is_infinite(static_cast<std::uint32_t>(t)) &&
+            cdt.region_[t] >= 0)
+          queue_if_bad(static_cast<std::uint32_t>(t));
+      drain();
     }
     // What is left.
     for (std::size_t t = 0; t < cdt.region_.size(); ++t) {
@@ -540,6 +758,7 @@ struct Cdt2Refiner {
       b.area = 0.5 * ((c1[0] - a[0]) * (c2[1] - a[1]) - (c1[1] - a[1]) * (c2[0] - a[0]));
       if (why == 1) b.reason = unsplittable(static_cast<std::uint32_t>(t));
       if (b.reason.empty()) b.reason = beyond_kept_subsegment(static_cast<std::uint32_t>(t), why);
+      if (b.reason.empty() && !report.budget_exhausted) b.reason = below_floor_reason(static_cast<std::uint32_t>(t), why);
       if (b.reason.empty())
         b.reason = report.budget_exhausted ? "Steiner point budget exhausted"
                    : why == 2               ? "area above the limit: the split points are too close to vertices"

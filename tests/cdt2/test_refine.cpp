@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <stdexcept>
 
@@ -119,6 +122,136 @@ TEST(Refine, OrdinaryInputsReach33DegreesAnd34Terminates) {
       EXPECT_GE(r.quality.min_angle, bound - 1e-9) << what;
       expect_angles(cdt, r, bound);
     }
+}
+
+// The test inputs with the square with a circular hole: the measurement harness below and
+// the high-angle tests.
+std::vector<Named> measured_inputs() {
+  std::vector<Named> all = ordinary_inputs();
+  Named square{"square with hole", {}, {}, {DomainRule::enclosed, {0.5, 0.5}, {}}};
+  add_ring(square.xy, square.seg, {0, 0, 1, 0, 1, 1, 0, 1});
+  add_ring(square.xy, square.seg, circle(0.5, 0.5, 0.25, 200));
+  all.push_back(square);
+  return all;
+}
+
+// Every input at every bound ends by itself (the budgets are far above what is used) with a
+// valid mesh; the printed counts are the README's table
+// (test_refine --gtest_filter='*EveryBoundEndsByItself*'; TESSERA_COUNT_BOUNDS="20.7 33"
+// picks the bounds).
+TEST(Refine, EveryBoundEndsByItself) {
+  std::vector<double> bounds = {20.7, 30.0, 33.0, 34.0, 35.0, 40.0, 45.0, 60.0};
+  if (const char* chosen = std::getenv("TESSERA_COUNT_BOUNDS")) {
+    bounds.clear();
+    for (char* end = nullptr;; chosen = end) {
+      const double b = std::strtod(chosen, &end);
+      if (end == chosen) break;
+      bounds.push_back(b);
+    }
+  }
+  for (const Named& input : measured_inputs())
+    for (const double bound : bounds) {
+      Cdt2 cdt(input.xy, input.seg);
+      cdt.set_domain(input.domain);
+      MeshOptions options;
+      options.min_angle = bound;
+      options.max_steiner = 300000;
+      const MeshReport r = refine(cdt, options);
+      EXPECT_FALSE(r.budget_exhausted) << input.name << " at " << bound;
+      EXPECT_TRUE(validate(cdt).ok()) << input.name << " at " << bound;
+      std::printf("%-20s %5.1f triangles %8zu steiner %8zu remaining %6zu budget %d min %.2f\n", input.name.c_str(),
+                  bound, r.quality.triangles, r.steiner_points, r.remaining_count, r.budget_exhausted ? 1 : 0,
+                  r.quality.min_angle);
+    }
+  // The combs of TinyInputAnglesTerminate (small) and test_refine_adversarial (full), with
+  // their budgets there.
+  for (const bool full : {false, true}) {
+    const auto [xy, seg] = full ? comb({0.01, 0.2, 0.4, 0.6, 0.8, 1.0}, 4, 0.01) : comb({0.5, 1.0}, 2, 0.5);
+    for (const double bound : bounds) {
+      Cdt2 cdt(xy, seg);
+      cdt.set_domain({DomainRule::enclosed, {}, {}});
+      MeshOptions options;
+      options.min_angle = bound;
+      options.max_steiner = full ? 200000 : 50000;
+      const MeshReport r = refine(cdt, options);
+      EXPECT_FALSE(r.budget_exhausted) << (full ? "full" : "small") << " comb at " << bound;
+      EXPECT_TRUE(validate(cdt).ok()) << (full ? "full" : "small") << " comb at " << bound;
+      std::printf("%-20s %5.1f triangles %8zu steiner %8zu remaining %6zu budget %d min %.2f\n",
+                  full ? "comb (full)" : "comb (small)", bound, r.quality.triangles, r.steiner_points,
+                  r.remaining_count, r.budget_exhausted ? 1 : 0, r.quality.min_angle);
+    }
+  }
+}
+
+TEST(Refine, BoundsBeyondTheGuaranteeTerminateWithReasons) {
+  // Above 34 degrees refinement used to run until the Steiner budget (23 GB for the letter A
+  // at 40 with none). Now, with no budget: it ends, with at most a few times the vertices the
+  // 34 degree mesh has, the mesh valid, no angle below the 34 degree mesh's smallest, and
+  // every triangle under the bound listed with a reason.
+  for (const Named& input : measured_inputs()) {
+    std::size_t at34 = 0;
+    double min34 = 0;
+    for (const double bound : {34.0, 40.0, 45.0, 60.0}) {
+      const std::string what = input.name + " at " + std::to_string(bound);
+      Cdt2 cdt(input.xy, input.seg);
+      cdt.set_domain(input.domain);
+      const double before = area_of(cdt);
+      MeshOptions options;
+      options.min_angle = bound;
+      const MeshReport r = refine(cdt, options);
+      expect_valid(cdt, what);
+      EXPECT_NEAR(area_of(cdt), before, 1e-9 * before) << what;
+      EXPECT_FALSE(r.budget_exhausted) << what;
+      if (bound == 34.0) {
+        at34 = cdt.point_count();
+        min34 = r.quality.min_angle;
+        continue;
+      }
+      EXPECT_LT(cdt.point_count(), 3 * at34) << what;
+      EXPECT_GE(r.quality.min_angle, std::min(min34, 34.0) - 1e-9) << what;
+      // Every triangle below the bound is counted, and listed with a reason while the list
+      // (1000) holds them.
+      const bool all_listed = r.remaining_count == r.remaining.size();
+      if (!all_listed) {
+        EXPECT_EQ(r.remaining.size(), 1000u) << what;
+      }
+      std::size_t listed_bad = 0, below = 0;
+      const auto tri = cdt.triangles();
+      const auto p = cdt.points();
+      std::vector<std::array<std::uint32_t, 3>> listed;
+      for (const BadTriangle& b : r.remaining) {
+        EXPECT_FALSE(b.reason.empty()) << what;
+        EXPECT_EQ(b.reason.find("budget"), std::string::npos) << what << ": " << b.reason;
+        std::array<std::uint32_t, 3> v = {b.vertices[0], b.vertices[1], b.vertices[2]};
+        std::sort(v.begin(), v.end());
+        listed.push_back(v);
+      }
+      std::sort(listed.begin(), listed.end());
+      for (std::size_t t = 0; t < tri.size(); t += 3) {
+        std::array<std::uint32_t, 3> v = {tri[t], tri[t + 1], tri[t + 2]};
+        const double* a = &p[2 * std::size_t{v[0]}];
+        const double* b = &p[2 * std::size_t{v[1]}];
+        const double* c = &p[2 * std::size_t{v[2]}];
+        auto angle = [](const double* o, const double* x, const double* y) {
+          const double ux = x[0] - o[0], uy = x[1] - o[1], wx = y[0] - o[0], wy = y[1] - o[1];
+          return std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / std::numbers::pi;
+        };
+        const double smallest = std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+        std::sort(v.begin(), v.end());
+        if (smallest < bound - 1e-6) ++below;
+        if (std::binary_search(listed.begin(), listed.end(), v)) {
+          ++listed_bad;
+        } else if (all_listed) {
+          EXPECT_GE(smallest, bound - 1e-6) << what << ": triangle " << v[0] << " " << v[1] << " " << v[2];
+        }
+      }
+      EXPECT_EQ(listed_bad, r.remaining.size()) << what;
+      EXPECT_LE(below, r.remaining_count) << what;
+      if (bound == 60.0) {
+        EXPECT_GT(r.remaining_count, 0u) << what;
+      }
+    }
+  }
 }
 
 TEST(Refine, SmallFeaturesFirstKeepTheMeshSmall) {
@@ -311,19 +444,19 @@ TEST(Refine, TinyInputAnglesTerminate) {
   // A small comb (the full-size one is in test_refine_adversarial.cpp): two teeth meeting the
   // spine at 0.5 and 1 degrees, and a fan of two segments 0.5 degrees apart.
   const auto [xy, seg] = comb({0.5, 1.0}, 2, 0.5);
-  for (const double bound : {20.0, 30.0}) {
+  for (const double bound : {20.0, 30.0, 45.0}) {
     Cdt2 cdt(xy, seg);
     cdt.set_domain({DomainRule::enclosed, {}, {}});
     MeshOptions options;
     options.min_angle = bound;
-    options.max_steiner = bound == 20.0 ? 50000 : 3000;
+    if (bound != 45.0) options.max_steiner = bound == 20.0 ? 50000 : 3000;
     const MeshReport r = refine(cdt, options);
     expect_valid(cdt, "comb");
     EXPECT_NEAR(area_of(cdt), 30.0, 1e-9);
     // At 20 degrees the shells and the seditious rule end it; at 30 the budget may (known
     // weakness: Shewchuk's further rules for small angles are not implemented).
-    if (bound == 20.0) {
-      EXPECT_FALSE(r.budget_exhausted);
+    if (bound != 30.0) {
+      EXPECT_FALSE(r.budget_exhausted);  // 45: no budget, the refinement floor ends it
     }
     EXPECT_LE(r.steiner_points, options.max_steiner);
     for (const BadTriangle& b : r.remaining) EXPECT_FALSE(b.reason.empty());

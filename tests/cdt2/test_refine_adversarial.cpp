@@ -1,5 +1,5 @@
-// Full-size refinement stress inputs (label adversarial; seconds in Release, minutes under
-// ASan): the unit suite runs small versions of them.
+// Full-size refinement stress inputs (label adversarial; under a second in Release): the unit
+// suite runs small versions of them.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -532,6 +532,14 @@ TEST_F(Cli, MeshReportsQualityAndWritesTheMesh) {
   ASSERT_EQ(run("mesh " + b + " --min-angle 33 --max-steiner 5 --stats json"), 0) << err_;
   EXPECT_NE(out_.find("\"steiner_points\": 5"), std::string::npos) << out_;
   EXPECT_EQ(run("mesh " + b + " --min-angle 70"), 2);
+  // Above 34 degrees refinement ends by itself (the refinement floor), with no budget, and
+  // the triangles left under the bound are reported.
+  ASSERT_EQ(run("mesh " + b + " --min-angle 45 --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"bad_triangles\": "), std::string::npos) << out_;
+  ASSERT_EQ(run("mesh " + b + " --min-angle 59.9 --stats text"), 0) << err_;
+  const std::string sq45 = write("sq45.poly", kSquareWithHolePoly);
+  ASSERT_EQ(run("triangle -pq45Q " + sq45), 0) << err_;
+  EXPECT_GT(checked_area(path("sq45.1.node"), path("sq45.1.ele")), 0.0);
 }
 
 TEST_F(Cli, TriangleSwitchesWriteTrianglesFiles) {
