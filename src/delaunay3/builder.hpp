@@ -4,6 +4,7 @@
 // triangles to the point keeps the triangulation Delaunay).
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -34,6 +35,7 @@ struct Delaunay3Builder {
   static constexpr std::uint32_t kInfinite = Delaunay3::kInfinite;
   static constexpr std::uint32_t kFree = Delaunay3::kFree;
   static constexpr std::uint32_t kApex = Delaunay3::kApex;
+  static_assert(kApex < kFree && kApex < kInfinite);
 
   // Bulk construction of every point of xyz, in the given order (copied with it, so the
   // order may be freed after); dimension 2 (target.apex_ set) or 3.
@@ -69,7 +71,14 @@ struct Delaunay3Builder {
   // sphere as the infinite vertex recedes).
   bool in_conflict(std::uint32_t t, const double* p) const {
     const std::uint32_t* c = cell(t);
-    if (infinite_index(c) < 0) [[likely]] return finite_conflict(t, p);
+    // One test for the common case, four finite vertices none of which is the apex (the
+    // special ids are the largest).
+    if (std::max(std::max(c[0], c[1]), std::max(c[2], c[3])) < kApex) [[likely]] {
+      const double* q = coords_;
+      return insphere_sos(q + 3 * std::size_t{c[0]}, q + 3 * std::size_t{c[1]}, q + 3 * std::size_t{c[2]},
+                          q + 3 * std::size_t{c[3]}, p) > 0;
+    }
+    if (infinite_index(c) < 0) return finite_conflict(t, p);
     return infinite_conflict(t, p);
   }
   bool infinite_conflict(std::uint32_t t, const double* p) const;
@@ -179,10 +188,12 @@ struct Delaunay3Builder {
     if constexpr (Concurrent) owner(t).store(static_cast<std::uint8_t>(tag_ | m << 6), std::memory_order_relaxed);
     else dt.cell_marks_[t >> 5] |= std::uint64_t{m} << (2 * (t & 31));
   }
+  // No cell is marked between insertions, and the marks are not read after the cavity
+  // search: clearing the mark of one of its cells may clear the whole word.
   template <bool Concurrent = false>
   void clear_mark(std::uint32_t t) {
     if constexpr (Concurrent) owner(t).store(tag_, std::memory_order_relaxed);
-    else dt.cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31)));
+    else dt.cell_marks_[t >> 5] = 0;
   }
   // Duplicates, bulk: (rank, rank of the vertex it was merged onto), in the order found;
   // vertex_of_input is made from them at the end (not held during the build: memory).
@@ -192,22 +203,11 @@ struct Delaunay3Builder {
   std::vector<std::uint32_t> cavity_;
   struct BoundaryFacet {
     std::uint32_t cell, facet, outside;  // facet of a cavity cell, and the cell beyond
+    std::uint32_t made;                  // the new cell on it
   };
   std::vector<BoundaryFacet> boundary_;
   std::vector<std::uint32_t> stack_;
   std::vector<std::uint32_t> rejected_;  // cells tested and found not in conflict
-  // The cavity's boundary edges, to link the new cells around them: an open-addressing
-  // table keyed by the edge's two vertices, valid for the insertion whose stamp it holds.
-  // Each edge is met twice; the slot collects both half-facets (count as an index, so that
-  // the first and second meeting take no branch), then one pass links them.
-  struct EdgeSlot {
-    std::uint64_t key;
-    std::uint32_t half_facet[2];
-    std::uint32_t stamp, count;
-  };
-  std::vector<EdgeSlot> edges_;
-  std::vector<std::uint32_t> touched_;  // the slots used by this insertion
-  std::uint32_t stamp_ = 0;
   // Cells in use; the arrays grow in chunks (the insertion loop would otherwise resize
   // them cell by cell) and are trimmed to this when the builder is done.
   std::size_t used_cells_ = 0;

@@ -1,7 +1,5 @@
 // Bowyer-Watson insertion with a visibility walk; see builder.hpp.
 #include <algorithm>
-#include <array>
-#include <bit>
 #include <cassert>
 #include <cmath>
 #include <numeric>
@@ -20,23 +18,6 @@ bool same_point(const double* a, const double* b) {
 
 // Cells pack their index in 30 bits of an adjacency entry.
 constexpr std::size_t kMaxCells = std::size_t{1} << 30;
-
-// kOthers[f][q] for the three positions j != f: {j, and the two positions other than f, j}.
-constexpr auto kOthers = [] {
-  std::array<std::array<std::array<std::uint8_t, 3>, 3>, 4> table{};
-  for (std::uint8_t f = 0; f < 4; ++f) {
-    std::uint8_t q = 0;
-    for (std::uint8_t j = 0; j < 4; ++j) {
-      if (j == f) continue;
-      std::uint8_t m = 1;
-      table[f][q][0] = j;
-      for (std::uint8_t r = 0; r < 4; ++r)
-        if (r != f && r != j) table[f][q][m++] = r;
-      ++q;
-    }
-  }
-  return table;
-}();
 
 }  // namespace
 
@@ -57,6 +38,10 @@ bool Delaunay3Builder::infinite_conflict(std::uint32_t t, const double* p) const
 }
 
 std::uint32_t Delaunay3Builder::locate(const double* p, std::uint32_t t) {
+  if (dt.dimension_ == 3)  // no cell has the apex
+    return visibility_walk3(
+        dt.tet_.data(), dt.adj_.data(), [q = coords_](std::uint32_t v) { return q + 3 * std::size_t{v}; }, p, t,
+        walk_random_);
   return visibility_walk3(
       dt.tet_.data(), dt.adj_.data(), [this](std::uint32_t v) { return point(v); }, p, t,
       walk_random_);
@@ -203,7 +188,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
         set_mark<Concurrent>(n, kRejected);
         rejected.push_back(n);
       }
-      boundary_.push_back({t, i, h});
+      boundary_.push_back({t, i, h, 0});
     }
   }
   for (const std::uint32_t t : rejected) clear_mark<Concurrent>(t);
@@ -232,28 +217,10 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     }
   }
 
-  // The boundary is a triangulated sphere around p: each of its edges is in two boundary
-  // triangles, and the new cells on those meet across the facet spanned by the edge and p.
-  // 3k/2 edges in a table of at least 1024 and 4k slots: sparse (few probes), in the L1
-  // cache for typical cavities; slots of earlier insertions are told by their stamp.
-  std::size_t capacity = std::max<std::size_t>(edges_.size(), 1024);
-  while (capacity < 4 * k) capacity *= 2;
-  if (edges_.size() < capacity) {
-    edges_.assign(capacity, EdgeSlot{0, {0, 0}, 0, 0});
-    stamp_ = 0;
-  }
-  if (++stamp_ == 0) {
-    for (EdgeSlot& e : edges_) e.stamp = 0;
-    stamp_ = 1;
-  }
-  const std::size_t mask = capacity - 1;
-  const int shift = 64 - std::countr_zero(capacity);
-  touched_.resize(3 * k);
-  std::size_t touched = 0;
+  // The new cells, one per boundary facet, joined to the cells beyond it. They take slots
+  // freed by earlier insertions: the cavity's own cells are read below, and freed after.
   std::uint32_t last = kNone;
-  // The new cells take slots freed by earlier insertions: the cavity's own cells are read
-  // here, and freed after.
-  for (const BoundaryFacet& b : boundary_) {
+  for (BoundaryFacet& b : boundary_) {
     std::uint32_t t;
     if constexpr (Concurrent) {
       t = own_free_.back();
@@ -266,30 +233,46 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     std::copy(cell(b.cell), cell(b.cell) + 4, c);
     c[b.facet] = v;
     finite_delta_ += infinite_index(c) < 0;
+    std::fill_n(&dt.adj_[4 * std::size_t{t}], 4, kNone);
     link(t << 2 | b.facet, b.outside);
-    for (int q = 0; q < 3; ++q) {
-      // Facet j of the new cell holds p and the edge of the two vertices other than j.
-      const std::uint32_t j = kOthers[b.facet][q][0];
-      const std::uint32_t e0 = c[kOthers[b.facet][q][1]];
-      const std::uint32_t e1 = c[kOthers[b.facet][q][2]];
-      const std::uint64_t key = e0 < e1 ? (std::uint64_t{e0} << 32 | e1) : (std::uint64_t{e1} << 32 | e0);
-      std::size_t s = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> shift);
-      while (edges_[s].stamp == stamp_ && edges_[s].key != key) s = (s + 1) & mask;
-      EdgeSlot& slot = edges_[s];
-      const std::uint32_t count = slot.stamp == stamp_ ? slot.count : 0;
-      slot.key = key;
-      slot.stamp = stamp_;
-      slot.half_facet[count & 1] = t << 2 | j;
-      slot.count = count + 1;
-      touched_[touched] = static_cast<std::uint32_t>(s);
-      touched += count == 0;
-    }
+    b.made = t;
     last = t;
   }
-  for (std::size_t e = 0; e < touched; ++e) {
-    const EdgeSlot& slot = edges_[touched_[e]];
-    assert(slot.count == 2);
-    link(slot.half_facet[0], slot.half_facet[1]);
+  // The boundary is a triangulated sphere around p: each of its edges is in two boundary
+  // triangles, and the new cells on those meet across the facet spanned by the edge and p.
+  // The other one is found by turning around the edge through the old cavity cells (as
+  // CGAL and Geogram do): the first facet of that fan which leaves the cavity is the other
+  // boundary triangle, and the cell beyond it already points at its new cell.
+  adj = dt.adj_.data();
+  const std::uint32_t* tet = dt.tet_.data();
+  for (const BoundaryFacet& b : boundary_) {
+    const std::uint32_t t = b.made;
+    for (std::uint32_t q = 1; q < 4; ++q) {
+      // Facet j of the new cell holds p and the edge of the two vertices other than j.
+      const std::uint32_t j = (b.facet + q) & 3;
+      if (adj[4 * std::size_t{t} + j] != kNone) continue;  // linked from the other side
+      // In cell `cur` around the edge: x, the facet to cross next; y, the position of its
+      // vertex off the edge that stays on the facet crossed.
+      std::uint32_t cur = b.cell, x = j, y = b.facet;
+      for (;;) {
+        const std::uint32_t h = adj[4 * std::size_t{cur} + x];
+        const std::uint32_t n = h >> 2;
+        const std::uint32_t back = adj[h];
+        if (back >> 2 != cur) {
+          // The cell beyond no longer points back: it is outside the cavity, and (cur, x)
+          // is the other boundary triangle, whose new cell has p at x and meets t across
+          // the facet opposite y.
+          link(t << 2 | j, (back & ~3u) | y);
+          break;
+        }
+        const std::uint32_t w = tet[4 * std::size_t{cur} + y];
+        const std::uint32_t* cn = tet + 4 * std::size_t{n};
+        y = h & 3;
+        // The position of w in n, computed without a branch (it varies unpredictably).
+        x = (cn[1] == w) + 2 * (cn[2] == w) + 3 * (cn[3] == w);
+        cur = n;
+      }
+    }
   }
   // The cavity's cells are free (marked for the exports and for stale hints).
   for (const std::uint32_t t : cavity_) {
