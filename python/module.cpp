@@ -1047,7 +1047,9 @@ public:
   // vertices (counter-clockwise from outside) with the id across it in face_neighbors
   // (negative: a wall, as Voronoi3 numbers them); neighbors: the sites across faces, walls
   // left out, ascending. Offsets are int64 (10^8 cells have more than 2^31 vertices).
-  py::dict voronoi_cells(const Points& box, unsigned threads) {
+  // Without geometry: volumes, centroids, face neighbours and neighbours only (no
+  // "vertices", "vertex_offsets", "loops", "loop_offsets").
+  py::dict voronoi_cells(const Points& box, unsigned threads, bool geometry) {
     if (box.ndim() != 1 || box.shape(0) != 6)
       throw py::value_error("clip must be a box (xmin, ymin, zmin, xmax, ymax, zmax), got shape " + shape_text(box));
     const double* b = box.data();
@@ -1059,6 +1061,7 @@ public:
     locked([&] {
       Voronoi3Options options;
       options.threads = threads;
+      options.geometry = geometry;
       const Voronoi3 cells(dt_, region, options);
       const std::size_t n = cells.size();
       volumes.assign(cells.volumes().begin(), cells.volumes().end());
@@ -1070,9 +1073,10 @@ public:
       neighbor_offsets.assign(1, 0);
       std::size_t total_vertices = 0, total_faces = 0, total_loop = 0;
       for (std::size_t i = 0; i < n; ++i) {
+        total_faces += cells.neighbors(i).size();
+        if (!geometry) continue;
         const Cell3 c = cells.cell(i);
         total_vertices += c.vertices.size();
-        total_faces += c.face_count();
         total_loop += c.loop.size();
       }
       vertices.reserve(total_vertices);
@@ -1080,18 +1084,21 @@ public:
       loops.reserve(total_loop);
       std::vector<std::int32_t> across;
       for (std::size_t i = 0; i < n; ++i) {
-        const Cell3 c = cells.cell(i);
-        vertices.insert(vertices.end(), c.vertices.begin(), c.vertices.end());
-        vertex_offsets.push_back(static_cast<std::int64_t>(vertices.size() / 3));
-        for (std::size_t f = 0; f < c.face_count(); ++f) {
-          const auto loop = c.face(f);
-          loops.insert(loops.end(), loop.begin(), loop.end());
-          loop_offsets.push_back(static_cast<std::int64_t>(loops.size()));
+        const auto face_neighbor = cells.neighbors(i);
+        if (geometry) {
+          const Cell3 c = cells.cell(i);
+          vertices.insert(vertices.end(), c.vertices.begin(), c.vertices.end());
+          vertex_offsets.push_back(static_cast<std::int64_t>(vertices.size() / 3));
+          for (std::size_t f = 0; f < c.face_count(); ++f) {
+            const auto loop = c.face(f);
+            loops.insert(loops.end(), loop.begin(), loop.end());
+            loop_offsets.push_back(static_cast<std::int64_t>(loops.size()));
+          }
         }
-        face_neighbors.insert(face_neighbors.end(), c.neighbors.begin(), c.neighbors.end());
+        face_neighbors.insert(face_neighbors.end(), face_neighbor.begin(), face_neighbor.end());
         face_offsets.push_back(static_cast<std::int64_t>(face_neighbors.size()));
         across.clear();
-        for (const std::int32_t j : c.neighbors)
+        for (const std::int32_t j : face_neighbor)
           if (j >= 0) across.push_back(j);
         std::sort(across.begin(), across.end());
         // A neighbour across two faces (only where rounding split one) counts once.
@@ -1104,15 +1111,18 @@ public:
     });
     const auto n = ssize(volumes.size());
     py::dict out;
-    out["vertices"] = adopt(std::move(vertices), {ssize(vertices.size() / 3), 3});
-    out["vertex_offsets"] = adopt(std::move(vertex_offsets), {n + 1});
+    if (geometry) {
+      const auto faces = ssize(face_neighbors.size());
+      out["vertices"] = adopt(std::move(vertices), {ssize(vertices.size() / 3), 3});
+      out["vertex_offsets"] = adopt(std::move(vertex_offsets), {n + 1});
+      out["loop_offsets"] = adopt(std::move(loop_offsets), {faces + 1});
+      out["loops"] = adopt(std::move(loops), {ssize(loops.size())});
+    }
     out["volumes"] = adopt(std::move(volumes), {n});
     out["centroids"] = adopt(std::move(centroids), {n, 3});
     const auto faces = ssize(face_neighbors.size());
     out["face_offsets"] = adopt(std::move(face_offsets), {n + 1});
     out["face_neighbors"] = adopt(std::move(face_neighbors), {faces});
-    out["loop_offsets"] = adopt(std::move(loop_offsets), {faces + 1});
-    out["loops"] = adopt(std::move(loops), {ssize(loops.size())});
     out["neighbor_offsets"] = adopt(std::move(neighbor_offsets), {n + 1});
     out["neighbors"] = adopt(std::move(neighbors), {ssize(neighbors.size())});
     out["representative"] = adopt(std::move(representative), {n});
@@ -1378,5 +1388,6 @@ PYBIND11_MODULE(_tessera, m) {
       .def("plane_axis", &Triangulation3::plane_axis)
       .def("npoints", &Triangulation3::npoints)
       .def("vertex_count", &Triangulation3::vertex_count)
-      .def("voronoi_cells", &Triangulation3::voronoi_cells, py::arg("clip"), py::arg("threads") = 0);
+      .def("voronoi_cells", &Triangulation3::voronoi_cells, py::arg("clip"), py::arg("threads") = 0,
+           py::arg("geometry") = true);
 }

@@ -315,8 +315,13 @@ class Voronoi:
     threads : None or int
         3D: threads of the Delaunay build and of the cells (None or 0: one per core; the
         result is identical for every count). 2D: accepted and ignored (sequential).
+    geometry : bool
+        3D: False computes only ``volumes``, ``centroids``, ``neighbors_of`` and the faces'
+        neighbours (``faces_of(i)[1]``), which is faster; the cells' vertices and faces then
+        raise ValueError. 2D: must stay True.
 
-    3D (the cells clipped to the box, always computed): ``cells`` (per input point its
+    3D (the cells clipped to the box, always computed; their vertices and faces unless
+    geometry=False): ``cells`` (per input point its
     vertices, (m, 3)), ``cell_vertices``/``cell_offsets``, ``volumes``, ``centroids``,
     ``neighbors_of(i)``, ``faces_of(i)``, and scipy-like ``vertices``, ``regions``,
     ``point_region`` made from the clipped cells: ``vertices`` are the cells' vertices, each
@@ -342,7 +347,7 @@ class Voronoi:
     """
 
     def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
-                 *, clip=None, threads=None):
+                 *, clip=None, threads=None, geometry=True):
         _check_furthest_site(furthest_site, "Voronoi")
         points = _as_array(points, "points", 2)
         self.delaunay = _DelaunayView(_triangulation(points, "Voronoi", threads=threads), points.shape[1])
@@ -354,7 +359,9 @@ class Voronoi:
         self._cache = {}
         if self.ndim == 3:
             self.clip = _default_box3(points) if clip is None else _as_array(clip, "clip")
-            self._cells = self._core.voronoi_cells(self.clip, _threads(threads))
+            self._cells = self._core.voronoi_cells(self.clip, _threads(threads), bool(geometry))
+        elif not geometry:
+            raise ValueError("tessera.Voronoi: geometry=False is for 3D points")
         elif clip is not None:
             self.clip = _as_array(clip, "clip")
             self._cells = self._core.clip(self.clip)
@@ -431,6 +438,8 @@ class Voronoi:
     def _clipped(self, name):
         if self._cells is None:
             raise ValueError("cells are computed by Voronoi(points, clip=box_or_polygon)")
+        if name not in self._cells:
+            raise ValueError(f"the cells' {name.replace('_', ' ')} were not computed (Voronoi(..., geometry=False))")
         return self._cells[name]
 
     @property
@@ -472,15 +481,18 @@ class Voronoi:
         """3D: the faces of cell i as (loops, neighbors): loops[k] indexes the rows of
         cells[i], counter-clockwise seen from outside; neighbors[k] the point across face k,
         or a negative wall id (-1 x = xmin, -2 x = xmax, -3 y = ymin, -4 y = ymax, -5 z = zmin,
-        -6 z = zmax)."""
+        -6 z = zmax). With geometry=False: (None, neighbors)."""
         if self.ndim != 3:
             raise ValueError("faces_of is 3D; 2D cells are the polygons of cells")
         i = self._point(i)
         fo = self._clipped("face_offsets")
+        b, e = int(fo[i]), int(fo[i + 1])
+        neighbors = self._clipped("face_neighbors")[b:e]
+        if "loops" not in self._cells:
+            return (None, neighbors)  # geometry=False: the neighbours alone
         lo = self._clipped("loop_offsets")
         loops = self._clipped("loops")
-        b, e = int(fo[i]), int(fo[i + 1])
-        return ([loops[lo[f]:lo[f + 1]] for f in range(b, e)], self._clipped("face_neighbors")[b:e])
+        return ([loops[lo[f]:lo[f + 1]] for f in range(b, e)], neighbors)
 
     @property
     def centroids(self):

@@ -147,3 +147,24 @@ def test_threads_give_identical_cells():
     flat = np.random.default_rng(38).random((300, 2))
     assert np.array_equal(tessera.Voronoi(flat, clip=(0, 0, 1, 1), threads=2).areas,
                           tessera.Voronoi(flat, clip=(0, 0, 1, 1)).areas)
+
+
+def test_without_geometry_the_same_volumes_and_neighbours():
+    """geometry=False: the volumes, centroids and neighbours alone."""
+    p = np.random.default_rng(44).random((3000, 3))
+    full = tessera.Voronoi(p, clip=(0, 0, 0, 1, 1, 1))
+    lean = tessera.Voronoi(p, clip=(0, 0, 0, 1, 1, 1), geometry=False)
+    # Without geometry the cells are assembled from circumcentres instead of cut: the same up
+    # to rounding.
+    assert np.allclose(full.volumes, lean.volumes, rtol=1e-9, atol=0)
+    assert np.allclose(full.centroids, lean.centroids, rtol=0, atol=1e-12)
+    for i in (0, 17, 2999):
+        assert np.array_equal(full.neighbors_of(i), lean.neighbors_of(i))
+        assert lean.faces_of(i)[0] is None
+        assert np.array_equal(np.sort(full.faces_of(i)[1]), np.sort(lean.faces_of(i)[1]))  # faces in another order
+    with pytest.raises(ValueError, match="geometry=False"):
+        lean.cells
+    with pytest.raises(ValueError, match="geometry=False"):
+        lean.regions
+    with pytest.raises(ValueError, match="geometry=False is for 3D"):
+        tessera.Voronoi(p[:, :2], geometry=False)
