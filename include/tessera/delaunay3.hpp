@@ -153,6 +153,9 @@ public:
 
 private:
   friend struct Delaunay3Builder;
+  // Inserts the vertices `ids` (their coordinates in points_) in that order (dimension 2
+  // or 3, no change of dimension).
+  void insert_vertices(std::span<const std::uint32_t> ids);
   // Rebuilds everything from the points not removed, keeping their ids (a change of
   // dimension).
   void rebuild();

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "builder.hpp"
+#include "../kernel/dynamic_inputs.hpp"
 #include "tessera/error.hpp"
 #include "tessera/range.hpp"
 #include "tessera/spatial_sort.hpp"
@@ -59,25 +60,8 @@ void Delaunay2::rebuild_from_live_points() {
   index_vertex_cells();
 }
 
-// Appends points after checking them together with the coordinates so far.
-static void check_new_points(std::span<const double> xy, double smallest, double largest) {
-  std::vector<double> probe(xy.begin(), xy.end());
-  if (smallest != 0.0) probe.push_back(smallest);
-  if (largest != 0.0) probe.push_back(largest);
-  if (auto issue = find_range_issue(probe, 2)) {
-    if (issue->index < xy.size())
-      throw InputError(issue->message + " (new point " + std::to_string(issue->index / 2) + ")");
-    throw InputError(issue->message + " (new points against the existing ones)");
-  }
-}
-
 void Delaunay2::track_magnitudes(std::span<const double> xy) {
-  for (const double x : xy) {
-    const double m = std::abs(x);
-    if (m == 0.0) continue;
-    if (smallest_magnitude_ == 0.0 || m < smallest_magnitude_) smallest_magnitude_ = m;
-    largest_magnitude_ = std::max(largest_magnitude_, m);
-  }
+  detail::track_magnitudes(xy, smallest_magnitude_, largest_magnitude_);
 }
 
 std::uint32_t Delaunay2::insert(double x, double y) {
@@ -89,7 +73,7 @@ std::uint32_t Delaunay2::insert(std::span<const double> xy) {
   if (xy.size() % 2 != 0)
     throw InputError("2D points need an even number of coordinates, got " + std::to_string(xy.size()));
   if (input_size() + xy.size() / 2 > kMaxPoints) throw InputError("too many points");
-  check_new_points(xy, smallest_magnitude_, largest_magnitude_);
+  detail::check_new_points(xy, 2, smallest_magnitude_, largest_magnitude_);
   track_magnitudes(xy);
   const auto first = static_cast<std::uint32_t>(input_size());
   const std::size_t count = xy.size() / 2;
@@ -118,22 +102,7 @@ std::uint32_t Delaunay2::insert(std::span<const double> xy) {
 }
 
 void Delaunay2::remove(std::uint32_t id) {
-  if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to remove");
-  const std::uint32_t v = vertex_of_input_[id];
-  if (v == kNone) throw InputError("point " + std::to_string(id) + " is already removed");
-  // The vertex and every input merged onto it go. A scan only when duplicates exist.
-  std::size_t gone = 1;
-  if (live_inputs_ > vertex_count_) {
-    gone = 0;
-    for (auto& r : vertex_of_input_)
-      if (r == v) {
-        r = kNone;
-        ++gone;
-      }
-  } else {
-    vertex_of_input_[v] = kNone;
-  }
-  live_inputs_ -= gone;
+  const std::uint32_t v = detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_);
   --vertex_count_;
   if (dimension_ < 2 || vertex_count_ < 3) {
     rebuild_from_live_points();
@@ -344,17 +313,11 @@ void Delaunay2::move(std::uint32_t id, double x, double y) {
   if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to move");
   if (vertex_of_input_[id] == kNone) throw InputError("point " + std::to_string(id) + " is removed");
   const double xy[2] = {x, y};
-  check_new_points(xy, smallest_magnitude_, largest_magnitude_);
+  detail::check_new_points(xy, 2, smallest_magnitude_, largest_magnitude_);
   track_magnitudes(xy);
   const std::uint32_t v = vertex_of_input_[id];
   // Take the point out alone: other inputs merged onto its vertex stay where they are.
-  std::uint32_t heir = kNone;
-  if (live_inputs_ > vertex_count_)
-    for (std::uint32_t k = 0; k < input_size(); ++k)
-      if (k != id && vertex_of_input_[k] == v) {
-        heir = k;
-        break;
-      }
+  const std::uint32_t heir = detail::heir_of(vertex_of_input_, id, v, live_inputs_, vertex_count_);
   if (v != id) {
     vertex_of_input_[id] = kNone;  // a merged duplicate: its vertex stays
     --live_inputs_;

@@ -23,6 +23,8 @@
 #include <thread>
 
 #include "builder.hpp"
+#include "points3.hpp"
+#include "../kernel/dynamic_inputs.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/range.hpp"
@@ -31,25 +33,14 @@
 namespace tessera {
 namespace {
 
+using detail::collinear;
+using detail::orient_projected;
+using detail::same_point;
+
 constexpr std::uint32_t kInf = Delaunay3::kInfinite;
 
-bool same_point(const double* a, const double* b) {
-  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-}
 
-// The orientation of a, b, c projected onto the coordinate plane normal to `axis`, its
-// other two axes in cyclic order (so that orient3d with a point below, along `axis`, has
-// the same sign).
-int orient_projected(const double* a, const double* b, const double* c, int axis) {
-  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-  const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
-  return orient2d(pa, pb, pc);
-}
 
-bool collinear(const double* a, const double* b, const double* c) {
-  return orient_projected(a, b, c, 0) == 0 && orient_projected(a, b, c, 1) == 0 &&
-         orient_projected(a, b, c, 2) == 0;
-}
 
 bool is_finite_cell(const std::uint32_t* c) {
   return c[0] < Delaunay3::kFree && c[1] < Delaunay3::kFree && c[2] < Delaunay3::kFree &&
@@ -59,12 +50,7 @@ bool is_finite_cell(const std::uint32_t* c) {
 }  // namespace
 
 void Delaunay3::track_magnitudes(std::span<const double> xyz) {
-  for (const double x : xyz) {
-    const double m = std::abs(x);
-    if (m == 0.0) continue;
-    if (smallest_magnitude_ == 0.0 || m < smallest_magnitude_) smallest_magnitude_ = m;
-    largest_magnitude_ = std::max(largest_magnitude_, m);
-  }
+  detail::track_magnitudes(xyz, smallest_magnitude_, largest_magnitude_);
 }
 
 Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& options) {
@@ -269,16 +255,7 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
     throw InputError("3D points need a multiple of 3 coordinates, got " +
                      std::to_string(xyz.size()));
   if (input_size() + xyz.size() / 3 > kMaxPoints) throw InputError("too many points");
-  {
-    std::vector<double> probe(xyz.begin(), xyz.end());
-    if (smallest_magnitude_ != 0.0) probe.push_back(smallest_magnitude_);
-    if (largest_magnitude_ != 0.0) probe.push_back(largest_magnitude_);
-    if (auto issue = find_range_issue(probe, 3)) {
-      if (issue->index < xyz.size())
-        throw InputError(issue->message + " (new point " + std::to_string(issue->index / 3) + ")");
-      throw InputError(issue->message + " (new points against the existing ones)");
-    }
-  }
+  detail::check_new_points(xyz, 3, smallest_magnitude_, largest_magnitude_);
   const auto first = static_cast<std::uint32_t>(input_size());
   const std::size_t count = xyz.size() / 3;
   if (count == 0) return first;
@@ -303,6 +280,17 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
     rebuild();
     return first;
   }
+  if (count == 1) {
+    insert_vertices(std::span<const std::uint32_t>(&first, 1));
+  } else {
+    std::vector<std::uint32_t> ids = brio_order_3d(xyz);
+    for (std::uint32_t& k : ids) k += first;
+    insert_vertices(ids);
+  }
+  return first;
+}
+
+void Delaunay3::insert_vertices(std::span<const std::uint32_t> ids) {
   cell_marks_.resize((tet_.size() / 4 + 31) / 32, 0);
   Delaunay3Builder builder(*this);
   std::uint32_t hint = walk_start_;
@@ -311,20 +299,14 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
     while (tet_[4 * std::size_t{hint}] == kFree) ++hint;
   }
   if (!vertex_cell_.empty()) vertex_cell_.resize(input_size(), kNone);
-  auto insert_one = [&](std::uint32_t v) {
+  for (const std::uint32_t v : ids) {
     hint = builder.insert(v, hint);
     if (!vertex_cell_.empty()) vertex_cell_[v] = hint;  // (unless v was merged: checked on use)
-  };
-  if (count == 1) {
-    insert_one(first);
-  } else {
-    for (const std::uint32_t k : brio_order_3d(xyz)) insert_one(first + k);
   }
   walk_start_ = hint;
   finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_cells_) + builder.finite_delta_);
-  vertex_count_ += count - builder.merged_;
+  vertex_count_ += ids.size() - builder.merged_;
   // (Slots freed by the insertion are marked kFree by it, for the exports.)
-  return first;
 }
 
 }  // namespace tessera

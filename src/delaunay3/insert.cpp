@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "builder.hpp"
+#include "points3.hpp"
 #include "kernel/huge_pages.hpp"
 #include "tessera/error.hpp"
 #include "tessera/spatial_sort.hpp"
@@ -12,9 +13,8 @@
 namespace tessera {
 namespace {
 
-bool same_point(const double* a, const double* b) {
-  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-}
+using detail::same_point;
+
 
 // Cells pack their index in 30 bits of an adjacency entry.
 constexpr std::size_t kMaxCells = std::size_t{1} << 30;

@@ -5,18 +5,18 @@
 #include <unordered_set>
 
 #include "builder.hpp"
+#include "points3.hpp"
 #include "tessera/error.hpp"
 #include "tessera/range.hpp"
 
 namespace tessera {
 namespace {
 
+using detail::same_point;
+
 constexpr std::uint32_t kInf = Delaunay3::kInfinite;
 constexpr std::uint32_t kApex = Delaunay3::kApex;
 
-bool same_point(const double* a, const double* b) {
-  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-}
 
 bool real_vertex(std::uint32_t v) { return v < Delaunay3::kApex; }
 

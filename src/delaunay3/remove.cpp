@@ -18,9 +18,11 @@
 #include <cassert>
 #include <tuple>
 
-#include "builder.hpp"
+#include "../kernel/dynamic_inputs.hpp"
+#include "points3.hpp"
+#include "tessera/delaunay3.hpp"
 #include "tessera/error.hpp"
-#include "tessera/range.hpp"
+#include "tessera/predicates.hpp"
 
 namespace tessera {
 namespace {
@@ -48,35 +50,11 @@ OrientedFacet oriented_facet(const std::uint32_t* c, std::uint32_t i, std::uint3
   return {a, b, d, cell, i};
 }
 
-bool collinear3(const double* a, const double* b, const double* c) {
-  // Zero cross product, exactly: the three projections onto the coordinate planes.
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-    const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
-    if (orient2d(pa, pb, pc) != 0) return false;
-  }
-  return true;
-}
 
 }  // namespace
 
 void Delaunay3::remove(std::uint32_t id) {
-  if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to remove");
-  const std::uint32_t v = vertex_of_input_[id];
-  if (v == kNone) throw InputError("point " + std::to_string(id) + " is already removed");
-  // The vertex and every input merged onto it go. A scan only when duplicates exist.
-  std::size_t gone = 1;
-  if (live_inputs_ > vertex_count_) {
-    gone = 0;
-    for (auto& r : vertex_of_input_)
-      if (r == v) {
-        r = kNone;
-        ++gone;
-      }
-  } else {
-    vertex_of_input_[v] = kNone;
-  }
-  live_inputs_ -= gone;
+  const std::uint32_t v = detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_);
   --vertex_count_;
   if (dimension_ < 2) {
     // Along the line: the chain loses the vertex, its order stays.
@@ -139,7 +117,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   bool flat = link.size() < 4;
   if (!flat) {
     std::size_t k = 2;
-    while (k < link.size() && collinear3(point(link[0]), point(link[1]), point(link[k]))) ++k;
+    while (k < link.size() && detail::collinear(point(link[0]), point(link[1]), point(link[k]))) ++k;
     const std::uint32_t c = k < link.size() ? link[k] : kNone;
     flat = true;
     for (std::size_t j = 2; j < link.size() && flat && c != kNone; ++j)
@@ -324,22 +302,12 @@ void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
   if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to move");
   if (vertex_of_input_[id] == kNone) throw InputError("point " + std::to_string(id) + " is removed");
   const double xyz[3] = {x, y, z};
-  {
-    double probe[5] = {x, y, z};
-    std::size_t count = 3;
-    if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
-    if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
-    if (auto issue = find_range_issue(std::span<const double>(probe, count), 3))
-      throw InputError("moving point " + std::to_string(id) + ": " + issue->message);
-  }
+  detail::check_new_points(xyz, 3, smallest_magnitude_, largest_magnitude_);
   track_magnitudes(xyz);
   // Take the point out alone: other inputs merged onto its vertex stay, under the
   // smallest of their ids.
   const std::uint32_t v = vertex_of_input_[id];
-  std::uint32_t heir = kNone;
-  if (live_inputs_ > vertex_count_)
-    for (std::uint32_t k = 0; k < input_size() && heir == kNone; ++k)
-      if (k != id && vertex_of_input_[k] == v) heir = k;
+  const std::uint32_t heir = detail::heir_of(vertex_of_input_, id, v, live_inputs_, vertex_count_);
   if (v != id) {
     vertex_of_input_[id] = kNone;
     --live_inputs_;
@@ -378,17 +346,7 @@ void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
     else vertex_of_input_[id] = w;
     return;
   }
-  cell_marks_.resize((tet_.size() / 4 + 31) / 32, 0);
-  Delaunay3Builder builder(*this);
-  std::uint32_t hint = walk_start_;
-  if (hint >= tet_.size() / 4 || tet_[4 * std::size_t{hint}] == kFree) {
-    hint = 0;
-    while (tet_[4 * std::size_t{hint}] == kFree) ++hint;
-  }
-  walk_start_ = builder.insert(id, hint);
-  if (!vertex_cell_.empty()) vertex_cell_[id] = walk_start_;
-  finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_cells_) + builder.finite_delta_);
-  vertex_count_ += 1 - builder.merged_;
+  insert_vertices(std::span<const std::uint32_t>(&id, 1));
 }
 
 }  // namespace tessera

@@ -5,17 +5,18 @@
 
 #include "tessera/delaunay3.hpp"
 #include "tessera/predicates.hpp"
+#include "points3.hpp"
 
 namespace tessera {
 namespace {
+
+using detail::collinear;
+using detail::same_point;
 
 constexpr std::uint32_t kInf = Delaunay3::kInfinite;
 constexpr std::uint32_t kApex = Delaunay3::kApex;
 constexpr std::uint32_t kFree = Delaunay3::kFree;
 
-bool same_point(const double* a, const double* b) {
-  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-}
 
 // p strictly inside the segment ab, for p on the line of ab (a != b).
 bool strictly_between(const double* a, const double* b, const double* p) {
@@ -26,14 +27,6 @@ bool strictly_between(const double* a, const double* b, const double* p) {
 // Edge (i, j), i < j, of a cell: one bit each.
 constexpr std::uint8_t kEdgeIndex[4][4] = {{0, 0, 1, 2}, {0, 0, 3, 4}, {0, 0, 0, 5}, {0, 0, 0, 0}};
 
-bool collinear(const double* a, const double* b, const double* c) {
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-    const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
-    if (orient2d(pa, pb, pc) != 0) return false;
-  }
-  return true;
-}
 
 }  // namespace
 

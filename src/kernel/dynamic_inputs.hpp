@@ -1,0 +1,75 @@
+// Bookkeeping shared by the dynamic triangulations (Delaunay2, Delaunay3): the range check of
+// new points against the existing ones, and which input ids a removal or a move takes out.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tessera/delaunay2.hpp"  // kNone
+#include "tessera/error.hpp"
+#include "tessera/range.hpp"
+
+namespace tessera::detail {
+
+// Throws InputError if the new coordinates (dim per point) leave the kernel's range together
+// with the smallest and largest nonzero magnitudes so far.
+inline void check_new_points(std::span<const double> coords, int dim, double smallest, double largest) {
+  std::vector<double> probe(coords.begin(), coords.end());
+  if (smallest != 0.0) probe.push_back(smallest);
+  if (largest != 0.0) probe.push_back(largest);
+  if (auto issue = find_range_issue(probe, dim)) {
+    if (issue->index < coords.size())
+      throw InputError(issue->message + " (new point " + std::to_string(issue->index / static_cast<std::size_t>(dim)) + ")");
+    throw InputError(issue->message + " (new points against the existing ones)");
+  }
+}
+
+// Widens [smallest, largest] (nonzero magnitudes; 0: none yet) to the new coordinates.
+inline void track_magnitudes(std::span<const double> coords, double& smallest, double& largest) {
+  for (const double x : coords) {
+    const double m = std::abs(x);
+    if (m == 0.0) continue;
+    if (smallest == 0.0 || m < smallest) smallest = m;
+    largest = std::max(largest, m);
+  }
+}
+
+// Removal of input `id`: its vertex and every input merged onto it become kNone (a scan only
+// when duplicates exist: live inputs outnumber the vertices). Returns the vertex; `live`
+// counts the inputs left. Throws InputError for an unknown or removed id.
+inline std::uint32_t remove_inputs_of(std::vector<std::uint32_t>& vertex_of_input, std::uint32_t id,
+                                      std::size_t& live, std::size_t vertex_count) {
+  if (id >= vertex_of_input.size()) throw InputError("no point " + std::to_string(id) + " to remove");
+  const std::uint32_t v = vertex_of_input[id];
+  if (v == kNone) throw InputError("point " + std::to_string(id) + " is already removed");
+  std::size_t gone = 1;
+  if (live > vertex_count) {
+    gone = 0;
+    for (auto& r : vertex_of_input)
+      if (r == v) {
+        r = kNone;
+        ++gone;
+      }
+  } else {
+    vertex_of_input[v] = kNone;
+  }
+  live -= gone;
+  return v;
+}
+
+// Another input than `id` merged onto vertex v, the smallest (kNone if none): the vertex's
+// representative once `id` moves away.
+inline std::uint32_t heir_of(std::span<const std::uint32_t> vertex_of_input, std::uint32_t id, std::uint32_t v,
+                             std::size_t live, std::size_t vertex_count) {
+  if (live > vertex_count)
+    for (std::uint32_t k = 0; k < vertex_of_input.size(); ++k)
+      if (k != id && vertex_of_input[k] == v) return k;
+  return kNone;
+}
+
+}  // namespace tessera::detail
