@@ -200,14 +200,38 @@ struct Delaunay3Builder {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> merged_onto_;
   std::ptrdiff_t finite_delta_ = 0;  // finite cells made minus destroyed
   std::size_t merged_ = 0;           // insertions that met an equal vertex
-  std::vector<std::uint32_t> cavity_;
+  // The cavity search appends to these without branching on the outcome of each test
+  // (the outcomes are unpredictable): every candidate entry is written, and the count
+  // advances by the outcome. Room is made before each step.
+  template <class T>
+  struct Scratch {
+    std::vector<T> items;
+    std::size_t size = 0;
+    void make_room(std::size_t k) {
+      if (size + k > items.size()) [[unlikely]]
+        items.resize(std::max(2 * items.size(), size + k + 64));
+    }
+    T* begin() { return items.data(); }
+    T* end() { return items.data() + size; }
+  };
+  Scratch<std::uint32_t> cavity_;
   struct BoundaryFacet {
     std::uint32_t cell, facet, outside;  // facet of a cavity cell, and the cell beyond
     std::uint32_t made;                  // the new cell on it
   };
-  std::vector<BoundaryFacet> boundary_;
-  std::vector<std::uint32_t> stack_;
-  std::vector<std::uint32_t> rejected_;  // cells tested and found not in conflict
+  Scratch<BoundaryFacet> boundary_;
+  Scratch<std::uint32_t> stack_;
+  Scratch<std::uint32_t> rejected_;  // cells tested and found not in conflict
+  // The new cells' facets through the new vertex, by the boundary edge they hold, directed
+  // as seen from outside the cell: the cell across holds it reversed (linking pass 2).
+  struct EdgeSlot {
+    std::uint64_t edge;
+    std::uint32_t facet;  // 4 * cell + facet
+    std::uint32_t stamp;  // the slot is in use in the insertion with this stamp
+  };
+  std::vector<EdgeSlot> edge_slots_;
+  std::uint32_t edge_stamp_ = 0;
+  void link_new_cells();
   // Cells in use; the arrays grow in chunks (the insertion loop would otherwise resize
   // them cell by cell) and are trimmed to this when the builder is done.
   std::size_t used_cells_ = 0;

@@ -1,5 +1,7 @@
 // Bowyer-Watson insertion with a visibility walk; see builder.hpp.
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <numeric>
@@ -18,6 +20,25 @@ using detail::same_point;
 
 // Cells pack their index in 30 bits of an adjacency entry.
 constexpr std::size_t kMaxCells = std::size_t{1} << 30;
+
+// A new cell has the new vertex at position f; its facet j != f holds it and an edge of the
+// cavity boundary. kBoundaryEdge[f][j] are the positions of that edge's two vertices in the
+// order that follows f in facet j's counter-clockwise order seen from outside the cell.
+struct EdgePositions {
+  std::uint8_t from, to;
+};
+constexpr auto kBoundaryEdge = [] {
+  std::array<std::array<EdgePositions, 4>, 4> table{};
+  for (int f = 0; f < 4; ++f)
+    for (int j = 0; j < 4; ++j) {
+      if (j == f) continue;
+      const std::uint8_t* facet = Delaunay3::kFacetVertex[j];
+      int k = 0;
+      while (facet[k] != f) ++k;
+      table[f][j] = {facet[(k + 1) % 3], facet[(k + 2) % 3]};
+    }
+  return table;
+}();
 
 }  // namespace
 
@@ -97,10 +118,6 @@ Delaunay3Builder::Delaunay3Builder(Delaunay3Builder& main, std::uint8_t tag)
     : dt(main.dt), tag_(tag), worker_(true), bulk_(main.bulk_), points_(main.points_), coords_(main.coords_) {
   std::copy(main.apex_, main.apex_ + 3, apex_);
   walk_random_ ^= std::uint64_t{tag} * 0x9e3779b97f4a7c15ull;
-  cavity_.reserve(256);
-  boundary_.reserve(512);
-  stack_.reserve(256);
-  rejected_.reserve(256);
   held_.reserve(512);
 }
 
@@ -111,6 +128,57 @@ void Delaunay3Builder::merge_duplicate(std::uint32_t v, std::uint32_t w) {
   // which of them is the vertex changes no predicate.
   if (bulk_) merged_onto_.push_back({v, w});
   else dt.vertex_of_input_[v] = w;
+}
+
+// The boundary is a triangulated sphere around p: each of its edges is in two boundary
+// triangles, and the new cells on those meet across the facet spanned by the edge and p,
+// which each of them sees with the edge in the opposite direction. So every such facet is
+// entered in a small hash table under its directed edge, then linked to the facet entered
+// under the reversed edge. (This takes fewer instructions and far fewer mispredicted
+// branches than turning around each edge through the old cavity, or than a table that
+// links an edge on its second visit.)
+void Delaunay3Builder::link_new_cells() {
+  const std::size_t entries = 3 * boundary_.size;
+  std::size_t slots = std::max<std::size_t>(edge_slots_.size(), 512);
+  while (slots < 4 * entries) slots *= 2;
+  if (slots != edge_slots_.size() || ++edge_stamp_ == 0) {
+    edge_slots_.assign(slots, EdgeSlot{0, 0, 0});
+    edge_stamp_ = 1;
+  }
+  const int shift = 64 - std::countr_zero(slots);
+  const std::size_t mask = slots - 1;
+  const std::uint32_t stamp = edge_stamp_;
+  EdgeSlot* table = edge_slots_.data();
+  auto slot_of = [shift](std::uint64_t edge) {
+    return static_cast<std::size_t>((edge * 0x9e3779b97f4a7c15ull) >> shift);
+  };
+  const std::uint32_t* tet = dt.tet_.data();
+  for (const BoundaryFacet& b : boundary_) {
+    const std::uint32_t* c = tet + 4 * std::size_t{b.made};
+    for (std::uint32_t q = 1; q < 4; ++q) {
+      const std::uint32_t j = (b.facet + q) & 3;
+      const EdgePositions e = kBoundaryEdge[b.facet][j];
+      const std::uint64_t edge = std::uint64_t{c[e.from]} << 32 | c[e.to];
+      std::size_t s = slot_of(edge);
+      while (table[s].stamp == stamp) s = (s + 1) & mask;
+      table[s] = {edge, b.made << 2 | j, stamp};
+    }
+  }
+  std::uint32_t* adj = dt.adj_.data();
+  for (const BoundaryFacet& b : boundary_) {
+    const std::uint32_t* c = tet + 4 * std::size_t{b.made};
+    for (std::uint32_t q = 1; q < 4; ++q) {
+      const std::uint32_t j = (b.facet + q) & 3;
+      const EdgePositions e = kBoundaryEdge[b.facet][j];
+      const std::uint64_t reversed = std::uint64_t{c[e.to]} << 32 | c[e.from];
+      std::size_t s = slot_of(reversed);
+      for (std::size_t probes = 0; table[s].edge != reversed || table[s].stamp != stamp; ++probes) {
+        if (probes == mask) throw Error("Delaunay3: the cavity boundary is not a closed surface");
+        s = (s + 1) & mask;
+      }
+      adj[4 * std::size_t{b.made} + j] = table[s].facet;
+    }
+  }
 }
 
 template <bool Concurrent>
@@ -149,19 +217,28 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   assert(in_conflict(t0, p));
 
   // Depth-first search of the conflict zone (connected: it is star-shaped from p). Cells
-  // found not in conflict are marked too, so that each is tested once.
+  // found not in conflict are marked too, so that each is tested once. For each cell taken
+  // from the stack, its unmarked neighbours are gathered first, then tested; the outcomes
+  // steer counts, not branches.
   std::uint32_t* adj = dt.adj_.data();
-  cavity_.clear();
-  boundary_.clear();
-  stack_.clear();
+  cavity_.size = boundary_.size = rejected_.size = 0;
+  stack_.make_room(1);
+  cavity_.make_room(1);
   set_mark<Concurrent>(t0, kInCavity);
-  cavity_.push_back(t0);
-  stack_.push_back(t0);
-  std::vector<std::uint32_t>& rejected = rejected_;
-  rejected.clear();
-  while (!stack_.empty()) {
-    const std::uint32_t t = stack_.back();
-    stack_.pop_back();
+  cavity_.items[0] = stack_.items[0] = t0;
+  cavity_.size = stack_.size = 1;
+  while (stack_.size != 0) {
+    const std::uint32_t t = stack_.items[--stack_.size];
+    stack_.make_room(4);
+    cavity_.make_room(4);
+    rejected_.make_room(4);
+    boundary_.make_room(4);
+    std::uint32_t* stack = stack_.items.data();
+    std::uint32_t* cavity = cavity_.items.data();
+    std::uint32_t* rejected = rejected_.items.data();
+    BoundaryFacet* boundary = boundary_.items.data();
+    std::uint32_t untested[4];
+    std::uint32_t count = 0;
     for (std::uint32_t i = 0; i < 4; ++i) {
       const std::uint32_t h = adj[4 * std::size_t{t} + i];
       const std::uint32_t n = h >> 2;
@@ -175,25 +252,34 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
           abandon();
           return kNone;
         }
+      } else {
+        __builtin_prefetch(cell(n));
       }
       const std::uint32_t m = mark<Concurrent>(n);
-      if (m == kInCavity) continue;
-      if (m == 0) {
-        if (in_conflict(n, p)) {
-          set_mark<Concurrent>(n, kInCavity);
-          cavity_.push_back(n);
-          stack_.push_back(n);
-          continue;
-        }
-        set_mark<Concurrent>(n, kRejected);
-        rejected.push_back(n);
-      }
-      boundary_.push_back({t, i, h, 0});
+      untested[count] = i;
+      count += m == 0;
+      boundary[boundary_.size] = {t, i, h, 0};
+      boundary_.size += m == kRejected;
+    }
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const std::uint32_t i = untested[k];
+      const std::uint32_t h = adj[4 * std::size_t{t} + i];
+      const std::uint32_t n = h >> 2;
+      const bool conflict = in_conflict(n, p);
+      set_mark<Concurrent>(n, kRejected - std::uint32_t{conflict});  // kInCavity if in conflict
+      stack[stack_.size] = n;
+      stack_.size += conflict;
+      cavity[cavity_.size] = n;
+      cavity_.size += conflict;
+      rejected[rejected_.size] = n;
+      rejected_.size += !conflict;
+      boundary[boundary_.size] = {t, i, h, 0};
+      boundary_.size += !conflict;
     }
   }
-  for (const std::uint32_t t : rejected) clear_mark<Concurrent>(t);
+  for (const std::uint32_t t : rejected_) clear_mark<Concurrent>(t);
 
-  const std::size_t k = boundary_.size();
+  const std::size_t k = boundary_.size;
   if constexpr (Concurrent) {
     // Cells for the new ones, before the first write: the worker's own free cells, then the
     // shared reserve. If that runs out, the insertion is left for later.
@@ -233,47 +319,11 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     std::copy(cell(b.cell), cell(b.cell) + 4, c);
     c[b.facet] = v;
     finite_delta_ += infinite_index(c) < 0;
-    std::fill_n(&dt.adj_[4 * std::size_t{t}], 4, kNone);
-    link(t << 2 | b.facet, b.outside);
+    link(t << 2 | b.facet, b.outside);  // the other three: link_new_cells
     b.made = t;
     last = t;
   }
-  // The boundary is a triangulated sphere around p: each of its edges is in two boundary
-  // triangles, and the new cells on those meet across the facet spanned by the edge and p.
-  // The other one is found by turning around the edge through the old cavity cells (as
-  // CGAL and Geogram do): the first facet of that fan which leaves the cavity is the other
-  // boundary triangle, and the cell beyond it already points at its new cell.
-  adj = dt.adj_.data();
-  const std::uint32_t* tet = dt.tet_.data();
-  for (const BoundaryFacet& b : boundary_) {
-    const std::uint32_t t = b.made;
-    for (std::uint32_t q = 1; q < 4; ++q) {
-      // Facet j of the new cell holds p and the edge of the two vertices other than j.
-      const std::uint32_t j = (b.facet + q) & 3;
-      if (adj[4 * std::size_t{t} + j] != kNone) continue;  // linked from the other side
-      // In cell `cur` around the edge: x, the facet to cross next; y, the position of its
-      // vertex off the edge that stays on the facet crossed.
-      std::uint32_t cur = b.cell, x = j, y = b.facet;
-      for (;;) {
-        const std::uint32_t h = adj[4 * std::size_t{cur} + x];
-        const std::uint32_t n = h >> 2;
-        const std::uint32_t back = adj[h];
-        if (back >> 2 != cur) {
-          // The cell beyond no longer points back: it is outside the cavity, and (cur, x)
-          // is the other boundary triangle, whose new cell has p at x and meets t across
-          // the facet opposite y.
-          link(t << 2 | j, (back & ~3u) | y);
-          break;
-        }
-        const std::uint32_t w = tet[4 * std::size_t{cur} + y];
-        const std::uint32_t* cn = tet + 4 * std::size_t{n};
-        y = h & 3;
-        // The position of w in n, computed without a branch (it varies unpredictably).
-        x = (cn[1] == w) + 2 * (cn[2] == w) + 3 * (cn[3] == w);
-        cur = n;
-      }
-    }
-  }
+  link_new_cells();
   // The cavity's cells are free (marked for the exports and for stale hints).
   for (const std::uint32_t t : cavity_) {
     finite_delta_ -= infinite_index(cell(t)) < 0;
@@ -312,10 +362,6 @@ void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned thre
   dt.cell_marks_.reserve(expected / 32 + 1);
   detail::advise_huge_pages(dt.tet_);
   detail::advise_huge_pages(dt.adj_);
-  cavity_.reserve(256);
-  boundary_.reserve(512);
-  stack_.reserve(256);
-  rejected_.reserve(256);
 
   std::uint32_t v[4] = {first[0], first[1], first[2], first.size() > 3 ? first[3] : kApex};
   if (orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) < 0) std::swap(v[0], v[1]);
