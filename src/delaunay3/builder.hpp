@@ -215,11 +215,10 @@ struct Delaunay3Builder {
     T* end() { return items.data() + size; }
   };
   Scratch<std::uint32_t> cavity_;
-  struct BoundaryFacet {
-    std::uint32_t cell, facet, outside;  // facet of a cavity cell, and the cell beyond
-    std::uint32_t made;                  // the new cell on it
-  };
-  Scratch<BoundaryFacet> boundary_;
+  // The cavity's boundary facets, as 4 * cell + facet of a cavity cell; once the new cells
+  // are made, of the new cell on each (the new vertex takes the position of the facet's
+  // opposite vertex, so the facet index is the same).
+  Scratch<std::uint32_t> boundary_;
   Scratch<std::uint32_t> stack_;
   Scratch<std::uint32_t> rejected_;  // cells tested and found not in conflict
   // The new cells' facets through the new vertex, by the boundary edge they hold, directed

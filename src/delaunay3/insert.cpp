@@ -153,31 +153,37 @@ void Delaunay3Builder::link_new_cells() {
     return static_cast<std::size_t>((edge * 0x9e3779b97f4a7c15ull) >> shift);
   };
   const std::uint32_t* tet = dt.tet_.data();
-  for (const BoundaryFacet& b : boundary_) {
-    const std::uint32_t* c = tet + 4 * std::size_t{b.made};
-    for (std::uint32_t q = 1; q < 4; ++q) {
-      const std::uint32_t j = (b.facet + q) & 3;
-      const EdgePositions e = kBoundaryEdge[b.facet][j];
+  for (const std::uint32_t f : boundary_) {
+    const std::uint32_t* c = tet + 4 * std::size_t{f >> 2};
+    const std::uint32_t facet = f & 3;
+    auto enter = [&](std::uint32_t j) {
+      const EdgePositions e = kBoundaryEdge[facet][j];
       const std::uint64_t edge = std::uint64_t{c[e.from]} << 32 | c[e.to];
       std::size_t s = slot_of(edge);
       while (table[s].stamp == stamp) s = (s + 1) & mask;
-      table[s] = {edge, b.made << 2 | j, stamp};
-    }
+      table[s] = {edge, (f & ~3u) | j, stamp};
+    };
+    enter((facet + 1) & 3);
+    enter((facet + 2) & 3);
+    enter((facet + 3) & 3);
   }
   std::uint32_t* adj = dt.adj_.data();
-  for (const BoundaryFacet& b : boundary_) {
-    const std::uint32_t* c = tet + 4 * std::size_t{b.made};
-    for (std::uint32_t q = 1; q < 4; ++q) {
-      const std::uint32_t j = (b.facet + q) & 3;
-      const EdgePositions e = kBoundaryEdge[b.facet][j];
+  for (const std::uint32_t f : boundary_) {
+    const std::uint32_t* c = tet + 4 * std::size_t{f >> 2};
+    const std::uint32_t facet = f & 3;
+    auto join = [&](std::uint32_t j) {
+      const EdgePositions e = kBoundaryEdge[facet][j];
       const std::uint64_t reversed = std::uint64_t{c[e.to]} << 32 | c[e.from];
       std::size_t s = slot_of(reversed);
-      for (std::size_t probes = 0; table[s].edge != reversed || table[s].stamp != stamp; ++probes) {
+      for (std::size_t probes = 0; (table[s].edge != reversed) | (table[s].stamp != stamp); ++probes) {
         if (probes == mask) throw Error("Delaunay3: the cavity boundary is not a closed surface");
         s = (s + 1) & mask;
       }
-      adj[4 * std::size_t{b.made} + j] = table[s].facet;
-    }
+      adj[(f & ~std::size_t{3}) + j] = table[s].facet;
+    };
+    join((facet + 1) & 3);
+    join((facet + 2) & 3);
+    join((facet + 3) & 3);
   }
 }
 
@@ -236,7 +242,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     std::uint32_t* stack = stack_.items.data();
     std::uint32_t* cavity = cavity_.items.data();
     std::uint32_t* rejected = rejected_.items.data();
-    BoundaryFacet* boundary = boundary_.items.data();
+    std::uint32_t* boundary = boundary_.items.data();
     std::uint32_t untested[4];
     std::uint32_t count = 0;
     for (std::uint32_t i = 0; i < 4; ++i) {
@@ -258,7 +264,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       const std::uint32_t m = mark<Concurrent>(n);
       untested[count] = i;
       count += m == 0;
-      boundary[boundary_.size] = {t, i, h, 0};
+      boundary[boundary_.size] = t << 2 | i;
       boundary_.size += m == kRejected;
     }
     for (std::uint32_t k = 0; k < count; ++k) {
@@ -273,7 +279,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       cavity_.size += conflict;
       rejected[rejected_.size] = n;
       rejected_.size += !conflict;
-      boundary[boundary_.size] = {t, i, h, 0};
+      boundary[boundary_.size] = t << 2 | i;
       boundary_.size += !conflict;
     }
   }
@@ -306,7 +312,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   // The new cells, one per boundary facet, joined to the cells beyond it. They take slots
   // freed by earlier insertions: the cavity's own cells are read below, and freed after.
   std::uint32_t last = kNone;
-  for (BoundaryFacet& b : boundary_) {
+  for (std::uint32_t& f : boundary_) {
     std::uint32_t t;
     if constexpr (Concurrent) {
       t = own_free_.back();
@@ -316,11 +322,12 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       t = new_cell();
     }
     std::uint32_t* c = &dt.tet_[4 * std::size_t{t}];
-    std::copy(cell(b.cell), cell(b.cell) + 4, c);
-    c[b.facet] = v;
+    const std::uint32_t facet = f & 3;
+    std::copy(cell(f >> 2), cell(f >> 2) + 4, c);
+    c[facet] = v;
     finite_delta_ += infinite_index(c) < 0;
-    link(t << 2 | b.facet, b.outside);  // the other three: link_new_cells
-    b.made = t;
+    link(t << 2 | facet, dt.adj_[f]);  // the other three: link_new_cells
+    f = t << 2 | facet;
     last = t;
   }
   link_new_cells();
