@@ -21,24 +21,6 @@ using detail::same_point;
 // Cells pack their index in 30 bits of an adjacency entry.
 constexpr std::size_t kMaxCells = std::size_t{1} << 30;
 
-// A new cell has the new vertex at position f; its facet j != f holds it and an edge of the
-// cavity boundary. kBoundaryEdge[f][j] are the positions of that edge's two vertices in the
-// order that follows f in facet j's counter-clockwise order seen from outside the cell.
-struct EdgePositions {
-  std::uint8_t from, to;
-};
-constexpr auto kBoundaryEdge = [] {
-  std::array<std::array<EdgePositions, 4>, 4> table{};
-  for (int f = 0; f < 4; ++f)
-    for (int j = 0; j < 4; ++j) {
-      if (j == f) continue;
-      const std::uint8_t* facet = Delaunay3::kFacetVertex[j];
-      int k = 0;
-      while (facet[k] != f) ++k;
-      table[f][j] = {facet[(k + 1) % 3], facet[(k + 2) % 3]};
-    }
-  return table;
-}();
 
 }  // namespace
 
@@ -134,9 +116,9 @@ void Delaunay3Builder::merge_duplicate(std::uint32_t v, std::uint32_t w) {
 // triangles, and the new cells on those meet across the facet spanned by the edge and p,
 // which each of them sees with the edge in the opposite direction. So every such facet is
 // entered in a small hash table under its directed edge, then linked to the facet entered
-// under the reversed edge. (This takes fewer instructions and far fewer mispredicted
-// branches than turning around each edge through the old cavity, or than a table that
-// links an edge on its second visit.)
+// under the reversed edge. (Turning around each edge through the old cavity takes fewer
+// instructions, but its loops end unpredictably; so does a table that links an edge on
+// its second visit. Here almost every probe hits its slot at once.)
 void Delaunay3Builder::link_new_cells() {
   const std::size_t entries = 3 * boundary_.size;
   std::size_t slots = std::max<std::size_t>(edge_slots_.size(), 512);
@@ -152,28 +134,31 @@ void Delaunay3Builder::link_new_cells() {
   auto slot_of = [shift](std::uint64_t edge) {
     return static_cast<std::size_t>((edge * 0x9e3779b97f4a7c15ull) >> shift);
   };
+  // A new cell with the new vertex at position f has the boundary triangle u0 u1 u2 at the
+  // positions kFacetVertex[f] = x0 x1 x2; its facet x_k holds the edge u_{k+2} -> u_{k+1},
+  // directed as the facet is seen counter-clockwise from outside, after the new vertex.
+  auto edge = [](std::uint32_t from, std::uint32_t to) { return std::uint64_t{from} << 32 | to; };
   const std::uint32_t* tet = dt.tet_.data();
   for (const std::uint32_t f : boundary_) {
     const std::uint32_t* c = tet + 4 * std::size_t{f >> 2};
-    const std::uint32_t facet = f & 3;
-    auto enter = [&](std::uint32_t j) {
-      const EdgePositions e = kBoundaryEdge[facet][j];
-      const std::uint64_t edge = std::uint64_t{c[e.from]} << 32 | c[e.to];
-      std::size_t s = slot_of(edge);
+    const std::uint8_t* x = Delaunay3::kFacetVertex[f & 3];
+    const std::uint32_t u0 = c[x[0]], u1 = c[x[1]], u2 = c[x[2]];
+    auto enter = [&](std::uint64_t e, std::uint32_t j) {
+      std::size_t s = slot_of(e);
       while (table[s].stamp == stamp) s = (s + 1) & mask;
-      table[s] = {edge, (f & ~3u) | j, stamp};
+      table[s] = {e, (f & ~3u) | j, stamp};
     };
-    enter((facet + 1) & 3);
-    enter((facet + 2) & 3);
-    enter((facet + 3) & 3);
+    enter(edge(u2, u1), x[0]);
+    enter(edge(u0, u2), x[1]);
+    enter(edge(u1, u0), x[2]);
   }
   std::uint32_t* adj = dt.adj_.data();
   for (const std::uint32_t f : boundary_) {
     const std::uint32_t* c = tet + 4 * std::size_t{f >> 2};
-    const std::uint32_t facet = f & 3;
-    auto join = [&](std::uint32_t j) {
-      const EdgePositions e = kBoundaryEdge[facet][j];
-      const std::uint64_t reversed = std::uint64_t{c[e.to]} << 32 | c[e.from];
+    const std::uint8_t* x = Delaunay3::kFacetVertex[f & 3];
+    const std::uint32_t u0 = c[x[0]], u1 = c[x[1]], u2 = c[x[2]];
+    // The cell across holds the same edge reversed.
+    auto join = [&](std::uint64_t reversed, std::uint32_t j) {
       std::size_t s = slot_of(reversed);
       for (std::size_t probes = 0; (table[s].edge != reversed) | (table[s].stamp != stamp); ++probes) {
         if (probes == mask) throw Error("Delaunay3: the cavity boundary is not a closed surface");
@@ -181,9 +166,9 @@ void Delaunay3Builder::link_new_cells() {
       }
       adj[(f & ~std::size_t{3}) + j] = table[s].facet;
     };
-    join((facet + 1) & 3);
-    join((facet + 2) & 3);
-    join((facet + 3) & 3);
+    join(edge(u1, u2), x[0]);
+    join(edge(u2, u0), x[1]);
+    join(edge(u0, u1), x[2]);
   }
 }
 
