@@ -58,6 +58,9 @@ struct Delaunay3Builder {
     return v == kApex ? apex_ : coords_ + 3 * std::size_t{v};
   }
   const std::uint32_t* cell(std::uint32_t t) const { return &dt.tet_[4 * std::size_t{t}]; }
+  static bool has_infinite(const std::uint32_t* c) {
+    return (c[0] == kInfinite) | (c[1] == kInfinite) | (c[2] == kInfinite) | (c[3] == kInfinite);
+  }
   static int infinite_index(const std::uint32_t* c) {
     return c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : c[3] == kInfinite ? 3 : -1;
   }
@@ -167,7 +170,8 @@ struct Delaunay3Builder {
   // earlier insertions), then what it took.
   void abandon() {
     for (const std::uint32_t t : cavity_) owner(t).store(tag_, std::memory_order_relaxed);
-    for (const std::uint32_t t : rejected_) owner(t).store(tag_, std::memory_order_relaxed);
+    // The cells found not in conflict, beyond the boundary facets found so far.
+    for (const std::uint32_t f : boundary_) owner(dt.adj_[f] >> 2).store(tag_, std::memory_order_relaxed);
     release_held();
   }
   bool bulk_ = false;  // vertices numbered by insertion rank (else by input index)
@@ -219,8 +223,6 @@ struct Delaunay3Builder {
   // are made, of the new cell on each (the new vertex takes the position of the facet's
   // opposite vertex, so the facet index is the same).
   Scratch<std::uint32_t> boundary_;
-  Scratch<std::uint32_t> stack_;
-  Scratch<std::uint32_t> rejected_;  // cells tested and found not in conflict
   // The new cells' facets through the new vertex, by the boundary edge they hold, directed
   // as seen from outside the cell: the cell across holds it reversed (linking pass 2).
   struct EdgeSlot {

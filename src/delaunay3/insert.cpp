@@ -207,32 +207,26 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       }
   assert(in_conflict(t0, p));
 
-  // Depth-first search of the conflict zone (connected: it is star-shaped from p). Cells
-  // found not in conflict are marked too, so that each is tested once. For each cell taken
-  // from the stack, its unmarked neighbours are gathered first, then tested; the outcomes
-  // steer counts, not branches.
+  // Search of the conflict zone (connected: it is star-shaped from p), breadth first
+  // through the cavity list itself. Cells found not in conflict are marked too, so that
+  // each is tested once. For each cavity cell, its unmarked neighbours are gathered first,
+  // then tested; the outcomes steer counts, not branches.
   std::uint32_t* adj = dt.adj_.data();
-  cavity_.size = boundary_.size = rejected_.size = 0;
-  stack_.make_room(1);
+  cavity_.size = boundary_.size = 0;
   cavity_.make_room(1);
   set_mark<Concurrent>(t0, kInCavity);
-  cavity_.items[0] = stack_.items[0] = t0;
-  cavity_.size = stack_.size = 1;
-  while (stack_.size != 0) {
-    const std::uint32_t t = stack_.items[--stack_.size];
-    stack_.make_room(4);
+  cavity_.items[0] = t0;
+  cavity_.size = 1;
+  for (std::size_t next = 0; next < cavity_.size; ++next) {
     cavity_.make_room(4);
-    rejected_.make_room(4);
     boundary_.make_room(4);
-    std::uint32_t* stack = stack_.items.data();
     std::uint32_t* cavity = cavity_.items.data();
-    std::uint32_t* rejected = rejected_.items.data();
     std::uint32_t* boundary = boundary_.items.data();
+    const std::uint32_t t = cavity[next];
     std::uint32_t untested[4];
     std::uint32_t count = 0;
     for (std::uint32_t i = 0; i < 4; ++i) {
-      const std::uint32_t h = adj[4 * std::size_t{t} + i];
-      const std::uint32_t n = h >> 2;
+      const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;
       if constexpr (Concurrent) {
         // The cell, and for an infinite one the finite cell across its hull triangle,
         // which its conflict test reads.
@@ -254,21 +248,15 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     }
     for (std::uint32_t k = 0; k < count; ++k) {
       const std::uint32_t i = untested[k];
-      const std::uint32_t h = adj[4 * std::size_t{t} + i];
-      const std::uint32_t n = h >> 2;
+      const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;
       const bool conflict = in_conflict(n, p);
       set_mark<Concurrent>(n, kRejected - std::uint32_t{conflict});  // kInCavity if in conflict
-      stack[stack_.size] = n;
-      stack_.size += conflict;
       cavity[cavity_.size] = n;
       cavity_.size += conflict;
-      rejected[rejected_.size] = n;
-      rejected_.size += !conflict;
       boundary[boundary_.size] = t << 2 | i;
       boundary_.size += !conflict;
     }
   }
-  for (const std::uint32_t t : rejected_) clear_mark<Concurrent>(t);
 
   const std::size_t k = boundary_.size;
   if constexpr (Concurrent) {
@@ -310,15 +298,17 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     const std::uint32_t facet = f & 3;
     std::copy(cell(f >> 2), cell(f >> 2) + 4, c);
     c[facet] = v;
-    finite_delta_ += infinite_index(c) < 0;
-    link(t << 2 | facet, dt.adj_[f]);  // the other three: link_new_cells
+    finite_delta_ += !has_infinite(c);
+    const std::uint32_t outside = dt.adj_[f];
+    clear_mark<Concurrent>(outside >> 2);  // found not in conflict
+    link(t << 2 | facet, outside);  // the other three: link_new_cells
     f = t << 2 | facet;
     last = t;
   }
   link_new_cells();
   // The cavity's cells are free (marked for the exports and for stale hints).
   for (const std::uint32_t t : cavity_) {
-    finite_delta_ -= infinite_index(cell(t)) < 0;
+    finite_delta_ -= !has_infinite(cell(t));
     dt.tet_[4 * std::size_t{t}] = kFree;
     if constexpr (Concurrent) {
       owner(t).store(tag_, std::memory_order_relaxed);  // kept, without its mark
