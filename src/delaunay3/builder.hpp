@@ -50,8 +50,8 @@ struct Delaunay3Builder {
   // insertion order of an affinely independent start (three in dimension 2). The copy of
   // the coordinates is released at the end.
   void build(std::span<const std::uint32_t> first, unsigned threads = 1);
-  // Then back to input indices, with the insertion order (the caller may free it during
-  // the build and compute it again: peak memory), whose storage becomes vertex_of_input.
+  // Then back to input indices, with the insertion order, whose storage becomes
+  // vertex_of_input.
   void renumber(std::vector<std::uint32_t>& insertion_order);
 
   const double* point(std::uint32_t v) const {

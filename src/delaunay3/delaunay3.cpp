@@ -133,14 +133,13 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
     apex_below_ = apex_[plane_axis_] < a[plane_axis_];
   }
   {
-    // The builder keeps its own copy of the coordinates in insertion order, and the order
-    // itself is computed again after the build rather than held through it: this keeps
-    // the peak memory lower (the object's own copy of the points is made at the end).
+    // The builder keeps its own copy of the coordinates in insertion order, freed before
+    // the object's own copy of the points is made at the end. (Holding the order through
+    // the build adds nothing to the peak, which is at the end: the cells, the points and
+    // vertex_of_input, made from the order's storage.)
     Delaunay3Builder builder(*this, xyz, order);
-    order = {};
     unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
     builder.build(first, std::clamp(threads, 1u, 63u));
-    order = brio_order_3d(xyz, options.seed);
     builder.renumber(order);
   }
   // The cavity marks serve insertions only: made again by the first one (dynamic use).
