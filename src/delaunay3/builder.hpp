@@ -74,9 +74,10 @@ struct Delaunay3Builder {
   // sphere as the infinite vertex recedes).
   bool in_conflict(std::uint32_t t, const double* p) const {
     const std::uint32_t* c = cell(t);
-    // One test for the common case, four finite vertices none of which is the apex (the
-    // special ids are the largest).
-    if (std::max(std::max(c[0], c[1]), std::max(c[2], c[3])) < kApex) [[likely]] {
+    // One test for the common case, four finite vertices none of which is the apex: the
+    // special ids are the largest, so any of them makes the bitwise or at least kApex
+    // (a finite cell with huge ids may go the general way too, which is only slower).
+    if ((c[0] | c[1] | c[2] | c[3]) < kApex) [[likely]] {
       const double* q = coords_;
       return insphere_sos(q + 3 * std::size_t{c[0]}, q + 3 * std::size_t{c[1]}, q + 3 * std::size_t{c[2]},
                           q + 3 * std::size_t{c[3]}, p) > 0;
