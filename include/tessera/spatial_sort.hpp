@@ -37,9 +37,12 @@ std::vector<std::uint32_t> hilbert_order_3d(std::span<const double> xyz);
 // given seed, cut into rounds whose sizes grow geometrically (the last holds ceil(n/2) points,
 // the one before half the rest, and so on down to a first round of at most 64), each round
 // sorted along the Hilbert curve of its own points exactly as hilbert_order_* would sort them
-// (ties in ascending index). Same seed, same input -> same order, on every platform.
-std::vector<std::uint32_t> brio_order_2d(std::span<const double> xy, std::uint64_t seed = 0);
-std::vector<std::uint32_t> brio_order_3d(std::span<const double> xyz, std::uint64_t seed = 0);
+// (ties in ascending index). Same seed, same input -> same order, on every platform and
+// for any number of threads (which sort different rounds at once).
+std::vector<std::uint32_t> brio_order_2d(std::span<const double> xy, std::uint64_t seed = 0,
+                                         unsigned threads = 1);
+std::vector<std::uint32_t> brio_order_3d(std::span<const double> xyz, std::uint64_t seed = 0,
+                                         unsigned threads = 1);
 
 // Where the rounds of brio_order_* begin for n points: {0, b_1, ..., b_k, n}, round i being
 // positions [r[i], r[i+1]) of the order. Empty for n == 0.

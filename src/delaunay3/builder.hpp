@@ -52,7 +52,7 @@ struct Delaunay3Builder {
   void build(std::span<const std::uint32_t> first, unsigned threads = 1);
   // Then back to input indices, with the insertion order, whose storage becomes
   // vertex_of_input.
-  void renumber(std::vector<std::uint32_t>& insertion_order);
+  void renumber(std::vector<std::uint32_t>& insertion_order, unsigned threads = 1);
 
   const double* point(std::uint32_t v) const {
     return v == kApex ? apex_ : coords_ + 3 * std::size_t{v};

@@ -66,7 +66,9 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
   live_inputs_ = n;
   if (n == 0) return;
 
-  std::vector<std::uint32_t> order = brio_order_3d(xyz, options.seed);
+  const unsigned threads =
+      std::clamp(options.threads != 0 ? options.threads : std::thread::hardware_concurrency(), 1u, 63u);
+  std::vector<std::uint32_t> order = brio_order_3d(xyz, options.seed, threads);
   auto at = [&](std::size_t k) { return &xyz[3 * std::size_t{order[k]}]; };
   // The first affinely independent points in insertion order.
   const double* a = at(0);
@@ -138,17 +140,19 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
     // the build adds nothing to the peak, which is at the end: the cells, the points and
     // vertex_of_input, made from the order's storage.)
     Delaunay3Builder builder(*this, xyz, order);
-    unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-    builder.build(first, std::clamp(threads, 1u, 63u));
-    builder.renumber(order);
+    builder.build(first, threads);
+    builder.renumber(order, threads);
   }
   // The cavity marks serve insertions only: made again by the first one (dynamic use).
   cell_marks_ = {};
   points_.assign(xyz.begin(), xyz.end());
   vertex_count_ = 0;
   for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
-  finite_cells_ = 0;
-  for (std::size_t t = 0; t < tet_.size() / 4; ++t) finite_cells_ += is_finite_cell(&tet_[4 * t]);
+  std::size_t finite = 0;
+  const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(tet_.size() / 4);
+#pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) reduction(+ : finite)
+  for (std::ptrdiff_t t = 0; t < cells; ++t) finite += is_finite_cell(&tet_[4 * static_cast<std::size_t>(t)]);
+  finite_cells_ = finite;
 }
 
 std::vector<std::uint32_t> Delaunay3::tetrahedra() const {

@@ -404,9 +404,12 @@ void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned thre
   coords_ = nullptr;
 }
 
-void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order) {
-  for (std::uint32_t& u : dt.tet_)
-    if (u < kApex) u = order[u];
+void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order, unsigned threads) {
+  std::uint32_t* tet = dt.tet_.data();
+  const std::ptrdiff_t entries = static_cast<std::ptrdiff_t>(dt.tet_.size());
+#pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) schedule(static)
+  for (std::ptrdiff_t k = 0; k < entries; ++k)
+    if (tet[k] < kApex) tet[k] = order[tet[k]];
   // Merged points in input indices: each names the vertex it met, the first of its class
   // inserted (r).
   for (auto& [from, to] : merged_onto_) {

@@ -16,6 +16,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <new>
@@ -497,7 +498,7 @@ class SplitMix64 {
 
 template <int D>
 std::vector<std::uint32_t> brio_order(std::span<const double> coordinates, std::uint64_t seed,
-                                      const char* function) {
+                                      unsigned threads, const char* function) {
   const std::size_t n = point_count<D>(coordinates, function);
   if (n == 0) return {};
   const std::vector<std::uint32_t> offsets = brio_round_offsets(n);
@@ -518,13 +519,36 @@ std::vector<std::uint32_t> brio_order(std::span<const double> coordinates, std::
   for (std::size_t i = 0; i < n; ++i)
     members.data()[cursor[round_of[i]]++] = static_cast<std::uint32_t>(i);
 
-  // Rounds run largest first, so the buffers are allocated once.
-  Buffer entries;
-  Buffer scratch;
-  for (std::size_t r = offsets.size() - 1; r-- > 0;)
-    sort_along_curve<D>({coordinates.data(), members.data() + offsets[r]},
-                        offsets[r + 1] - offsets[r], shuffled.data() + offsets[r], entries,
-                        scratch);
+  // Rounds run largest first, so the buffers are allocated once (per thread). With several
+  // threads, rounds are shared out: the last round holds half the points, the others the
+  // other half.
+  const std::ptrdiff_t rounds = static_cast<std::ptrdiff_t>(offsets.size()) - 1;
+  auto sort_round = [&](std::ptrdiff_t r, Buffer& entries, Buffer& scratch) {
+    sort_along_curve<D>({coordinates.data(), members.data() + offsets[r]}, offsets[r + 1] - offsets[r],
+                        shuffled.data() + offsets[r], entries, scratch);
+  };
+  if (threads <= 1 || n < (std::size_t{1} << 16)) {
+    Buffer entries;
+    Buffer scratch;
+    for (std::ptrdiff_t r = rounds; r-- > 0;) sort_round(r, entries, scratch);
+    return shuffled;
+  }
+  std::exception_ptr failure;  // (an exception must not leave an OpenMP region)
+#pragma omp parallel num_threads(static_cast<int>(threads))
+  {
+    Buffer entries;
+    Buffer scratch;
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t k = 0; k < rounds; ++k) {
+      try {
+        sort_round(rounds - 1 - k, entries, scratch);
+      } catch (...) {
+#pragma omp critical(tessera_brio_failure)
+        failure = std::current_exception();
+      }
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
   return shuffled;
 }
 
@@ -538,12 +562,12 @@ std::vector<std::uint32_t> hilbert_order_3d(std::span<const double> xyz) {
   return hilbert_order<3>(xyz, "hilbert_order_3d");
 }
 
-std::vector<std::uint32_t> brio_order_2d(std::span<const double> xy, std::uint64_t seed) {
-  return brio_order<2>(xy, seed, "brio_order_2d");
+std::vector<std::uint32_t> brio_order_2d(std::span<const double> xy, std::uint64_t seed, unsigned threads) {
+  return brio_order<2>(xy, seed, threads, "brio_order_2d");
 }
 
-std::vector<std::uint32_t> brio_order_3d(std::span<const double> xyz, std::uint64_t seed) {
-  return brio_order<3>(xyz, seed, "brio_order_3d");
+std::vector<std::uint32_t> brio_order_3d(std::span<const double> xyz, std::uint64_t seed, unsigned threads) {
+  return brio_order<3>(xyz, seed, threads, "brio_order_3d");
 }
 
 std::vector<std::uint32_t> brio_round_offsets(std::size_t n) {

@@ -417,6 +417,20 @@ TEST(BrioOrder, SameSeedSameOrderOtherSeedOtherOrder) {
   }
 }
 
+TEST(BrioOrder, ThreadsChangeNothing) {
+  // Above 2^16 points the rounds are sorted on several threads at once.
+  for (std::size_t n : {70000u, 200000u}) {
+    const std::vector<double> p2 = uniform_points(n, 2, n);
+    const std::vector<double> p3 = uniform_points(n, 3, n);
+    const Order sequential2 = brio_order_2d(p2, 7, 1);
+    const Order sequential3 = brio_order_3d(p3, 7, 1);
+    for (unsigned threads : {2u, 3u, 8u}) {
+      EXPECT_EQ(brio_order_2d(p2, 7, threads), sequential2) << n << " points, " << threads << " threads";
+      EXPECT_EQ(brio_order_3d(p3, 7, threads), sequential3) << n << " points, " << threads << " threads";
+    }
+  }
+}
+
 TEST(BrioOrder, PinnedOrders) {
   // The order is part of the library's reproducibility promise: these values hold on every
   // platform. Changing the generator, the shuffle or the curve changes them on purpose only.
