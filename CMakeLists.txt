@@ -15,6 +15,7 @@ option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(TESSERA_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(TESSERA_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(TESSERA_BUILD_PYTHON "Build the tessera Python module (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
+option(TESSERA_NATIVE "Compile for this machine's processor (-march=native: AVX2 predicates)" ON)
 
 # Warnings and sanitizers apply to our own targets only, through this interface target.
 add_library(tessera_options INTERFACE)
@@ -24,6 +25,12 @@ if(TESSERA_SANITIZE)
   target_compile_options(tessera_options INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(tessera_options INTERFACE -fsanitize=address,undefined)
+endif()
+# Every target links tessera_options, so all that include predicates.hpp (inline filters)
+# agree on the instruction set; -march=native enables FMA, which would contract the filters'
+# and the expansions' a*b+c (DESIGN.md, "The exact kernel").
+if(TESSERA_NATIVE)
+  target_compile_options(tessera_options INTERFACE -march=native -ffp-contract=off)
 endif()
 
 add_subdirectory(src)

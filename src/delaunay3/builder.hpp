@@ -72,7 +72,7 @@ struct Delaunay3Builder {
   // triangle, or in its plane and inside its circumcircle, which the in-sphere test of the
   // finite cell across it decides exactly with the same perturbation (the limit of the
   // sphere as the infinite vertex recedes).
-  bool in_conflict(std::uint32_t t, const double* p) const {
+  [[gnu::always_inline]] bool in_conflict(std::uint32_t t, const double* p) const {
     const std::uint32_t* c = cell(t);
     // One test for the common case, four finite vertices none of which is the apex: the
     // special ids are the largest, so any of them makes the bitwise or at least kApex

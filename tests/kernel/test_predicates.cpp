@@ -258,6 +258,192 @@ TEST(Predicates, InsphereIntegerStageExtremes) {
   EXPECT_GT(checked, 1500);
 }
 
+// The AVX2 in-sphere filter (predicates.hpp, -march=native builds) on its own: whenever it
+// decides, its sign is GMP's. Families: uniform (where it decides nearly always, so a lane or
+// sign mistake shows), cospherical lattice points moved by 2^j ulps (j = 0..20: from exact
+// zeros and 1-ulp cases the filter must leave alone up to cases it decides, across its
+// bound), 2^-k grids (exact zeros), points rounded onto a sphere, and magnitudes near
+// 1e-150 and 1e+150 (products underflow or overflow: never decided) and 1e+-60.
+TEST(Predicates, InsphereAvx2FilterIsExact) {
+#if !TESSERA_PREDICATES_AVX2
+  GTEST_SKIP() << "built without AVX2 (TESSERA_NATIVE=OFF or no AVX2 here)";
+#else
+  Random rng(15);
+  const auto& sphere = lattice_sphere(3);
+  struct Count {
+    int cases = 0, decided = 0, zeros = 0;
+  };
+  Count counts[8];  // the seven families, and the cases scaled to 1e+-150
+  for (int t = 0; t < 70000; ++t) {
+    const int family = t % 7;
+    double q[5][3], scale = 1.0;
+    switch (family) {
+      case 0:  // uniform
+        for (auto& point : q)
+          for (double& x : point) x = rng.uniform(-1.0, 1.0);
+        break;
+      case 1:
+      case 2: {  // lattice sphere about an integer centre, scaled by 2^-4, one point moved
+        int centre[3];
+        for (int& x : centre) x = rng.integer(-50, 50);
+        for (int i = 0; i < 5;) {
+          const auto& v = sphere[rng.next() % sphere.size()];
+          for (int k = 0; k < 3; ++k) q[i][k] = std::ldexp(centre[k] + v[k], -4);
+          bool fresh = true;
+          for (int j = 0; j < i; ++j) fresh &= !std::equal(q[i], q[i] + 3, q[j]);
+          i += fresh;
+        }
+        // Family 1: 1 ulp or none; family 2: 2^j ulps, j = 0..20.
+        const int i = rng.integer(0, 4), k = rng.integer(0, 2);
+        if (q[i][k] != 0) {
+          const double ulp = std::nextafter(std::abs(q[i][k]), INFINITY) - std::abs(q[i][k]);
+          const int sign = rng.integer(0, 1) ? 1 : -1;
+          q[i][k] += family == 1 ? sign * rng.integer(0, 1) * ulp : sign * std::ldexp(ulp, rng.integer(0, 20));
+        }
+        break;
+      }
+      case 3: {  // the grid 2^-bits
+        static constexpr int kBits[] = {1, 2, 3, 5, 10, 20, 26};
+        const int bits = kBits[rng.integer(0, 6)];
+        for (auto& point : q)
+          for (double& x : point) x = std::ldexp(rng.integer(0, (1 << bits) - 1), -bits);
+        break;
+      }
+      case 4: {  // rounded onto a sphere
+        const double centre[3] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+        const double radius = rng.uniform(0.01, 1.0);
+        for (auto& point : q) {
+          double v[3] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+          const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+          for (int k = 0; k < 3; ++k) point[k] = centre[k] + radius * v[k] / norm;
+        }
+        break;
+      }
+      default: {  // uniform or 2^-48 off the lattice sphere, scaled to 1e-150, 1e+150, 1e-60, 1e+60
+        static constexpr double kScales[] = {1e-150, 1e150, 1e-60, 1e60};
+        scale = kScales[rng.integer(0, 3)];
+        const bool near = family == 6;
+        for (int i = 0; i < 5; ++i) {
+          const auto& v = sphere[(static_cast<std::size_t>(t) + 7 * i) % sphere.size()];
+          for (int k = 0; k < 3; ++k) q[i][k] = near ? v[k] + (i == 0 && k == 0 ? 0x1p-48 : 0.0) : rng.uniform(-1.0, 1.0);
+        }
+        for (auto& point : q)
+          for (double& x : point) x *= scale;
+        break;
+      }
+    }
+    std::vector<double> flat;
+    for (const auto& point : q) flat.insert(flat.end(), point, point + 3);
+    ASSERT_FALSE(find_range_issue(flat, 3).has_value()) << t;
+    const double* p[] = {q[0], q[1], q[2], q[3], q[4]};
+    const int expected = oracle_lifted(p, 3);
+    const int filtered = detail::insphere_avx2_filter(q[0], q[1], q[2], q[3], q[4]);
+    Count& count = counts[std::abs(scale) > 1e100 || std::abs(scale) < 1e-100 ? 7 : family];
+    ++count.cases;
+    count.zeros += expected == 0;
+    if (filtered != detail::kUncertain) {
+      ++count.decided;
+      ASSERT_EQ(filtered, expected) << "family " << family << " case " << t;
+    }
+    ASSERT_EQ(detail::insphere_avx2(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
+    ASSERT_EQ(insphere(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
+    ASSERT_EQ(detail::insphere_scalar(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
+  }
+  // Each family tests what it is meant to: the filter decides nearly all uniform cases, both
+  // ways on the ulp sweep, never a 1-ulp or exactly cospherical case.
+  EXPECT_GT(counts[0].decided, counts[0].cases * 999 / 1000);
+  EXPECT_EQ(counts[1].decided, 0);
+  EXPECT_GT(counts[1].zeros, counts[1].cases / 3);
+  EXPECT_GT(counts[2].decided, counts[2].cases / 10);
+  EXPECT_LT(counts[2].decided, counts[2].cases * 9 / 10);
+  EXPECT_GT(counts[3].zeros, counts[3].cases / 20);
+  EXPECT_GT(counts[3].decided, counts[3].cases / 4);
+  EXPECT_GT(counts[5].decided, counts[5].cases / 3);  // uniform at 1e+-60
+  // At 1e+-150 the products underflow (the guard) or overflow: left to the exact stage.
+  EXPECT_GT(counts[7].cases, 4000);
+  EXPECT_EQ(counts[7].decided, 0);
+#endif
+}
+
+// The AVX2 determinant and bound are the arithmetic they stand for, bit for bit: the scalar
+// filter's operations (the last two sums paired as on lanes) and the bound's formula, written
+// here in scalar code, on random points of random magnitudes, some differences zero. A
+// lane, blend or sign mistake shows here even where it would not change a sign, and so does
+// a contraction into fused multiply-adds.
+TEST(Predicates, InsphereAvx2TermsAreTheScalarArithmetic) {
+#if !TESSERA_PREDICATES_AVX2
+  GTEST_SKIP() << "built without AVX2 (TESSERA_NATIVE=OFF or no AVX2 here)";
+#else
+  Random rng(17);
+  for (int t = 0; t < 200000; ++t) {
+    const int exponent = rng.integer(-100, 100);
+    double q[5][3];
+    for (auto& point : q)
+      for (double& x : point) x = std::ldexp(rng.uniform(-1.0, 1.0), exponent + rng.integer(-3, 3));
+    if (t % 5 == 0) q[rng.integer(0, 3)][rng.integer(0, 2)] = q[4][rng.integer(0, 2)];
+    const double *a = q[0], *b = q[1], *c = q[2], *d = q[3], *e = q[4];
+    const double aex = a[0] - e[0], aey = a[1] - e[1], aez = a[2] - e[2];
+    const double bex = b[0] - e[0], bey = b[1] - e[1], bez = b[2] - e[2];
+    const double cex = c[0] - e[0], cey = c[1] - e[1], cez = c[2] - e[2];
+    const double dex = d[0] - e[0], dey = d[1] - e[1], dez = d[2] - e[2];
+    const double ab = aex * bey - bex * aey, bc = bex * cey - cex * bey, cd = cex * dey - dex * cey;
+    const double da = dex * aey - aex * dey, ac = aex * cey - cex * aey, bd = bex * dey - dex * bey;
+    const double abc = aez * bc - bez * ac + cez * ab;
+    const double bcd = bez * cd - cez * bd + dez * bc;
+    const double cda = cez * da + dez * ac + aez * cd;
+    const double dab = dez * ab + aez * bd + bez * da;
+    const double alift = aex * aex + aey * aey + aez * aez;
+    const double blift = bex * bex + bey * bey + bez * bez;
+    const double clift = cex * cex + cey * cey + cez * cez;
+    const double dlift = dex * dex + dey * dey + dez * dez;
+    const double det = (dlift * abc + blift * cda) - (alift * bcd + clift * dab);
+    const double mx = std::max({std::abs(aex), std::abs(bex), std::abs(cex), std::abs(dex)});
+    const double my = std::max({std::abs(aey), std::abs(bey), std::abs(cey), std::abs(dey)});
+    const double mz = std::max({std::abs(aez), std::abs(bez), std::abs(cez), std::abs(dez)});
+    const double lifts = (alift + blift) + (clift + dlift);
+    const double bound = detail::kInsphereLiftSumBound * ((mx * mz) * (my * lifts)) + detail::kUnderflowGuard;
+    const auto terms = detail::insphere_avx2_terms(a, b, c, d, e);
+    ASSERT_EQ(terms.det, det) << t;
+    ASSERT_EQ(terms.bound, bound) << t;
+  }
+#endif
+}
+
+// The AVX2 and scalar in-sphere tests agree on 10^6 cases: uniform, flat, and rounded onto a
+// sphere (the exact stage), permuted so that each point visits each lane.
+TEST(Predicates, InsphereAvx2MatchesScalar) {
+#if !TESSERA_PREDICATES_AVX2
+  GTEST_SKIP() << "built without AVX2 (TESSERA_NATIVE=OFF or no AVX2 here)";
+#else
+  Random rng(16);
+  const auto& sphere = lattice_sphere(3);
+  int disagreements = 0, zeros = 0;
+  for (int t = 0; t < 1000000; ++t) {
+    double q[5][3];
+    for (auto& point : q)
+      for (double& x : point) x = rng.uniform(-1.0, 1.0);
+    if (t % 10 == 1)
+      for (auto& point : q) point[2] = std::ldexp(point[2], -30);  // nearly coplanar
+    if (t % 10 == 2)
+      for (auto& point : q) {
+        const double norm = std::sqrt(point[0] * point[0] + point[1] * point[1] + point[2] * point[2]);
+        for (double& x : point) x /= norm;
+      }
+    if (t % 100 == 3)  // exactly cospherical, on the 2^-2 grid
+      for (int i = 0; i < 5; ++i)
+        for (int k = 0; k < 3; ++k) q[i][k] = 0.25 * sphere[(static_cast<std::size_t>(t) / 100 + 5 * i) % sphere.size()][k];
+    const int r = t % 5;  // rotate the arguments
+    const double* p[5] = {q[r], q[(r + 1) % 5], q[(r + 2) % 5], q[(r + 3) % 5], q[(r + 4) % 5]};
+    const int vector = detail::insphere_avx2(p[0], p[1], p[2], p[3], p[4]);
+    const int scalar = detail::insphere_scalar(p[0], p[1], p[2], p[3], p[4]);
+    disagreements += vector != scalar;
+    zeros += scalar == 0;
+  }
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_GT(zeros, 1000);
+#endif
+}
+
 TEST(Predicates, CompareDistanceIsExact) {
   Random rng(9);
   int checked = 0;
