@@ -269,6 +269,9 @@ std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* ad
   std::uint32_t previous = kNone;
   for (;;) {
     const std::uint32_t* c = tet + 4 * std::size_t{t};
+    // The next cell is one of the neighbours: their vertices are loaded while the
+    // orientations are computed (the walk is a chain of dependent cache misses).
+    for (std::uint32_t i = 0; i < 4; ++i) __builtin_prefetch(tet + 4 * std::size_t{adj[4 * std::size_t{t} + i] >> 2});
     const double* q[4] = {point(c[0]), point(c[1]), point(c[2]), point(c[3])};
     // Random first facet (stochastic walk, Devillers, Pion and Teillaud): cheap insurance.
     random ^= random << 13;

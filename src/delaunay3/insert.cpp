@@ -239,6 +239,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
         }
       } else {
         __builtin_prefetch(cell(n));
+        __builtin_prefetch(adj + 4 * std::size_t{n});
       }
       const std::uint32_t m = mark<Concurrent>(n);
       untested[count] = i;
