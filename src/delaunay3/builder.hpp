@@ -47,8 +47,7 @@ struct Delaunay3Builder {
   Delaunay3Builder(Delaunay3Builder& main, std::uint8_t tag);
 
   // Fills dt's cells, numbered by insertion rank. `first` holds the positions in the
-  // insertion order of an affinely independent start (three in dimension 2). The copy of
-  // the coordinates is released at the end.
+  // insertion order of an affinely independent start (three in dimension 2).
   void build(std::span<const std::uint32_t> first, unsigned threads = 1);
   // Then back to input indices, with the insertion order, whose storage becomes
   // vertex_of_input.
@@ -177,7 +176,10 @@ struct Delaunay3Builder {
   }
   bool bulk_ = false;  // vertices numbered by insertion rank (else by input index)
   std::size_t points_ = 0;
-  std::unique_ptr<double[]> xyz_;               // bulk: coordinates in insertion order
+  // Bulk: coordinates in insertion order; after the build, their storage becomes the
+  // object's copy of the points (its pages are resident already: memory that is new to
+  // the process costs more than copying into it).
+  std::vector<double> xyz_;
   const double* coords_ = nullptr;              // xyz_, or dt.points_ when dynamic
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
   // Cavity marks, two bits per cell.

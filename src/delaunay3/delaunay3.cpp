@@ -135,17 +135,17 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
     apex_below_ = apex_[plane_axis_] < a[plane_axis_];
   }
   {
-    // The builder keeps its own copy of the coordinates in insertion order, freed before
-    // the object's own copy of the points is made at the end. (Holding the order through
-    // the build adds nothing to the peak, which is at the end: the cells, the points and
-    // vertex_of_input, made from the order's storage.)
+    // The builder keeps its own copy of the coordinates in insertion order, whose storage
+    // then takes the points in input order. (Holding the order through the build adds
+    // nothing to the peak: vertex_of_input is made from its storage.)
     Delaunay3Builder builder(*this, xyz, order);
     builder.build(first, threads);
     builder.renumber(order, threads);
+    points_ = std::move(builder.xyz_);
   }
+  std::copy(xyz.begin(), xyz.end(), points_.begin());
   // The cavity marks serve insertions only: made again by the first one (dynamic use).
   cell_marks_ = {};
-  points_.assign(xyz.begin(), xyz.end());
   vertex_count_ = 0;
   for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
   std::size_t finite = 0;

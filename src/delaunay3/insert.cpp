@@ -72,8 +72,8 @@ Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xy
                                    std::span<const std::uint32_t> insertion_order)
     : dt(target), bulk_(true), points_(insertion_order.size()) {
   const std::size_t n = insertion_order.size();
-  xyz_.reset(new double[3 * n]);  // uninitialised: every entry is written below
-  detail::advise_huge_pages(xyz_.get(), 3 * n * sizeof(double));
+  xyz_.reserve(3 * n);  // filled below, without a first pass of zeros
+  detail::advise_huge_pages(xyz_);
   // Data far from unit scale (1e-200, 1e+200) would defeat the floating-point filters
   // (underflow, overflow) and send every predicate down the exact path. Scaling every
   // coordinate by one power of two is exact within the kernel's range and changes the
@@ -85,10 +85,10 @@ Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xy
   auto scaled = [shift](double x) { return shift == 0 ? x : std::ldexp(x, shift); };
   for (std::size_t k = 0; k < n; ++k) {
     const double* q = &xyz[3 * std::size_t{insertion_order[k]}];
-    for (int j = 0; j < 3; ++j) xyz_[3 * k + static_cast<std::size_t>(j)] = scaled(q[j]);
+    for (int j = 0; j < 3; ++j) xyz_.push_back(scaled(q[j]));
   }
   for (int j = 0; j < 3; ++j) apex_[j] = scaled(dt.apex_[j]);
-  coords_ = xyz_.get();
+  coords_ = xyz_.data();
 }
 
 Delaunay3Builder::Delaunay3Builder(Delaunay3& target)
@@ -401,7 +401,6 @@ void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned thre
   dt.walk_start_ = hint;
 
   trim();
-  xyz_.reset();
   coords_ = nullptr;
 }
 
