@@ -227,6 +227,8 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     std::uint32_t count = 0;
     for (std::uint32_t i = 0; i < 4; ++i) {
       const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;
+      // The neighbour's adjacency is read if it joins the cavity, written if not.
+      __builtin_prefetch(adj + 4 * std::size_t{n});
       if constexpr (Concurrent) {
         // The cell, and for an infinite one the finite cell across its hull triangle,
         // which its conflict test reads.
@@ -239,7 +241,6 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
         }
       } else {
         __builtin_prefetch(cell(n));
-        __builtin_prefetch(adj + 4 * std::size_t{n});
       }
       const std::uint32_t m = mark<Concurrent>(n);
       untested[count] = i;
