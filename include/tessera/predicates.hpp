@@ -142,9 +142,9 @@ inline int incircle(const double* a, const double* b, const double* c, const dou
 
 namespace detail {
 
-// The scalar in-sphere filter, the only one without AVX2 (and the reference of the AVX2 one).
-inline int insphere_scalar(const double* a, const double* b, const double* c, const double* d,
-                           const double* e) noexcept {
+// The scalar in-sphere determinant in floating point (Shewchuk's evaluation).
+inline double insphere_determinant_scalar(const double* a, const double* b, const double* c, const double* d,
+                                          const double* e) noexcept {
   const double aex = a[0] - e[0], aey = a[1] - e[1], aez = a[2] - e[2];
   const double bex = b[0] - e[0], bey = b[1] - e[1], bez = b[2] - e[2];
   const double cex = c[0] - e[0], cey = c[1] - e[1], cez = c[2] - e[2];
@@ -165,8 +165,17 @@ inline int insphere_scalar(const double* a, const double* b, const double* c, co
   const double blift = bex * bex + bey * bey + bez * bez;
   const double clift = cex * cex + cey * cey + cez * cez;
   const double dlift = dex * dex + dey * dey + dez * dez;
-  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  return (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+}
 
+// The scalar in-sphere filter, the only one without AVX2 (and the reference of the AVX2 one).
+inline int insphere_scalar(const double* a, const double* b, const double* c, const double* d,
+                           const double* e) noexcept {
+  const double det = insphere_determinant_scalar(a, b, c, d, e);
+  const double aex = a[0] - e[0], aey = a[1] - e[1], aez = a[2] - e[2];
+  const double bex = b[0] - e[0], bey = b[1] - e[1], bez = b[2] - e[2];
+  const double cex = c[0] - e[0], cey = c[1] - e[1], cez = c[2] - e[2];
+  const double dex = d[0] - e[0], dey = d[1] - e[1], dez = d[2] - e[2];
   // Semi-static filter: the permanent of Shewchuk's bound is a sum of 24 products
   // lift * |z| * |x| * |y|, each at most 3 m^2 mx my mz for the largest coordinate
   // differences mx, my, mz and m = max(mx, my, mz); cheaper than summing the products.
@@ -282,6 +291,20 @@ inline int insphere_avx2(const double* a, const double* b, const double* c, cons
 #endif
 
 }  // namespace detail
+
+// The in-sphere determinant in plain floating point, as the filter evaluates it. Exact when
+// the coordinate differences are integers below 2^9 in magnitude (integer grids of up to
+// 512 points a side): every partial result is then an integer below 72 * 511^5 < 2^52, in
+// any order of evaluation (see insphere_exact), so its sign, zero included, is the
+// predicate's.
+inline double insphere_determinant(const double* a, const double* b, const double* c, const double* d,
+                                   const double* e) noexcept {
+#if TESSERA_PREDICATES_AVX2
+  return detail::insphere_avx2_terms(a, b, c, d, e).det;
+#else
+  return detail::insphere_determinant_scalar(a, b, c, d, e);
+#endif
+}
 
 inline int insphere(const double* a, const double* b, const double* c, const double* d,
                     const double* e) noexcept {

@@ -78,8 +78,14 @@ struct Delaunay3Builder {
     // (a finite cell with huge ids may go the general way too, which is only slower).
     if ((c[0] | c[1] | c[2] | c[3]) < kApex) [[likely]] {
       const double* q = coords_;
-      return insphere_sos(q + 3 * std::size_t{c[0]}, q + 3 * std::size_t{c[1]}, q + 3 * std::size_t{c[2]},
-                          q + 3 * std::size_t{c[3]}, p) > 0;
+      const double *a = q + 3 * std::size_t{c[0]}, *b = q + 3 * std::size_t{c[1]};
+      const double *d = q + 3 * std::size_t{c[2]}, *e = q + 3 * std::size_t{c[3]};
+      if (small_integers_) {
+        // The plain determinant is exact: no filter, no exact evaluation of its zeros.
+        const double det = insphere_determinant(a, b, d, e, p);
+        return det != 0.0 ? det > 0.0 : detail::insphere_perturbed(a, b, d, e, p) > 0;
+      }
+      return insphere_sos(a, b, d, e, p) > 0;
     }
     if (infinite_index(c) < 0) return finite_conflict(t, p);
     return infinite_conflict(t, p);
@@ -181,6 +187,9 @@ struct Delaunay3Builder {
   // the process costs more than copying into it).
   std::vector<double> xyz_;
   const double* coords_ = nullptr;              // xyz_, or dt.points_ when dynamic
+  // Bulk, dimension 3: every coordinate an integer, and the differences on each axis below
+  // 2^9 (integer grids), so that insphere_determinant is exact.
+  bool small_integers_ = false;
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
   // Cavity marks, two bits per cell.
   static constexpr std::uint32_t kInCavity = 1, kRejected = 2;

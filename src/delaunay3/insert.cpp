@@ -89,6 +89,17 @@ Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xy
   }
   for (int j = 0; j < 3; ++j) apex_[j] = scaled(dt.apex_[j]);
   coords_ = xyz_.data();
+  if (dt.dimension_ == 3) {
+    double low[3] = {INFINITY, INFINITY, INFINITY}, high[3] = {-INFINITY, -INFINITY, -INFINITY};
+    bool integers = true;
+    for (std::size_t k = 0; k < 3 * n; ++k) {
+      const double x = xyz_[k];
+      integers &= x == std::trunc(x);
+      low[k % 3] = std::min(low[k % 3], x);
+      high[k % 3] = std::max(high[k % 3], x);
+    }
+    small_integers_ = integers && high[0] - low[0] < 512 && high[1] - low[1] < 512 && high[2] - low[2] < 512;
+  }
 }
 
 Delaunay3Builder::Delaunay3Builder(Delaunay3& target)

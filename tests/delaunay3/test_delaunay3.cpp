@@ -176,6 +176,34 @@ TEST(Delaunay3, CosphericalGridIsUnique) {
   EXPECT_EQ(six_volume, 6.0 * 19 * 19 * 19);
 }
 
+// Integer coordinates whose differences stay below 2^9 take a path without filters (the
+// plain in-sphere determinant is exact there). The same points moved by half a unit, or
+// spread to differences of 2^9, take the filtered one; the tetrahedra must not change.
+TEST(Delaunay3, IntegerGridsWithAndWithoutTheExactPlainPath) {
+  for (const double step : {73.0, 1.0}) {  // differences up to 511, then up to 6
+    std::vector<double> xyz;
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j)
+        for (int k = 0; k < 8; ++k) xyz.insert(xyz.end(), {step * i, step * j, step * k});
+    xyz.insert(xyz.end(), {step * 3.5, step * 3.5, step * 3.5});  // cospherical with the 8 around it
+    const Delaunay3 plain(xyz, {.seed = 5});
+    expect_valid(plain, "integer grid");
+    std::vector<double> moved = xyz;
+    for (double& x : moved) x += 0.5;
+    const Delaunay3 filtered(moved, {.seed = 5});
+    expect_valid(filtered, "moved grid");
+    EXPECT_EQ(canonical(plain), canonical(filtered)) << "step " << step;
+    // One point at 512 from another: filtered too.
+    std::vector<double> wide = xyz;
+    wide.insert(wide.end(), {step * 7 + 512, 0.0, 0.0});
+    const Delaunay3 a(wide, {.seed = 5});
+    expect_valid(a, "wide grid");
+    std::vector<double> wide_moved = wide;
+    for (double& x : wide_moved) x += 0.5;
+    EXPECT_EQ(canonical(a), canonical(Delaunay3(wide_moved, {.seed = 5}))) << "step " << step;
+  }
+}
+
 // Small subsets of a 4 x 4 x 4 grid: coplanar hull facets, cospherical and coplanar
 // subsets, duplicates and degenerate dimensions everywhere; every seed, and insertion one
 // point at a time, give the same valid triangulation.
