@@ -240,19 +240,12 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;
       // The neighbour's adjacency is read if it joins the cavity, written if not.
       __builtin_prefetch(adj + 4 * std::size_t{n});
-      if constexpr (Concurrent) {
-        // The cell, and for an infinite one the finite cell across its hull triangle,
-        // which its conflict test reads.
-        bool held = acquire(n);
-        if (held && infinite_index(cell(n)) >= 0)
-          held = acquire(adj[4 * std::size_t{n} + static_cast<std::size_t>(infinite_index(cell(n)))] >> 2);
-        if (!held) {
+      __builtin_prefetch(cell(n));
+      if constexpr (Concurrent)
+        if (!acquire(n)) {
           abandon();
           return kNone;
         }
-      } else {
-        __builtin_prefetch(cell(n));
-      }
       const std::uint32_t m = mark<Concurrent>(n);
       untested[count] = i;
       count += m == 0;
@@ -262,6 +255,16 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     for (std::uint32_t k = 0; k < count; ++k) {
       const std::uint32_t i = untested[k];
       const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;
+      if constexpr (Concurrent) {
+        // An infinite cell's conflict test reads the finite cell across its hull triangle.
+        // (Taken here rather than with the cell above: reading the cell there would wait
+        // for its cache line, here it has arrived.)
+        const int infinite = infinite_index(cell(n));
+        if (infinite >= 0 && !acquire(adj[4 * std::size_t{n} + static_cast<std::size_t>(infinite)] >> 2)) {
+          abandon();
+          return kNone;
+        }
+      }
       const bool conflict = in_conflict(n, p);
       set_mark<Concurrent>(n, kRejected - std::uint32_t{conflict});  // kInCavity if in conflict
       cavity[cavity_.size] = n;
