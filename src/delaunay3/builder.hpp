@@ -40,7 +40,7 @@ struct Delaunay3Builder {
   // Bulk construction of every point of xyz, in the given order (copied with it, so the
   // order may be freed after); dimension 2 (target.apex_ set) or 3.
   Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
-                   std::span<const std::uint32_t> insertion_order);
+                   std::span<const std::uint32_t> insertion_order, unsigned threads = 1);
   // Dynamic use on an existing triangulation of dimension 2 or 3.
   explicit Delaunay3Builder(Delaunay3& target);
   // A concurrent worker beside `main` (sharing its coordinates), tagged 1..63.

@@ -138,7 +138,7 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
     // The builder keeps its own copy of the coordinates in insertion order, whose storage
     // then takes the points in input order. (Holding the order through the build adds
     // nothing to the peak: vertex_of_input is made from its storage.)
-    Delaunay3Builder builder(*this, xyz, order);
+    Delaunay3Builder builder(*this, xyz, order, threads);
     builder.build(first, threads);
     builder.renumber(order, threads);
     points_ = std::move(builder.xyz_);

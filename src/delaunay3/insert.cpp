@@ -69,37 +69,47 @@ void Delaunay3Builder::trim() {
 }
 
 Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
-                                   std::span<const std::uint32_t> insertion_order)
+                                   std::span<const std::uint32_t> insertion_order, unsigned threads)
     : dt(target), bulk_(true), points_(insertion_order.size()) {
   const std::size_t n = insertion_order.size();
-  xyz_.reserve(3 * n);  // filled below, without a first pass of zeros
+  xyz_.reserve(3 * n);
   detail::advise_huge_pages(xyz_);
+  if (threads > 1) detail::populate_pages(xyz_.data(), 3 * n * sizeof(double), threads);
+  xyz_.resize(3 * n);
   // Data far from unit scale (1e-200, 1e+200) would defeat the floating-point filters
   // (underflow, overflow) and send every predicate down the exact path. Scaling every
   // coordinate by one power of two is exact within the kernel's range and changes the
-  // sign of no predicate, so the copy is brought near 1.
-  double largest = 0.0;
-  for (const double x : xyz) largest = std::max(largest, std::abs(x));
+  // sign of no predicate, so the copy is brought near 1. (The target has the largest
+  // magnitude of its points already.)
+  const double largest = dt.largest_magnitude_;
   const int shift =
       largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
   auto scaled = [shift](double x) { return shift == 0 ? x : std::ldexp(x, shift); };
-  for (std::size_t k = 0; k < n; ++k) {
-    const double* q = &xyz[3 * std::size_t{insertion_order[k]}];
-    for (int j = 0; j < 3; ++j) xyz_.push_back(scaled(q[j]));
+  // The gather in insertion order (random reads), with the range of each axis and whether
+  // every coordinate is an integer (for small_integers_).
+  double low_x = INFINITY, low_y = INFINITY, low_z = INFINITY;
+  double high_x = -INFINITY, high_y = -INFINITY, high_z = -INFINITY;
+  bool integers = true;
+  double* out = xyz_.data();
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) schedule(static) \
+    reduction(min : low_x, low_y, low_z) reduction(max : high_x, high_y, high_z) reduction(&& : integers)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const double* q = &xyz[3 * std::size_t{insertion_order[static_cast<std::size_t>(k)]}];
+    double* r = out + 3 * static_cast<std::size_t>(k);
+    for (int j = 0; j < 3; ++j) r[j] = scaled(q[j]);
+    integers = integers && r[0] == std::trunc(r[0]) && r[1] == std::trunc(r[1]) && r[2] == std::trunc(r[2]);
+    low_x = std::min(low_x, r[0]);
+    low_y = std::min(low_y, r[1]);
+    low_z = std::min(low_z, r[2]);
+    high_x = std::max(high_x, r[0]);
+    high_y = std::max(high_y, r[1]);
+    high_z = std::max(high_z, r[2]);
   }
   for (int j = 0; j < 3; ++j) apex_[j] = scaled(dt.apex_[j]);
   coords_ = xyz_.data();
-  if (dt.dimension_ == 3) {
-    double low[3] = {INFINITY, INFINITY, INFINITY}, high[3] = {-INFINITY, -INFINITY, -INFINITY};
-    bool integers = true;
-    for (std::size_t k = 0; k < 3 * n; ++k) {
-      const double x = xyz_[k];
-      integers &= x == std::trunc(x);
-      low[k % 3] = std::min(low[k % 3], x);
-      high[k % 3] = std::max(high[k % 3], x);
-    }
-    small_integers_ = integers && high[0] - low[0] < 512 && high[1] - low[1] < 512 && high[2] - low[2] < 512;
-  }
+  small_integers_ = dt.dimension_ == 3 && integers && high_x - low_x < 512 && high_y - low_y < 512 &&
+                    high_z - low_z < 512;
 }
 
 Delaunay3Builder::Delaunay3Builder(Delaunay3& target)

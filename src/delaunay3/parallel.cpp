@@ -15,11 +15,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include <vector>
 
 #include "builder.hpp"
+#include "kernel/huge_pages.hpp"
 
 namespace tessera {
 namespace {
@@ -55,6 +58,13 @@ private:
   std::uint8_t* data_ = nullptr;
   std::size_t size_ = 0;
 };
+
+// The part of v's capacity that a resize to new_size first touches (see populate_pages).
+template <class T>
+void populate_in_parallel(const std::vector<T>& v, std::size_t new_size, unsigned threads) {
+  if (new_size <= v.size() || new_size > v.capacity()) return;
+  detail::populate_pages(v.data() + v.size(), (new_size - v.size()) * sizeof(T), threads);
+}
 
 }  // namespace
 
@@ -139,6 +149,8 @@ std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32
     limit = std::min(most, limit + static_cast<std::size_t>(cells_per_point * slack * static_cast<double>(left - tail)) +
                                (pass == 0 || tail > 0 ? 0 : 2 * kChunk * threads));
     if (4 * limit > dt.tet_.size()) {
+      populate_in_parallel(dt.tet_, 4 * limit, threads);
+      populate_in_parallel(dt.adj_, 4 * limit, threads);
       dt.tet_.resize(4 * limit, kFree);
       dt.adj_.resize(4 * limit, kNone);
     }

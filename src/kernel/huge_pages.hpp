@@ -7,6 +7,7 @@
 // runs THP in "madvise" mode (a common default) a 2 MiB page needs one fault for 512.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -28,6 +29,32 @@ inline void advise_huge_pages(const void* data, std::size_t bytes) noexcept {
 #else
   (void)data;
   (void)bytes;
+#endif
+}
+
+// Faults in the pages of [data, data + bytes) on `threads` threads at once, 2 MiB at a time:
+// first-touch page faults are expensive (on this project's virtual machines about 1.5 ms
+// per MiB) and would otherwise all fall on the one thread that writes the memory first.
+// Advice only, the contents are unchanged: without MADV_POPULATE_WRITE (Linux 5.14) the
+// first writes fault the pages as usual.
+inline void populate_pages(const void* data, std::size_t bytes, unsigned threads) noexcept {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  constexpr std::uintptr_t kPage = 4096, kChunk = std::uintptr_t{2} << 20;
+  const auto from = (reinterpret_cast<std::uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+  const auto to = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
+  if (to <= from) return;
+  const std::uintptr_t base = from & ~(kChunk - 1);
+  const auto chunks = static_cast<std::ptrdiff_t>((to - base + kChunk - 1) / kChunk);
+#pragma omp parallel for num_threads(static_cast<int>(threads)) schedule(static)
+  for (std::ptrdiff_t k = 0; k < chunks; ++k) {
+    const std::uintptr_t a = std::max(from, base + static_cast<std::uintptr_t>(k) * kChunk);
+    const std::uintptr_t b = std::min(to, base + static_cast<std::uintptr_t>(k + 1) * kChunk);
+    if (a < b) madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+  (void)threads;
 #endif
 }
 
