@@ -96,6 +96,10 @@ public:
   // Finite tetrahedra (dimension 3) or triangles (dimension 2).
   std::size_t tetrahedron_count() const noexcept { return dimension_ == 3 ? finite_cells_ : 0; }
   std::size_t triangle_count() const noexcept { return dimension_ == 2 ? finite_cells_ : 0; }
+  // Of the construction's insertions (every distinct point but the first few), how many
+  // several threads did at once; the others went one by one (small rounds, and points whose
+  // change reached beyond a thread's part of space). 0 with one thread.
+  std::size_t parallel_insertions() const noexcept { return parallel_insertions_; }
 
   // ---- Dynamic operations. Ids stay input indices: an inserted point gets the next one.
   // Insertion is exact and keeps the triangulation the unique (perturbed) Delaunay
@@ -206,6 +210,7 @@ private:
   std::size_t vertex_count_ = 0;
   std::size_t live_inputs_ = 0;  // input points not removed
   std::size_t finite_cells_ = 0;
+  std::size_t parallel_insertions_ = 0;
   int dimension_ = -1;
   int plane_axis_ = -1;
   bool apex_below_ = true;  // along plane_axis_ (dimension 2)

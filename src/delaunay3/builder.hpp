@@ -19,11 +19,9 @@ namespace tessera {
 
 // The builder works on explicit state (the target's arrays and its own scratch), so that
 // several of them can work on one triangulation: the parallel build runs one per thread
-// (parallel.cpp). A concurrent builder owns every cell it reads or writes: it acquires each
-// one (an atomic byte per cell naming its owner) before reading it, and an insertion that
-// meets a cell another thread holds gives back what it took and is retried later. Before
-// the point of no return (the first write) it holds the walk's cells, the cavity, and the
-// cells around it, so no other thread can see a half-made change.
+// (parallel.cpp), sharing the triangulation in one of two ways (Sharing). Either way an
+// insertion that meets a cell it may not touch gives up before its first write, changing
+// nothing, and is retried later.
 //
 // Bulk construction numbers vertices in insertion order, with their coordinates copied in
 // that order: consecutive insertions then touch neighbouring memory, which is what makes a
@@ -95,17 +93,52 @@ struct Delaunay3Builder {
     const std::uint32_t* c = cell(t);
     return insphere_sos(point(c[0]), point(c[1]), point(c[2]), point(c[3]), p) > 0;
   }
+  // How an insertion shares the triangulation with other threads.
+  enum class Sharing {
+    kAlone,
+    // A worker owns every cell it reads or writes: it acquires each one (an atomic byte per
+    // cell naming its owner) before reading it. Before its first write it holds the walk's
+    // cells, the cavity and the cells around it, so no other thread can see a half-made
+    // change.
+    kOwnerBytes,
+    // A worker with a slab of space, among workers with disjoint slabs, reads only cells
+    // whose vertices are all in its slab, and their neighbours, and writes only the former.
+    // No other worker writes either (a neighbour has three vertices in this slab, so it is
+    // in no other): nothing is locked, and no memory per cell is needed.
+    kSlab,
+  };
   // Inserts vertex v; returns a cell incident to it (the next walk's start).
-  std::uint32_t insert(std::uint32_t v, std::uint32_t hint) { return insert_impl<false>(v, hint); }
-  // The same for a concurrent worker: kNone when a cell was held by another thread (then
-  // nothing was changed and v is to be inserted later).
-  std::uint32_t insert_concurrent(std::uint32_t v, std::uint32_t hint) { return insert_impl<true>(v, hint); }
-  template <bool Concurrent>
+  std::uint32_t insert(std::uint32_t v, std::uint32_t hint) { return insert_impl<Sharing::kAlone>(v, hint); }
+  // The same for a worker: kNone when it gave up (then nothing was changed and v is to be
+  // inserted later).
+  template <Sharing S>
   std::uint32_t insert_impl(std::uint32_t v, std::uint32_t hint);
   // Inserts the points of ranks [begin, end) with `threads` workers (parallel.cpp); rounds
   // smaller than this go one by one.
-  static constexpr std::uint32_t kParallelRound = 8192;
+  static constexpr std::uint32_t kParallelRound = 2048;
   std::uint32_t insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads, std::uint32_t hint);
+  // Ranks [begin, end), or those listed (ascending).
+  struct Ranks {
+    std::uint32_t begin = 0, end = 0;
+    std::span<const std::uint32_t> list;
+    std::size_t size() const { return list.empty() ? end - begin : list.size(); }
+    std::uint32_t operator[](std::size_t k) const {
+      return list.empty() ? begin + static_cast<std::uint32_t>(k) : list[k];
+    }
+  };
+  // Inserts `ranks` with `threads` kSlab workers in slabs along `axis` (equal shares of the
+  // points), each in the order given; returns those given back, ascending.
+  std::vector<std::uint32_t> insert_in_slabs(const Ranks& ranks, int axis, unsigned threads, std::uint32_t& hint);
+  // Fewer points than this left for a slab pass go one by one.
+  static constexpr std::size_t kParallelRest = 256;
+  // Their parts (parallel.cpp).
+  using Workers = std::vector<std::unique_ptr<Delaunay3Builder>>;
+  void grow_to(std::size_t limit, unsigned threads);
+  Workers make_workers(unsigned threads, std::uint8_t* owners, std::atomic<std::size_t>& next);
+  void join_workers(const Workers& workers, std::size_t next, std::size_t limit);
+  std::uint32_t live_cell(std::span<const std::uint32_t> last) const;
+  // Cell ids are below this (adjacencies pack 4 * cell + facet in 32 bits).
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 30;
 
   // A free slot, else the next unused one; the arrays grow in the out-of-line part (the
   // insertion loop takes about 27 cells per point: this stays inlined there).
@@ -128,7 +161,7 @@ struct Delaunay3Builder {
   void merge_duplicate(std::uint32_t v, std::uint32_t w);
 
   Delaunay3& dt;
-  // Concurrent workers: the owner bytes (owner tag in the low 6 bits, the cavity marks in
+  // Workers: the owner bytes (kOwnerBytes: owner tag in the low 6 bits, the cavity marks in
   // the top 2 while owned), this worker's tag, the cells it holds, its own free cells (kept
   // owned, so that nobody else walks into them), and the cells it may take from the shared
   // reserve [*next_cell_, cell_limit_).
@@ -136,21 +169,28 @@ struct Delaunay3Builder {
   // the pages of cells a round never reaches are then never resident; parallel.cpp.)
   std::uint8_t* owner_ = nullptr;
   std::atomic_ref<std::uint8_t> owner(std::size_t t) const { return std::atomic_ref<std::uint8_t>(owner_[t]); }
-  bool out_of_cells_ = false;  // the round's reserve ran out (see insert_parallel)
+  bool out_of_cells_ = false;  // the pass's reserve ran out
   std::uint8_t tag_ = 0;
   std::vector<std::uint32_t> held_, own_free_;
   std::atomic<std::size_t>* next_cell_ = nullptr;
   std::size_t cell_limit_ = 0;
   static constexpr std::size_t kChunk = 1024;
-  // The worker's slab, lo <= x < hi: cells with all four vertices in it stay held from the
-  // first touch to the end of the round (no other worker's points are near them), so the
-  // worker takes them without a locked instruction after the first time.
+  // The worker's slab: lo <= coordinate `slab_axis_` < hi (x for kOwnerBytes). A live
+  // cell is in it if its points are; the infinite vertex and the apex of dimension 2 count
+  // as in every slab (a cell has at most two of those, so each facet has a point, and a
+  // neighbour of a cell in one slab is still in no other). kOwnerBytes: cells in its slab
+  // stay held from the first touch to the end of the round (no other worker's points are
+  // near them), so the worker takes them without a locked instruction after the first time.
   double slab_lo_ = 0.0, slab_hi_ = 0.0;
+  int slab_axis_ = 0;
+  bool in_slab(const double* p) const { return p[slab_axis_] >= slab_lo_ && p[slab_axis_] < slab_hi_; }
   bool in_slab(const std::uint32_t* c) const {
     for (int i = 0; i < 4; ++i) {
-      if (c[i] >= kApex) return false;
-      const double x = point(c[i])[0];
-      if (!(x >= slab_lo_ && x < slab_hi_)) return false;
+      if (c[i] < kApex) [[likely]] {
+        if (!in_slab(point(c[i]))) return false;
+      } else if (c[i] == kFree) {
+        return false;
+      }
     }
     return true;
   }
@@ -172,13 +212,14 @@ struct Delaunay3Builder {
     for (const std::uint32_t t : held_) owner(t).store(0, std::memory_order_release);
     held_.clear();
   }
-  // Gives up an insertion during its cavity search: the marks go (also on cells kept from
-  // earlier insertions), then what it took.
+  // Gives up an insertion during its cavity search: the marks go (of the cavity and of the
+  // cells found not in conflict, beyond the boundary facets found so far), then what it
+  // took.
+  template <Sharing S>
   void abandon() {
-    for (const std::uint32_t t : cavity_) owner(t).store(tag_, std::memory_order_relaxed);
-    // The cells found not in conflict, beyond the boundary facets found so far.
-    for (const std::uint32_t f : boundary_) owner(dt.adj_[f] >> 2).store(tag_, std::memory_order_relaxed);
-    release_held();
+    for (const std::uint32_t t : cavity_) clear_mark<S>(t);
+    for (const std::uint32_t f : boundary_) clear_mark<S>(dt.adj_[f] >> 2);
+    if constexpr (S == Sharing::kOwnerBytes) release_held();
   }
   bool bulk_ = false;  // vertices numbered by insertion rank (else by input index)
   std::size_t points_ = 0;
@@ -191,24 +232,37 @@ struct Delaunay3Builder {
   // 2^9 (integer grids), so that insphere_determinant is exact.
   bool small_integers_ = false;
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
-  // Cavity marks, two bits per cell.
+  // Cavity marks, two bits per cell, in cell_marks_. A kOwnerBytes worker keeps them in the
+  // owner bytes of the cells it holds. kSlab workers share the words of cell_marks_ (each
+  // changes only the bits of its own cells, but a word holds other workers' too: atomic
+  // operations).
   static constexpr std::uint32_t kInCavity = 1, kRejected = 2;
-  // (A concurrent worker keeps them in the owner bytes of the cells it holds.)
-  template <bool Concurrent = false>
+  std::atomic_ref<std::uint64_t> mark_word(std::uint32_t t) const {
+    return std::atomic_ref<std::uint64_t>(dt.cell_marks_[t >> 5]);
+  }
+  template <Sharing S = Sharing::kAlone>
   std::uint32_t mark(std::uint32_t t) const {
-    if constexpr (Concurrent) return owner(t).load(std::memory_order_relaxed) >> 6;
-    return static_cast<std::uint32_t>(dt.cell_marks_[t >> 5] >> (2 * (t & 31))) & 3;
+    if constexpr (S == Sharing::kOwnerBytes) return owner(t).load(std::memory_order_relaxed) >> 6;
+    std::uint64_t word;
+    if constexpr (S == Sharing::kSlab) word = mark_word(t).load(std::memory_order_relaxed);
+    else word = dt.cell_marks_[t >> 5];
+    return static_cast<std::uint32_t>(word >> (2 * (t & 31))) & 3;
   }
-  template <bool Concurrent = false>
+  template <Sharing S = Sharing::kAlone>
   void set_mark(std::uint32_t t, std::uint32_t m) {
-    if constexpr (Concurrent) owner(t).store(static_cast<std::uint8_t>(tag_ | m << 6), std::memory_order_relaxed);
-    else dt.cell_marks_[t >> 5] |= std::uint64_t{m} << (2 * (t & 31));
+    const std::uint64_t bits = std::uint64_t{m} << (2 * (t & 31));
+    if constexpr (S == Sharing::kOwnerBytes)
+      owner(t).store(static_cast<std::uint8_t>(tag_ | m << 6), std::memory_order_relaxed);
+    else if constexpr (S == Sharing::kSlab) mark_word(t).fetch_or(bits, std::memory_order_relaxed);
+    else dt.cell_marks_[t >> 5] |= bits;
   }
-  // No cell is marked between insertions, and the marks are not read after the cavity
-  // search: clearing the mark of one of its cells may clear the whole word.
-  template <bool Concurrent = false>
+  // Alone, no cell is marked between insertions, and the marks are not read after the
+  // cavity search: clearing the mark of one of its cells may clear the whole word.
+  template <Sharing S = Sharing::kAlone>
   void clear_mark(std::uint32_t t) {
-    if constexpr (Concurrent) owner(t).store(tag_, std::memory_order_relaxed);
+    if constexpr (S == Sharing::kOwnerBytes) owner(t).store(tag_, std::memory_order_relaxed);
+    else if constexpr (S == Sharing::kSlab)
+      mark_word(t).fetch_and(~(std::uint64_t{3} << (2 * (t & 31))), std::memory_order_relaxed);
     else dt.cell_marks_[t >> 5] = 0;
   }
   // Duplicates, bulk: (rank, rank of the vertex it was merged onto), in the order found;
@@ -261,7 +315,7 @@ struct Delaunay3Builder {
 // separates it from p (visibility walk; terminates in a Delaunay triangulation,
 // Edelsbrunner's acyclicity theorem).
 // `visit(t)` is called before cell t is read; when it returns false the walk gives up
-// (kNone): a concurrent builder acquires the cells there.
+// (kNone): a worker acquires the cells there, or checks that they are in its slab.
 template <class Point, class Visit>
 std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* adj, Point point,
                                const double* p, std::uint32_t t, std::uint64_t& random, Visit&& visit) {

@@ -17,11 +17,6 @@ namespace {
 
 using detail::same_point;
 
-
-// Cells pack their index in 30 bits of an adjacency entry.
-constexpr std::size_t kMaxCells = std::size_t{1} << 30;
-
-
 }  // namespace
 
 bool Delaunay3Builder::infinite_conflict(std::uint32_t t, const double* p) const {
@@ -193,11 +188,18 @@ void Delaunay3Builder::link_new_cells() {
   }
 }
 
-template <bool Concurrent>
+template <Delaunay3Builder::Sharing S>
 std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint) {
+  constexpr bool kOwners = S == Sharing::kOwnerBytes, kSlab = S == Sharing::kSlab;
   const double* p = point(v);
   std::uint32_t t0;
-  if constexpr (Concurrent) {
+  if constexpr (kSlab) {
+    // The hint is a cell of this worker's (or the start its pass found), so it is live.
+    t0 = visibility_walk3(
+        dt.tet_.data(), dt.adj_.data(), [this](std::uint32_t u) { return point(u); }, p, hint, walk_random_,
+        [this](std::uint32_t t) { return in_slab(cell(t)); });
+    if (t0 == kNone) return kNone;
+  } else if constexpr (kOwners) {
     // A live start the worker holds: its hint, unless another thread freed or holds it;
     // then some other cell that was there before the round.
     for (int attempt = 0; !acquire(hint) || cell(hint)[0] == kFree; ++attempt) {
@@ -223,7 +225,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     for (int i = 0; i < 4; ++i)
       if (same_point(point(c0[i]), p)) {
         merge_duplicate(v, c0[i]);
-        if constexpr (Concurrent) release_held();
+        if constexpr (kOwners) release_held();
         return t0;
       }
   assert(in_conflict(t0, p));
@@ -235,7 +237,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   std::uint32_t* adj = dt.adj_.data();
   cavity_.size = boundary_.size = 0;
   cavity_.make_room(1);
-  set_mark<Concurrent>(t0, kInCavity);
+  set_mark<S>(t0, kInCavity);
   cavity_.items[0] = t0;
   cavity_.size = 1;
   for (std::size_t next = 0; next < cavity_.size; ++next) {
@@ -251,12 +253,12 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       // The neighbour's adjacency is read if it joins the cavity, written if not.
       __builtin_prefetch(adj + 4 * std::size_t{n});
       __builtin_prefetch(cell(n));
-      if constexpr (Concurrent)
+      if constexpr (kOwners)
         if (!acquire(n)) {
-          abandon();
+          abandon<S>();
           return kNone;
         }
-      const std::uint32_t m = mark<Concurrent>(n);
+      const std::uint32_t m = mark<S>(n);
       untested[count] = i;
       count += m == 0;
       boundary[boundary_.size] = t << 2 | i;
@@ -265,18 +267,23 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     for (std::uint32_t k = 0; k < count; ++k) {
       const std::uint32_t i = untested[k];
       const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;
-      if constexpr (Concurrent) {
+      // (Checked here rather than with the cell above: reading the cell there would wait for
+      // its cache line, here it has arrived.)
+      if constexpr (kOwners) {
         // An infinite cell's conflict test reads the finite cell across its hull triangle.
-        // (Taken here rather than with the cell above: reading the cell there would wait
-        // for its cache line, here it has arrived.)
         const int infinite = infinite_index(cell(n));
         if (infinite >= 0 && !acquire(adj[4 * std::size_t{n} + static_cast<std::size_t>(infinite)] >> 2)) {
-          abandon();
+          abandon<S>();
           return kNone;
         }
       }
+      if constexpr (kSlab)
+        if (!in_slab(cell(n))) {  // (the marked cells passed this before)
+          abandon<S>();
+          return kNone;
+        }
       const bool conflict = in_conflict(n, p);
-      set_mark<Concurrent>(n, kRejected - std::uint32_t{conflict});  // kInCavity if in conflict
+      set_mark<S>(n, kRejected - std::uint32_t{conflict});  // kInCavity if in conflict
       cavity[cavity_.size] = n;
       cavity_.size += conflict;
       boundary[boundary_.size] = t << 2 | i;
@@ -285,7 +292,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   }
 
   const std::size_t k = boundary_.size;
-  if constexpr (Concurrent) {
+  if constexpr (kOwners || kSlab) {
     // Cells for the new ones, before the first write: the worker's own free cells, then the
     // shared reserve. If that runs out, the insertion is left for later.
     while (own_free_.size() < k) {
@@ -297,12 +304,12 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
         if (chunk_next_ >= cell_limit_) {
           chunk_next_ = chunk_end_ = 0;
           out_of_cells_ = true;
-          abandon();
+          abandon<S>();
           return kNone;
         }
       }
       const std::size_t t = chunk_next_++;
-      owner(t).store(tag_, std::memory_order_relaxed);
+      if constexpr (kOwners) owner(t).store(tag_, std::memory_order_relaxed);
       dt.tet_[4 * t] = kFree;
       own_free_.push_back(static_cast<std::uint32_t>(t));
     }
@@ -313,10 +320,10 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   std::uint32_t last = kNone;
   for (std::uint32_t& f : boundary_) {
     std::uint32_t t;
-    if constexpr (Concurrent) {
+    if constexpr (kOwners || kSlab) {
       t = own_free_.back();
       own_free_.pop_back();
-      held_.push_back(t);  // released with the others below
+      if constexpr (kOwners) held_.push_back(t);  // released with the others below
     } else {
       t = new_cell();
     }
@@ -326,7 +333,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     c[facet] = v;
     finite_delta_ += !has_infinite(c);
     const std::uint32_t outside = dt.adj_[f];
-    clear_mark<Concurrent>(outside >> 2);  // found not in conflict
+    clear_mark<S>(outside >> 2);  // found not in conflict
     link(t << 2 | facet, outside);  // the other three: link_new_cells
     f = t << 2 | facet;
     last = t;
@@ -336,19 +343,24 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   for (const std::uint32_t t : cavity_) {
     finite_delta_ -= !has_infinite(cell(t));
     dt.tet_[4 * std::size_t{t}] = kFree;
-    if constexpr (Concurrent) {
+    if constexpr (kOwners) {
       owner(t).store(tag_, std::memory_order_relaxed);  // kept, without its mark
+      own_free_.push_back(t);
+    } else if constexpr (kSlab) {
+      clear_mark<S>(t);
       own_free_.push_back(t);
     } else {
       clear_mark(t);
       dt.free_slots_.push_back(t);
     }
   }
-  if constexpr (Concurrent) {
+  if constexpr (kOwners) {
     // The rest goes back, after every write (release order), except free cells and cells
-    // inside the worker's slab.
+    // inside the worker's slab (but not on the hull: points of other slabs beyond it may
+    // see them).
     for (const std::uint32_t t : held_) {
-      if (dt.tet_[4 * std::size_t{t}] == kFree || in_slab(cell(t))) owner(t).store(tag_, std::memory_order_relaxed);
+      const std::uint32_t* c = cell(t);
+      if (c[0] == kFree || (in_slab(c) && !has_infinite(c))) owner(t).store(tag_, std::memory_order_relaxed);
       else owner(t).store(0, std::memory_order_release);
     }
     held_.clear();
@@ -356,8 +368,10 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   return last;
 }
 
-template std::uint32_t Delaunay3Builder::insert_impl<false>(std::uint32_t, std::uint32_t);
-template std::uint32_t Delaunay3Builder::insert_impl<true>(std::uint32_t, std::uint32_t);
+template std::uint32_t Delaunay3Builder::insert_impl<Delaunay3Builder::Sharing::kAlone>(std::uint32_t, std::uint32_t);
+template std::uint32_t Delaunay3Builder::insert_impl<Delaunay3Builder::Sharing::kOwnerBytes>(std::uint32_t,
+                                                                                            std::uint32_t);
+template std::uint32_t Delaunay3Builder::insert_impl<Delaunay3Builder::Sharing::kSlab>(std::uint32_t, std::uint32_t);
 
 void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned threads) {
   const std::uint32_t n32 = static_cast<std::uint32_t>(points_);

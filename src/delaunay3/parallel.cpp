@@ -1,24 +1,29 @@
-// The parallel rounds of the 3D build (OpenMP: one team of workers per round and a barrier
+// The parallel rounds of the 3D build (OpenMP: one team of workers per pass and a barrier
 // at its end, which is all this needs; libgomp comes with GCC, so no extra dependency).
 //
 // Each worker inserts the round's points of one slab (by x), in the round's Hilbert order,
-// with the concurrent insertion of builder.hpp: it owns every cell it reads, so two workers
-// never touch the same cell, and an insertion that meets a cell held by another gives back
-// what it took.
-// Those points are inserted after the round, one by one. The Delaunay triangulation of the
-// (perturbed) points is unique, so the result is the sequential build's, cell for cell up to
-// the numbering of the slots.
+// taking every cell it reads through its owner byte (builder.hpp, Sharing::kOwnerBytes): two
+// workers never touch the same cell, and an insertion that meets a cell held by another
+// gives back what it took. What is left after the round's passes (the last twelfth of the
+// last round, for peak memory; below) goes to slab workers that need no owner bytes
+// (Sharing::kSlab), in slabs by x; the points given back, which lie near the cuts between
+// the slabs by x, to slabs by y, what is left then to slabs by z, and the few left after
+// that one by one. The Delaunay triangulation of the (perturbed) points is unique, so the
+// result is the sequential build's, cell for cell up to the numbering of the slots.
 #include <omp.h>
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <memory>
 #include <new>
+#include <span>
 #include <vector>
 
 #include "builder.hpp"
@@ -66,7 +71,102 @@ void populate_in_parallel(const std::vector<T>& v, std::size_t new_size, unsigne
   detail::populate_pages(v.data() + v.size(), (new_size - v.size()) * sizeof(T), threads);
 }
 
+// Cuts between `threads` slabs with equal shares of `count` coordinates (estimated on a
+// sample: the slabs only balance the work, the result does not depend on them).
+template <class Coordinate>
+std::vector<double> slab_cuts(std::size_t count, unsigned threads, Coordinate coordinate) {
+  const std::size_t stride = std::max<std::size_t>(1, count / 4096);
+  std::vector<double> x, cuts;
+  for (std::size_t k = 0; k < count; k += stride) x.push_back(coordinate(k));
+  for (unsigned w = 1; w < threads; ++w) {
+    auto at = x.begin() + static_cast<std::ptrdiff_t>(x.size() * w / threads);
+    std::nth_element(x.begin(), at, x.end());
+    cuts.push_back(*at);
+  }
+  return cuts;
+}
+
+void set_slabs(const Delaunay3Builder::Workers& workers, const std::vector<double>& cuts, int axis) {
+  for (std::size_t w = 0; w < workers.size(); ++w) {
+    workers[w]->slab_axis_ = axis;
+    workers[w]->slab_lo_ = w == 0 ? -INFINITY : cuts[w - 1];
+    workers[w]->slab_hi_ = w + 1 == workers.size() ? INFINITY : cuts[w];
+  }
+}
+
+// Runs body(w) on `threads` threads; an exception of any of them is rethrown after.
+template <class Body>
+void run_workers(unsigned threads, Body body) {
+  std::exception_ptr failure;  // (an exception must not leave an OpenMP region)
+#pragma omp parallel num_threads(static_cast<int>(threads))
+  {
+    const auto w = static_cast<unsigned>(omp_get_thread_num());
+    if (w < threads) try {
+        body(w);
+      } catch (...) {
+#pragma omp critical(tessera_delaunay3_failure)
+        failure = std::current_exception();
+      }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
+
+// Cells up to `limit` in the arrays (free), so that the workers take them without resizing;
+// all threads fault in the new pages.
+void Delaunay3Builder::grow_to(std::size_t limit, unsigned threads) {
+  if (4 * limit <= dt.tet_.size()) return;
+  populate_in_parallel(dt.tet_, 4 * limit, threads);
+  populate_in_parallel(dt.adj_, 4 * limit, threads);
+  dt.tet_.resize(4 * limit, kFree);
+  dt.adj_.resize(4 * limit, kNone);
+}
+
+// Workers beside this builder, which share its free cells out in runs (each stays its
+// worker's until used; with owner bytes, owned by it) and take the reserve from `next` on.
+Delaunay3Builder::Workers Delaunay3Builder::make_workers(unsigned threads, std::uint8_t* owners,
+                                                         std::atomic<std::size_t>& next) {
+  Workers workers;
+  for (unsigned w = 0; w < threads; ++w) {
+    workers.push_back(std::make_unique<Delaunay3Builder>(*this, static_cast<std::uint8_t>(w + 1)));
+    Delaunay3Builder& b = *workers.back();
+    b.owner_ = owners;
+    b.next_cell_ = &next;
+    b.stable_cells_ = used_cells_;
+  }
+  for (std::size_t k = 0; k < dt.free_slots_.size(); ++k) {
+    Delaunay3Builder& b = *workers[k * threads / dt.free_slots_.size()];
+    if (owners) b.owner(dt.free_slots_[k]).store(b.tag_, std::memory_order_relaxed);
+    b.own_free_.push_back(dt.free_slots_[k]);
+  }
+  dt.free_slots_.clear();
+  return workers;
+}
+
+// One thread again: the workers' results join this builder's (their free cells, the rest of
+// their runs of the reserve, counts and duplicates). `next` is where the reserve was taken to.
+void Delaunay3Builder::join_workers(const Workers& workers, std::size_t next, std::size_t limit) {
+  used_cells_ = std::min(next, limit);
+  for (const auto& b : workers) {
+    dt.free_slots_.insert(dt.free_slots_.end(), b->own_free_.begin(), b->own_free_.end());
+    for (std::size_t t = b->chunk_next_; t < b->chunk_end_; ++t) {
+      dt.tet_[4 * t] = kFree;
+      dt.free_slots_.push_back(static_cast<std::uint32_t>(t));
+    }
+    finite_delta_ += b->finite_delta_;
+    merged_ += b->merged_;
+    merged_onto_.insert(merged_onto_.end(), b->merged_onto_.begin(), b->merged_onto_.end());
+  }
+}
+
+// A live cell to go on from: a worker's last, unless another worker freed it since.
+std::uint32_t Delaunay3Builder::live_cell(std::span<const std::uint32_t> last) const {
+  for (const std::uint32_t h : last)
+    if (h != kNone && dt.tet_[4 * std::size_t{h}] != kFree) return h;
+  for (std::size_t t = 0;; ++t)
+    if (dt.tet_[4 * t] != kFree) return static_cast<std::uint32_t>(t);
+}
 
 std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads,
                                                 std::uint32_t hint) {
@@ -76,67 +176,35 @@ std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32
   // the reserve (every cell of it is written when the arrays grow): a first pass sized for
   // a little fewer cells than the points need (the triangulation ends with about 6.7 cells
   // per point, and a round doubles the points), then passes for the points left, sized by
-  // the cells per point the previous pass took, until few are left; those are inserted
-  // after the round like the others given back.
-  const std::size_t most = std::min<std::size_t>(std::size_t{1} << 30, used_cells_ + 8 * count + 65536);
+  // the cells per point the previous pass took, until few are left.
+  const std::size_t most = std::min<std::size_t>(kMaxCells, used_cells_ + 8 * count + 65536);
   // One owner byte per cell, zeroed by the system: pages of cells the round never reaches
   // stay off the resident set. Mapped directly rather than through malloc, whose threshold
   // for mapping would otherwise rise to this size when it is freed, keeping later large
   // temporaries on the heap (and resident after their release).
   ZeroedBytes owners(most);
   std::atomic<std::size_t> next{used_cells_};
-
-  std::vector<std::unique_ptr<Delaunay3Builder>> workers;
-  for (unsigned w = 0; w < threads; ++w) {
-    workers.push_back(std::make_unique<Delaunay3Builder>(*this, static_cast<std::uint8_t>(w + 1)));
-    Delaunay3Builder& b = *workers.back();
-    b.owner_ = owners.data();
-    b.next_cell_ = &next;
-    b.stable_cells_ = used_cells_;
-  }
-  // The free cells, shared out in runs (each stays owned by its worker until used).
-  for (std::size_t k = 0; k < dt.free_slots_.size(); ++k) {
-    Delaunay3Builder& b = *workers[k * threads / dt.free_slots_.size()];
-    b.owner(dt.free_slots_[k]).store(b.tag_, std::memory_order_relaxed);
-    b.own_free_.push_back(dt.free_slots_[k]);
-  }
-  dt.free_slots_.clear();
-
-  // Slabs by x with equal shares of the round's points (estimated on a sample: the slabs
-  // only balance the work, the result does not depend on them); each worker takes the
-  // points of its slab in the round's (Hilbert) order.
-  std::vector<double> cuts;
-  {
-    const std::size_t stride = std::max<std::size_t>(1, count / 4096);
-    std::vector<double> x;
-    for (std::size_t k = 0; k < count; k += stride) x.push_back(point(begin + static_cast<std::uint32_t>(k))[0]);
-    for (unsigned w = 1; w < threads; ++w) {
-      auto at = x.begin() + static_cast<std::ptrdiff_t>(x.size() * w / threads);
-      std::nth_element(x.begin(), at, x.end());
-      cuts.push_back(*at);
-    }
-  }
-  for (unsigned w = 0; w < threads; ++w) {
-    workers[w]->slab_lo_ = w == 0 ? -INFINITY : cuts[w - 1];
-    workers[w]->slab_hi_ = w + 1 == threads ? INFINITY : cuts[w];
-  }
+  Workers workers = make_workers(threads, owners.data(), next);
+  // Slabs by x with equal shares of the round's points; each worker takes the points of its
+  // slab in the round's (Hilbert) order.
+  set_slabs(workers,
+            slab_cuts(count, threads, [&](std::size_t k) { return point(begin + static_cast<std::uint32_t>(k))[0]; }),
+            0);
   std::vector<std::vector<std::uint32_t>> given_back(threads);
   // Each worker starts from a cell at its first point (a walk from a cell among another
   // worker's could fail on every insertion).
   std::vector<std::uint32_t> last(threads, hint);
   for (unsigned w = 0; w < threads; ++w)
-    for (std::uint32_t r = begin; r < end; ++r) {
-      const double x = point(r)[0];
-      if (x >= workers[w]->slab_lo_ && x < workers[w]->slab_hi_) {
+    for (std::uint32_t r = begin; r < end; ++r)
+      if (workers[w]->in_slab(point(r))) {
         last[w] = locate(point(r), hint);
         break;
       }
-    }
   std::vector<std::uint32_t> resume(threads, begin);  // each worker's next rank
   std::size_t left = count;
   double cells_per_point = 6.0;
   std::size_t limit = used_cells_;
-  // The last round leaves its last twelfth to the insertions one by one: the owner bytes
+  // The last round leaves its last twelfth to the slab workers after it: the owner bytes
   // are gone by then, and the cells of those points outweigh them, so the round's peak
   // stays below the finished triangulation's.
   const std::size_t tail = end == points_ ? count / 12 : 0;
@@ -148,90 +216,156 @@ std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32
     const std::size_t start = limit;
     limit = std::min(most, limit + static_cast<std::size_t>(cells_per_point * slack * static_cast<double>(left - tail)) +
                                (pass == 0 || tail > 0 ? 0 : 2 * kChunk * threads));
-    if (4 * limit > dt.tet_.size()) {
-      populate_in_parallel(dt.tet_, 4 * limit, threads);
-      populate_in_parallel(dt.adj_, 4 * limit, threads);
-      dt.tet_.resize(4 * limit, kFree);
-      dt.adj_.resize(4 * limit, kNone);
-    }
+    grow_to(limit, threads);
     for (const auto& b : workers) {
       b->cell_limit_ = limit;
       b->out_of_cells_ = false;
     }
     std::vector<std::size_t> inserted(threads, 0);
-#pragma omp parallel num_threads(static_cast<int>(threads))
-    {
-      const auto w = static_cast<unsigned>(omp_get_thread_num());
-      if (w < threads) {
-        Delaunay3Builder& b = *workers[w];
-        std::uint32_t h = last[w];
-        std::uint32_t r = resume[w];
-        for (; r < end; ++r) {
-          const double x = b.point(r)[0];
-          if (!(x >= b.slab_lo_ && x < b.slab_hi_)) continue;
-          const std::uint32_t t = b.insert_concurrent(r, h);
-          if (t != kNone) {
-            h = t;
-            ++inserted[w];
-          } else if (b.out_of_cells_) {
-            break;  // r again in the next pass
-          } else {
-            given_back[w].push_back(r);
-          }
+    run_workers(threads, [&](unsigned w) {
+      Delaunay3Builder& b = *workers[w];
+      std::uint32_t h = last[w];
+      std::uint32_t r = resume[w];
+      std::size_t done = 0;  // (a local count: the entries of `inserted` share a cache line)
+      for (; r < end; ++r) {
+        if (!b.in_slab(b.point(r))) continue;
+        const std::uint32_t t = b.insert_impl<Sharing::kOwnerBytes>(r, h);
+        if (t != kNone) {
+          h = t;
+          ++done;
+        } else if (b.out_of_cells_) {
+          break;  // r again in the next pass
+        } else {
+          given_back[w].push_back(r);
         }
-        resume[w] = r;
-        last[w] = h;
       }
-    }
+      resume[w] = r;
+      last[w] = h;
+      inserted[w] = done;
+    });
     // Cells of this pass's reserve beyond the workers' runs were never handed out.
     next.store(std::min(next.load(), limit));
     std::size_t done = 0;
     for (const std::size_t i : inserted) done += i;
+    dt.parallel_insertions_ += done;
     if (done > 0) cells_per_point = static_cast<double>(limit - start) / static_cast<double>(done);
     left = 0;
     for (unsigned w = 0; w < threads; ++w)
-      for (std::uint32_t r = resume[w]; r < end; ++r) {
-        const double x = point(r)[0];
-        left += x >= workers[w]->slab_lo_ && x < workers[w]->slab_hi_;
-      }
+      for (std::uint32_t r = resume[w]; r < end; ++r) left += workers[w]->in_slab(point(r));
   }
 
-  // One thread again: the workers' results join the builder's.
-  used_cells_ = std::min(next.load(), limit);
-  for (const auto& b : workers) {
-    dt.free_slots_.insert(dt.free_slots_.end(), b->own_free_.begin(), b->own_free_.end());
-    for (std::size_t t = b->chunk_next_; t < b->chunk_end_; ++t) {  // the rest of its run
-      dt.tet_[4 * t] = kFree;
-      dt.free_slots_.push_back(static_cast<std::uint32_t>(t));
-    }
-    finite_delta_ += b->finite_delta_;
-    merged_ += b->merged_;
-    merged_onto_.insert(merged_onto_.end(), b->merged_onto_.begin(), b->merged_onto_.end());
-  }
-  // A live cell to go on from: a worker's last, unless another worker freed it since.
-  hint = kNone;
-  for (const std::uint32_t h : last)
-    if (dt.tet_[4 * std::size_t{h}] != kFree) hint = h;
-  for (std::size_t t = 0; hint == kNone; ++t)
-    if (dt.tet_[4 * t] != kFree) hint = static_cast<std::uint32_t>(t);
-  // The workers and the owner bytes go before the insertions one by one (peak memory);
-  // their cavity marks are for every cell made in the round.
-  std::vector<double> slab_lo(threads), slab_hi(threads);
-  for (unsigned w = 0; w < threads; ++w) {
-    slab_lo[w] = workers[w]->slab_lo_;
-    slab_hi[w] = workers[w]->slab_hi_;
-  }
+  join_workers(workers, next.load(), limit);
+  hint = live_cell(last);
+  // What is left, in insertion order: the rest of each slab (the last round's tail), and the
+  // points given back.
+  std::vector<std::uint32_t> rest, back;
+  for (unsigned w = 0; w < threads; ++w)
+    for (std::uint32_t r = resume[w]; r < end; ++r)
+      if (workers[w]->in_slab(point(r))) rest.push_back(r);
+  for (const auto& points : given_back) back.insert(back.end(), points.begin(), points.end());
+  // The workers and the owner bytes go before the slab passes (peak memory); their cavity
+  // marks are for every cell made in the round.
   workers.clear();
   owners.release();
   dt.cell_marks_.resize((dt.tet_.size() / 4 + 31) / 32, 0);
-  for (const auto& points : given_back)
-    for (const std::uint32_t r : points) hint = insert(r, hint);
-  for (unsigned w = 0; w < threads; ++w)
-    for (std::uint32_t r = resume[w]; r < end; ++r) {
-      const double x = point(r)[0];
-      if (x >= slab_lo[w] && x < slab_hi[w]) hint = insert(r, hint);
-    }
+  std::sort(rest.begin(), rest.end());
+  if (rest.size() >= kParallelRest) rest = insert_in_slabs({0, 0, rest}, 0, threads, hint);
+  rest.insert(rest.end(), back.begin(), back.end());
+  std::sort(rest.begin(), rest.end());
+  for (int axis = 1; axis < 3 && rest.size() >= kParallelRest; ++axis)
+    rest = insert_in_slabs({0, 0, rest}, axis, threads, hint);
+  for (const std::uint32_t r : rest) hint = insert(r, hint);
   return hint;
 }
+
+std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks, int axis, unsigned threads,
+                                                             std::uint32_t& hint) {
+  const std::size_t count = ranks.size();
+  std::atomic<std::size_t> next{used_cells_};
+  Workers workers = make_workers(threads, nullptr, next);
+  const std::vector<double> cuts = slab_cuts(count, threads, [&](std::size_t k) { return point(ranks[k])[axis]; });
+  set_slabs(workers, cuts, axis);
+  // Each worker starts from a cell in its slab at one of its points, tried farthest from
+  // the cuts first (else it gives back all of them).
+  std::vector<std::uint32_t> last(threads, kNone);
+  for (unsigned w = 0; w < threads; ++w) {
+    const Delaunay3Builder& b = *workers[w];
+    std::vector<std::pair<double, std::uint32_t>> tries;  // (distance to the slab's ends, rank)
+    for (std::size_t k = 0; k < count; k += std::max<std::size_t>(1, count / (64 * threads))) {
+      const double x = point(ranks[k])[axis];
+      if (b.in_slab(point(ranks[k]))) tries.emplace_back(std::min(x - b.slab_lo_, b.slab_hi_ - x), ranks[k]);
+    }
+    std::sort(tries.rbegin(), tries.rend());
+    for (std::size_t k = 0; k < std::min<std::size_t>(tries.size(), 8) && last[w] == kNone; ++k) {
+      const std::uint32_t t = locate(point(tries[k].second), hint);
+      if (b.in_slab(cell(t))) last[w] = t;
+    }
+  }
+
+  // Cells are never allocated by resizing while the workers run: each pass has a reserve
+  // [used, limit) that they share. Peak memory is what limits it (its pages are resident
+  // once the arrays grow): the first pass has a little fewer cells than the points need (a
+  // triangulation ends with about 6.7 per point), the next ones the rate of the pass
+  // before, with 2% and two runs per worker of slack, for the points left.
+  std::vector<std::size_t> resume(threads, 0);  // each worker's next position in `ranks`
+  std::vector<std::vector<std::uint32_t>> given_back(threads);
+  std::size_t left = count, limit = used_cells_;
+  double cells_per_point = 6.0;
+  for (int pass = 0; pass < 8 && left >= (pass == 0 ? 1 : kParallelRest); ++pass) {
+    const std::size_t start = limit;
+    limit = std::min(kMaxCells, limit + static_cast<std::size_t>(cells_per_point * (pass == 0 ? 1.0 : 1.02) *
+                                                                   static_cast<double>(left)) +
+                                    (pass == 0 ? 0 : 2 * kChunk * threads));
+    grow_to(limit, threads);
+    dt.cell_marks_.resize((limit + 31) / 32, 0);
+    for (const auto& b : workers) {
+      b->cell_limit_ = limit;
+      b->out_of_cells_ = false;
+    }
+    std::vector<std::size_t> inserted(threads, 0);
+    run_workers(threads, [&](unsigned w) {
+      Delaunay3Builder& b = *workers[w];
+      std::uint32_t h = last[w];
+      std::size_t k = resume[w], done = 0;  // (a local count: the array's entries share a cache line)
+      for (; k < count; ++k) {
+        const std::uint32_t r = ranks[k];
+        if (!b.in_slab(b.point(r))) continue;
+        const std::uint32_t t = h == kNone ? kNone : b.insert_impl<Sharing::kSlab>(r, h);
+        if (t != kNone) {
+          h = t;
+          ++done;
+        } else if (b.out_of_cells_) {
+          break;  // r again in the next pass
+        } else {
+          given_back[w].push_back(r);
+        }
+      }
+      resume[w] = k;
+      last[w] = h;
+      inserted[w] = done;
+    });
+    // Cells of this pass's reserve beyond the workers' runs were never handed out.
+    next.store(std::min(next.load(), limit));
+    std::size_t done = 0;
+    for (const std::size_t i : inserted) done += i;
+    dt.parallel_insertions_ += done;
+    if (done > 0) cells_per_point = static_cast<double>(limit - start) / static_cast<double>(done);
+    left = 0;
+    for (unsigned w = 0; w < threads; ++w)
+      for (std::size_t k = resume[w]; k < count; ++k) left += workers[w]->in_slab(point(ranks[k]));
+  }
+  join_workers(workers, next.load(), limit);
+  hint = live_cell(last);
+  // What is left: the points given back, and those of a last pass too small to run.
+  std::vector<std::uint32_t> rest;
+  for (unsigned w = 0; w < threads; ++w) {
+    rest.insert(rest.end(), given_back[w].begin(), given_back[w].end());
+    for (std::size_t k = resume[w]; k < count; ++k)
+      if (workers[w]->in_slab(point(ranks[k]))) rest.push_back(ranks[k]);
+  }
+  std::sort(rest.begin(), rest.end());
+  return rest;
+}
+
 
 }  // namespace tessera

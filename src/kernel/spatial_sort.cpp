@@ -24,6 +24,8 @@
 #include <string>
 #include <utility>
 
+#include "kernel/huge_pages.hpp"
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -502,7 +504,17 @@ std::vector<std::uint32_t> brio_order(std::span<const double> coordinates, std::
   const std::size_t n = point_count<D>(coordinates, function);
   if (n == 0) return {};
   const std::vector<std::uint32_t> offsets = brio_round_offsets(n);
-  std::vector<std::uint32_t> shuffled(n);
+  std::vector<std::uint32_t> shuffled;
+  shuffled.reserve(n);
+  detail::advise_huge_pages(shuffled);
+  Storage<std::uint32_t> members(n);
+  if (threads > 1) {
+    // The first-touch page faults of the two large arrays, on every thread: they are most of
+    // the time of the sequential part below.
+    detail::populate_pages(shuffled.data(), n * sizeof(std::uint32_t), threads);
+    detail::populate_pages(members.data(), n * sizeof(std::uint32_t), threads);
+  }
+  shuffled.resize(n);
   for (std::size_t i = 0; i < n; ++i) shuffled[i] = static_cast<std::uint32_t>(i);
   SplitMix64 random(seed);
   for (std::size_t i = n; i > 1; --i)
@@ -515,7 +527,6 @@ std::vector<std::uint32_t> brio_order(std::span<const double> coordinates, std::
     for (std::size_t p = offsets[r]; p < offsets[r + 1]; ++p)
       round_of[shuffled[p]] = static_cast<std::uint8_t>(r);
   std::vector<std::uint32_t> cursor(offsets.begin(), offsets.end());
-  Storage<std::uint32_t> members(n);
   for (std::size_t i = 0; i < n; ++i)
     members.data()[cursor[round_of[i]]++] = static_cast<std::uint32_t>(i);
 

@@ -125,13 +125,20 @@ TEST(Delaunay3, UniqueWhateverTheInsertionOrder) {
 // The parallel build (rounds of at least 8192 points, so 20,000 points make one) gives the
 // sequential one's triangulation, with more threads than cores: on uniform points, a
 // cospherical grid, duplicates and coplanar points.
+// Enough points for the slab passes after the first (by y and z, for the points given back
+// near the cuts between the slabs by x) to run too; hull points, duplicates and the apex of
+// the coplanar case go through the workers as well.
 TEST(Delaunay3, ParallelBuildIsTheSequentialOne) {
-  for (const auto& set : standard_point_sets_3d(20000, 12)) {
+  for (const auto& set : standard_point_sets_3d(30000, 12)) {
     if (set.name != "uniform" && set.name != "integer_grid" && set.name != "half_duplicates" &&
-        set.name != "coplanar_tilted")
+        set.name != "coplanar_tilted" && set.name != "sphere" && set.name != "gaussian_clusters")
       continue;
     const Delaunay3 one(set.xyz, {.seed = 0, .threads = 1});
     const Delaunay3 many(set.xyz, {.seed = 0, .threads = 3});
+    // The last round (half the points) ran in parallel, and few of its points were given
+    // back; more near the clusters and on the sphere, where many cells are long.
+    EXPECT_EQ(one.parallel_insertions(), 0u) << set.name;
+    EXPECT_GT(many.parallel_insertions(), set.xyz.size() / 3 * (set.name == "sphere" ? 20 : 40) / 100) << set.name;
     expect_valid(many, set.name);
     EXPECT_EQ(many.vertex_count(), one.vertex_count()) << set.name;
     EXPECT_TRUE(std::equal(many.vertex_of_input().begin(), many.vertex_of_input().end(),
