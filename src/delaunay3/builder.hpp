@@ -233,37 +233,75 @@ struct Delaunay3Builder {
   bool small_integers_ = false;
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
   // Cavity marks, two bits per cell, in cell_marks_. A kOwnerBytes worker keeps them in the
-  // owner bytes of the cells it holds. kSlab workers share the words of cell_marks_ (each
-  // changes only the bits of its own cells, but a word holds other workers' too: atomic
-  // operations).
+  // owner bytes of the cells it holds. A kSlab worker keeps those of the insertion at hand in
+  // a small table of its own (a word of cell_marks_ holds other workers' cells too; and the
+  // last part of the build then leaves cell_marks_ alone, so that its pages are never
+  // resident at the peak): open addressing by cell, each entry tagged with the insertion's
+  // stamp, so that older ones count as empty and nothing is ever cleared. (Its probe loops
+  // branch unpredictably: alone, the bitmap is faster.)
   static constexpr std::uint32_t kInCavity = 1, kRejected = 2;
-  std::atomic_ref<std::uint64_t> mark_word(std::uint32_t t) const {
-    return std::atomic_ref<std::uint64_t>(dt.cell_marks_[t >> 5]);
+  struct MarkSlot {
+    std::uint32_t cell = 0, tag = 0;  // tag: stamp | mark
+  };
+  std::vector<MarkSlot> mark_slots_;  // a power of two of them, at most a quarter in use
+  int mark_shift_ = 32;               // 32 - log2(size)
+  std::uint32_t mark_stamp_ = 0;      // a multiple of 4; 0: no entries
+  std::size_t mark_count_ = 0;
+  std::size_t mark_slot(std::uint32_t t) const { return (t * 0x9E3779B1u) >> mark_shift_; }
+  void start_marks() {
+    mark_stamp_ += 4;
+    mark_count_ = 0;
+    if (mark_stamp_ == 0) [[unlikely]] {
+      for (MarkSlot& e : mark_slots_) e.tag = 0;
+      mark_stamp_ = 4;
+    }
   }
+  void mark_room(std::size_t k) {
+    if (4 * (mark_count_ + k) > mark_slots_.size()) [[unlikely]] grow_marks(k);
+  }
+  void grow_marks(std::size_t k);
   template <Sharing S = Sharing::kAlone>
   std::uint32_t mark(std::uint32_t t) const {
     if constexpr (S == Sharing::kOwnerBytes) return owner(t).load(std::memory_order_relaxed) >> 6;
-    std::uint64_t word;
-    if constexpr (S == Sharing::kSlab) word = mark_word(t).load(std::memory_order_relaxed);
-    else word = dt.cell_marks_[t >> 5];
-    return static_cast<std::uint32_t>(word >> (2 * (t & 31))) & 3;
+    if constexpr (S == Sharing::kSlab) {
+      const std::size_t mask = mark_slots_.size() - 1;
+      for (std::size_t s = mark_slot(t);; s = (s + 1) & mask) {
+        const MarkSlot e = mark_slots_[s];
+        if ((e.tag & ~3u) != mark_stamp_) return 0;
+        if (e.cell == t) return e.tag & 3;
+      }
+    }
+    return static_cast<std::uint32_t>(dt.cell_marks_[t >> 5] >> (2 * (t & 31))) & 3;
   }
   template <Sharing S = Sharing::kAlone>
   void set_mark(std::uint32_t t, std::uint32_t m) {
-    const std::uint64_t bits = std::uint64_t{m} << (2 * (t & 31));
-    if constexpr (S == Sharing::kOwnerBytes)
+    if constexpr (S == Sharing::kOwnerBytes) {
       owner(t).store(static_cast<std::uint8_t>(tag_ | m << 6), std::memory_order_relaxed);
-    else if constexpr (S == Sharing::kSlab) mark_word(t).fetch_or(bits, std::memory_order_relaxed);
-    else dt.cell_marks_[t >> 5] |= bits;
+    } else if constexpr (S == Sharing::kSlab) {
+      const std::size_t mask = mark_slots_.size() - 1;
+      for (std::size_t s = mark_slot(t);; s = (s + 1) & mask) {
+        MarkSlot& e = mark_slots_[s];
+        if ((e.tag & ~3u) != mark_stamp_) {
+          e = {t, mark_stamp_ | m};
+          ++mark_count_;
+          return;
+        }
+        if (e.cell == t) {
+          e.tag = mark_stamp_ | m;
+          return;
+        }
+      }
+    } else {
+      dt.cell_marks_[t >> 5] |= std::uint64_t{m} << (2 * (t & 31));
+    }
   }
   // Alone, no cell is marked between insertions, and the marks are not read after the
-  // cavity search: clearing the mark of one of its cells may clear the whole word.
+  // cavity search: clearing the mark of one of its cells may clear the whole word. (kSlab:
+  // the marks go with the next stamp.)
   template <Sharing S = Sharing::kAlone>
   void clear_mark(std::uint32_t t) {
     if constexpr (S == Sharing::kOwnerBytes) owner(t).store(tag_, std::memory_order_relaxed);
-    else if constexpr (S == Sharing::kSlab)
-      mark_word(t).fetch_and(~(std::uint64_t{3} << (2 * (t & 31))), std::memory_order_relaxed);
-    else dt.cell_marks_[t >> 5] = 0;
+    else if constexpr (S == Sharing::kAlone) dt.cell_marks_[t >> 5] = 0;
   }
   // Duplicates, bulk: (rank, rank of the vertex it was merged onto), in the order found;
   // vertex_of_input is made from them at the end (not held during the build: memory).

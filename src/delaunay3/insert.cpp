@@ -57,10 +57,22 @@ std::uint32_t Delaunay3Builder::grow_cells() {
   return static_cast<std::uint32_t>(t);
 }
 
+void Delaunay3Builder::grow_marks(std::size_t k) {
+  std::size_t size = std::max<std::size_t>(256, mark_slots_.size());
+  while (4 * (mark_count_ + k) > size) size *= 2;
+  std::vector<MarkSlot> old(size);
+  old.swap(mark_slots_);
+  mark_shift_ = 32 - std::countr_zero(size);
+  mark_count_ = 0;
+  for (const MarkSlot& e : old)
+    if (mark_stamp_ != 0 && (e.tag & ~3u) == mark_stamp_) set_mark<Sharing::kSlab>(e.cell, e.tag & 3);
+}
+
+// (cell_marks_ keeps its size: covering more cells is harmless, and resizing it would
+// write it.)
 void Delaunay3Builder::trim() {
   dt.tet_.resize(4 * used_cells_);
   dt.adj_.resize(4 * used_cells_);
-  dt.cell_marks_.resize((used_cells_ + 31) / 32);
 }
 
 Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
@@ -237,12 +249,17 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   std::uint32_t* adj = dt.adj_.data();
   cavity_.size = boundary_.size = 0;
   cavity_.make_room(1);
+  if constexpr (kSlab) {
+    start_marks();
+    mark_room(1);
+  }
   set_mark<S>(t0, kInCavity);
   cavity_.items[0] = t0;
   cavity_.size = 1;
   for (std::size_t next = 0; next < cavity_.size; ++next) {
     cavity_.make_room(4);
     boundary_.make_room(4);
+    if constexpr (kSlab) mark_room(4);
     std::uint32_t* cavity = cavity_.items.data();
     std::uint32_t* boundary = boundary_.items.data();
     const std::uint32_t t = cavity[next];

@@ -263,18 +263,23 @@ std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32
     for (std::uint32_t r = resume[w]; r < end; ++r)
       if (workers[w]->in_slab(point(r))) rest.push_back(r);
   for (const auto& points : given_back) back.insert(back.end(), points.begin(), points.end());
-  // The workers and the owner bytes go before the slab passes (peak memory); their cavity
-  // marks are for every cell made in the round.
+  // The workers and the owner bytes go before the slab passes (peak memory).
   workers.clear();
   owners.release();
-  dt.cell_marks_.resize((dt.tet_.size() / 4 + 31) / 32, 0);
   std::sort(rest.begin(), rest.end());
   if (rest.size() >= kParallelRest) rest = insert_in_slabs({0, 0, rest}, 0, threads, hint);
   rest.insert(rest.end(), back.begin(), back.end());
   std::sort(rest.begin(), rest.end());
   for (int axis = 1; axis < 3 && rest.size() >= kParallelRest; ++axis)
     rest = insert_in_slabs({0, 0, rest}, axis, threads, hint);
-  for (const std::uint32_t r : rest) hint = insert(r, hint);
+  // The few left: one slab worker with all of space, which gives nothing back (it keeps the
+  // cavity marks in its own table, so that cell_marks_, not sized for the round's cells,
+  // stays untouched; see builder.hpp).
+  if (!rest.empty()) rest = insert_in_slabs({0, 0, rest}, 0, 1, hint);
+  if (!rest.empty()) {  // (only if its reserve ran out eight times)
+    dt.cell_marks_.resize((dt.tet_.size() / 4 + 31) / 32, 0);
+    for (const std::uint32_t r : rest) hint = insert(r, hint);
+  }
   return hint;
 }
 
@@ -311,13 +316,14 @@ std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks,
   std::vector<std::vector<std::uint32_t>> given_back(threads);
   std::size_t left = count, limit = used_cells_;
   double cells_per_point = 6.0;
-  for (int pass = 0; pass < 8 && left >= (pass == 0 ? 1 : kParallelRest); ++pass) {
+  // (Several workers: a pass for few points left is not worth it. One: it takes them all.)
+  const std::size_t least = threads == 1 ? 1 : kParallelRest;
+  for (int pass = 0; pass < 8 && left >= (pass == 0 ? 1 : least); ++pass) {
     const std::size_t start = limit;
     limit = std::min(kMaxCells, limit + static_cast<std::size_t>(cells_per_point * (pass == 0 ? 1.0 : 1.02) *
                                                                    static_cast<double>(left)) +
                                     (pass == 0 ? 0 : 2 * kChunk * threads));
     grow_to(limit, threads);
-    dt.cell_marks_.resize((limit + 31) / 32, 0);
     for (const auto& b : workers) {
       b->cell_limit_ = limit;
       b->out_of_cells_ = false;
