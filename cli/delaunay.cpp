@@ -49,6 +49,7 @@ int run_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& for
       .add("tetrahedra", dt.tetrahedron_count()).add("hull_triangles", dt.dimension() == 3 ? dt.hull().size() / 3 : 0)
       .add("triangles", dt.triangle_count()).add("dimension", dt.dimension()).add("input_dimension", 3)
       .add("threads", static_cast<std::size_t>(o.threads != 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency())))
+      .add("parallel_insertions", dt.parallel_insertions())
       .add_ms("read_ms", read_ms).add_ms("build_ms", build_ms).add_ms("write_ms", write_ms).add("outputs", o.output.paths);
   stats.print(o.stats, o.output.paths);
   return exit_ok;

@@ -152,6 +152,7 @@ TEST_F(Cli, ThreeDimensionalInputIsTetrahedralized) {
   ASSERT_EQ(run(args), 0) << err_;
   EXPECT_NE(out_.find("\"tetrahedra\": 12"), std::string::npos) << out_;
   EXPECT_NE(out_.find("\"hull_triangles\": 12"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"parallel_insertions\": 0"), std::string::npos) << out_;  // nine points: no parallel round
   EXPECT_EQ(slurp(path("out/c.ele")).rfind("12 4 0\n", 0), 0u);
   EXPECT_EQ(slurp(path("out/c.face")).rfind("12 1\n", 0), 0u);
   EXPECT_EQ(slurp(path("out/c.node")).rfind("9 3 0 0\n", 0), 0u);
