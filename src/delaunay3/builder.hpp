@@ -113,6 +113,8 @@ struct Delaunay3Builder {
   // inserted later).
   template <Sharing S>
   std::uint32_t insert_impl(std::uint32_t v, std::uint32_t hint);
+  // Cell ids are below this (adjacencies pack 4 * cell + facet in 32 bits).
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 30;
   // Inserts the points of ranks [begin, end) with `threads` workers (parallel.cpp); rounds
   // smaller than this go one by one.
   static constexpr std::uint32_t kParallelRound = 2048;
@@ -126,10 +128,20 @@ struct Delaunay3Builder {
       return list.empty() ? begin + static_cast<std::uint32_t>(k) : list[k];
     }
   };
-  // Inserts `ranks` with `threads` kSlab workers in slabs along `axis` (equal shares of the
-  // points), each in the order given; returns those given back, ascending.
-  std::vector<std::uint32_t> insert_in_slabs(const Ranks& ranks, int axis, unsigned threads, std::uint32_t& hint);
-  // Fewer points than this left for a slab pass go one by one.
+  // Passes of `threads` workers (S: kOwnerBytes or kSlab) over `ranks`, one worker per slab
+  // along `axis` (equal shares of the points), each taking its points in the order given,
+  // until `keep` or fewer are left, or too few for another pass. Returns the points given
+  // back and those left, ascending.
+  struct SlabPasses {
+    int axis = 0;
+    std::size_t keep = 0;
+    std::uint8_t* owners = nullptr;  // kOwnerBytes: one per cell up to `most`
+    std::size_t most = kMaxCells;    // cells the reserves may reach
+  };
+  template <Sharing S>
+  std::vector<std::uint32_t> insert_in_slabs(const Ranks& ranks, unsigned threads, std::uint32_t& hint,
+                                             const SlabPasses& how, std::vector<std::uint32_t>* left = nullptr);
+  // Fewer points than this left for a pass go one by one.
   static constexpr std::size_t kParallelRest = 256;
   // Their parts (parallel.cpp).
   using Workers = std::vector<std::unique_ptr<Delaunay3Builder>>;
@@ -137,8 +149,6 @@ struct Delaunay3Builder {
   Workers make_workers(unsigned threads, std::uint8_t* owners, std::atomic<std::size_t>& next);
   void join_workers(const Workers& workers, std::size_t next, std::size_t limit);
   std::uint32_t live_cell(std::span<const std::uint32_t> last) const;
-  // Cell ids are below this (adjacencies pack 4 * cell + facet in 32 bits).
-  static constexpr std::size_t kMaxCells = std::size_t{1} << 30;
 
   // A free slot, else the next unused one; the arrays grow in the out-of-line part (the
   // insertion loop takes about 27 cells per point: this stays inlined there).

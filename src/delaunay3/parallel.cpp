@@ -171,127 +171,49 @@ std::uint32_t Delaunay3Builder::live_cell(std::span<const std::uint32_t> last) c
 std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads,
                                                 std::uint32_t hint) {
   const std::size_t count = end - begin;
-  // Cells are never allocated by resizing while the workers run: each pass of the round
-  // has a reserve of cells [used, limit) that the workers share. Peak memory is what limits
-  // the reserve (every cell of it is written when the arrays grow): a first pass sized for
-  // a little fewer cells than the points need (the triangulation ends with about 6.7 cells
-  // per point, and a round doubles the points), then passes for the points left, sized by
-  // the cells per point the previous pass took, until few are left.
-  const std::size_t most = std::min<std::size_t>(kMaxCells, used_cells_ + 8 * count + 65536);
   // One owner byte per cell, zeroed by the system: pages of cells the round never reaches
   // stay off the resident set. Mapped directly rather than through malloc, whose threshold
   // for mapping would otherwise rise to this size when it is freed, keeping later large
   // temporaries on the heap (and resident after their release).
+  const std::size_t most = std::min<std::size_t>(kMaxCells, used_cells_ + 8 * count + 65536);
   ZeroedBytes owners(most);
-  std::atomic<std::size_t> next{used_cells_};
-  Workers workers = make_workers(threads, owners.data(), next);
-  // Slabs by x with equal shares of the round's points; each worker takes the points of its
-  // slab in the round's (Hilbert) order.
-  set_slabs(workers,
-            slab_cuts(count, threads, [&](std::size_t k) { return point(begin + static_cast<std::uint32_t>(k))[0]; }),
-            0);
-  std::vector<std::vector<std::uint32_t>> given_back(threads);
-  // Each worker starts from a cell at its first point (a walk from a cell among another
-  // worker's could fail on every insertion).
-  std::vector<std::uint32_t> last(threads, hint);
-  for (unsigned w = 0; w < threads; ++w)
-    for (std::uint32_t r = begin; r < end; ++r)
-      if (workers[w]->in_slab(point(r))) {
-        last[w] = locate(point(r), hint);
-        break;
-      }
-  std::vector<std::uint32_t> resume(threads, begin);  // each worker's next rank
-  std::size_t left = count;
-  double cells_per_point = 6.0;
-  std::size_t limit = used_cells_;
-  // The last round leaves its last twelfth to the slab workers after it: the owner bytes
-  // are gone by then, and the cells of those points outweigh them, so the round's peak
+  // The last round keeps its last twelfth from the owner-byte workers: the owner bytes are
+  // gone when those points are inserted, and their cells outweigh them, so the round's peak
   // stays below the finished triangulation's.
-  const std::size_t tail = end == points_ ? count / 12 : 0;
-  for (int pass = 0; pass < 8 && left > tail; ++pass) {
-    // After the first pass: the rate of the last one, and 2% and two runs per worker of
-    // slack; a pass for very few points is not worth it.
-    const double slack = pass == 0 ? 1.0 : 1.02;
-    if (pass > 0 && left - tail < 256) break;
-    const std::size_t start = limit;
-    limit = std::min(most, limit + static_cast<std::size_t>(cells_per_point * slack * static_cast<double>(left - tail)) +
-                               (pass == 0 || tail > 0 ? 0 : 2 * kChunk * threads));
-    grow_to(limit, threads);
-    for (const auto& b : workers) {
-      b->cell_limit_ = limit;
-      b->out_of_cells_ = false;
-    }
-    std::vector<std::size_t> inserted(threads, 0);
-    run_workers(threads, [&](unsigned w) {
-      Delaunay3Builder& b = *workers[w];
-      std::uint32_t h = last[w];
-      std::uint32_t r = resume[w];
-      std::size_t done = 0;  // (a local count: the entries of `inserted` share a cache line)
-      for (; r < end; ++r) {
-        if (!b.in_slab(b.point(r))) continue;
-        const std::uint32_t t = b.insert_impl<Sharing::kOwnerBytes>(r, h);
-        if (t != kNone) {
-          h = t;
-          ++done;
-        } else if (b.out_of_cells_) {
-          break;  // r again in the next pass
-        } else {
-          given_back[w].push_back(r);
-        }
-      }
-      resume[w] = r;
-      last[w] = h;
-      inserted[w] = done;
-    });
-    // Cells of this pass's reserve beyond the workers' runs were never handed out.
-    next.store(std::min(next.load(), limit));
-    std::size_t done = 0;
-    for (const std::size_t i : inserted) done += i;
-    dt.parallel_insertions_ += done;
-    if (done > 0) cells_per_point = static_cast<double>(limit - start) / static_cast<double>(done);
-    left = 0;
-    for (unsigned w = 0; w < threads; ++w)
-      for (std::uint32_t r = resume[w]; r < end; ++r) left += workers[w]->in_slab(point(r));
-  }
-
-  join_workers(workers, next.load(), limit);
-  hint = live_cell(last);
-  // What is left, in insertion order: the rest of each slab (the last round's tail), and the
-  // points given back.
-  std::vector<std::uint32_t> rest, back;
-  for (unsigned w = 0; w < threads; ++w)
-    for (std::uint32_t r = resume[w]; r < end; ++r)
-      if (workers[w]->in_slab(point(r))) rest.push_back(r);
-  for (const auto& points : given_back) back.insert(back.end(), points.begin(), points.end());
-  // The workers and the owner bytes go before the slab passes (peak memory).
-  workers.clear();
+  std::vector<std::uint32_t> tail;
+  std::vector<std::uint32_t> back = insert_in_slabs<Sharing::kOwnerBytes>(
+      {begin, end, {}}, threads, hint, {.keep = end == points_ ? count / 12 : 0, .owners = owners.data(), .most = most},
+      &tail);
   owners.release();
-  std::sort(rest.begin(), rest.end());
-  if (rest.size() >= kParallelRest) rest = insert_in_slabs({0, 0, rest}, 0, threads, hint);
-  rest.insert(rest.end(), back.begin(), back.end());
-  std::sort(rest.begin(), rest.end());
+  // The tail goes to slab workers by x; the points given back, which lie near the cuts
+  // between the slabs by x, with those of the tail given back, to slabs by y, what is left
+  // then to slabs by z, and the few left after that to one slab worker over all of space,
+  // which gives nothing back.
+  if (tail.size() >= kParallelRest) tail = insert_in_slabs<Sharing::kSlab>({0, 0, tail}, threads, hint, {.axis = 0});
+  std::vector<std::uint32_t> rest(back.size() + tail.size());
+  std::merge(back.begin(), back.end(), tail.begin(), tail.end(), rest.begin());
   for (int axis = 1; axis < 3 && rest.size() >= kParallelRest; ++axis)
-    rest = insert_in_slabs({0, 0, rest}, axis, threads, hint);
-  // The few left: one slab worker with all of space, which gives nothing back (it keeps the
-  // cavity marks in its own table, so that cell_marks_, not sized for the round's cells,
-  // stays untouched; see builder.hpp).
-  if (!rest.empty()) rest = insert_in_slabs({0, 0, rest}, 0, 1, hint);
-  if (!rest.empty()) {  // (only if its reserve ran out eight times)
+    rest = insert_in_slabs<Sharing::kSlab>({0, 0, rest}, threads, hint, {.axis = axis});
+  if (!rest.empty()) rest = insert_in_slabs<Sharing::kSlab>({0, 0, rest}, 1, hint, {});
+  if (!rest.empty()) {  // (only if its reserve ran short eight times)
     dt.cell_marks_.resize((dt.tet_.size() / 4 + 31) / 32, 0);
     for (const std::uint32_t r : rest) hint = insert(r, hint);
   }
   return hint;
 }
 
-std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks, int axis, unsigned threads,
-                                                             std::uint32_t& hint) {
+template <Delaunay3Builder::Sharing S>
+std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks, unsigned threads, std::uint32_t& hint,
+                                                             const SlabPasses& how, std::vector<std::uint32_t>* left) {
   const std::size_t count = ranks.size();
+  const int axis = how.axis;
   std::atomic<std::size_t> next{used_cells_};
-  Workers workers = make_workers(threads, nullptr, next);
+  Workers workers = make_workers(threads, how.owners, next);
   const std::vector<double> cuts = slab_cuts(count, threads, [&](std::size_t k) { return point(ranks[k])[axis]; });
   set_slabs(workers, cuts, axis);
   // Each worker starts from a cell in its slab at one of its points, tried farthest from
-  // the cuts first (else it gives back all of them).
+  // the cuts first (a walk from a cell among another worker's could fail on every
+  // insertion). kSlab: if none is, it gives back all its points.
   std::vector<std::uint32_t> last(threads, kNone);
   for (unsigned w = 0; w < threads; ++w) {
     const Delaunay3Builder& b = *workers[w];
@@ -303,26 +225,29 @@ std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks,
     std::sort(tries.rbegin(), tries.rend());
     for (std::size_t k = 0; k < std::min<std::size_t>(tries.size(), 8) && last[w] == kNone; ++k) {
       const std::uint32_t t = locate(point(tries[k].second), hint);
-      if (b.in_slab(cell(t))) last[w] = t;
+      if (S == Sharing::kOwnerBytes || b.in_slab(cell(t))) last[w] = t;
     }
   }
 
   // Cells are never allocated by resizing while the workers run: each pass has a reserve
   // [used, limit) that they share. Peak memory is what limits it (its pages are resident
   // once the arrays grow): the first pass has a little fewer cells than the points need (a
-  // triangulation ends with about 6.7 per point), the next ones the rate of the pass
-  // before, with 2% and two runs per worker of slack, for the points left.
+  // triangulation ends with about 6.7 per point, and a round doubles the points), the next
+  // ones the rate of the pass before, with 2% (and, unless points are kept, two runs per
+  // worker) of slack, for the points left.
   std::vector<std::size_t> resume(threads, 0);  // each worker's next position in `ranks`
   std::vector<std::vector<std::uint32_t>> given_back(threads);
-  std::size_t left = count, limit = used_cells_;
+  std::size_t to_do = count, limit = used_cells_;
   double cells_per_point = 6.0;
-  // (Several workers: a pass for few points left is not worth it. One: it takes them all.)
+  // (Several workers: a pass for few points is not worth it. One takes them all.)
   const std::size_t least = threads == 1 ? 1 : kParallelRest;
-  for (int pass = 0; pass < 8 && left >= (pass == 0 ? 1 : least); ++pass) {
+  for (int pass = 0; pass < 8 && to_do > how.keep && (pass == 0 || to_do - how.keep >= least); ++pass) {
     const std::size_t start = limit;
-    limit = std::min(kMaxCells, limit + static_cast<std::size_t>(cells_per_point * (pass == 0 ? 1.0 : 1.02) *
-                                                                   static_cast<double>(left)) +
-                                    (pass == 0 ? 0 : 2 * kChunk * threads));
+    const double slack = pass == 0 ? 1.0 : 1.02;
+    limit = std::min(how.most, limit +
+                                   static_cast<std::size_t>(cells_per_point * slack *
+                                                            static_cast<double>(to_do - how.keep)) +
+                                   (pass == 0 || how.keep > 0 ? 0 : 2 * kChunk * threads));
     grow_to(limit, threads);
     for (const auto& b : workers) {
       b->cell_limit_ = limit;
@@ -332,11 +257,11 @@ std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks,
     run_workers(threads, [&](unsigned w) {
       Delaunay3Builder& b = *workers[w];
       std::uint32_t h = last[w];
-      std::size_t k = resume[w], done = 0;  // (a local count: the array's entries share a cache line)
+      std::size_t k = resume[w], done = 0;  // (a local count: the entries of `inserted` share a cache line)
       for (; k < count; ++k) {
         const std::uint32_t r = ranks[k];
         if (!b.in_slab(b.point(r))) continue;
-        const std::uint32_t t = h == kNone ? kNone : b.insert_impl<Sharing::kSlab>(r, h);
+        const std::uint32_t t = h == kNone ? kNone : b.insert_impl<S>(r, h);
         if (t != kNone) {
           h = t;
           ++done;
@@ -356,22 +281,26 @@ std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks,
     for (const std::size_t i : inserted) done += i;
     dt.parallel_insertions_ += done;
     if (done > 0) cells_per_point = static_cast<double>(limit - start) / static_cast<double>(done);
-    left = 0;
+    to_do = 0;
     for (unsigned w = 0; w < threads; ++w)
-      for (std::size_t k = resume[w]; k < count; ++k) left += workers[w]->in_slab(point(ranks[k]));
+      for (std::size_t k = resume[w]; k < count; ++k) to_do += workers[w]->in_slab(point(ranks[k]));
   }
   join_workers(workers, next.load(), limit);
   hint = live_cell(last);
-  // What is left: the points given back, and those of a last pass too small to run.
-  std::vector<std::uint32_t> rest;
+  std::vector<std::uint32_t> back, rest;
   for (unsigned w = 0; w < threads; ++w) {
-    rest.insert(rest.end(), given_back[w].begin(), given_back[w].end());
+    back.insert(back.end(), given_back[w].begin(), given_back[w].end());
     for (std::size_t k = resume[w]; k < count; ++k)
       if (workers[w]->in_slab(point(ranks[k]))) rest.push_back(ranks[k]);
   }
-  std::sort(rest.begin(), rest.end());
-  return rest;
+  if (left) {
+    std::sort(rest.begin(), rest.end());
+    *left = std::move(rest);
+  } else {
+    back.insert(back.end(), rest.begin(), rest.end());
+  }
+  std::sort(back.begin(), back.end());
+  return back;
 }
-
 
 }  // namespace tessera
