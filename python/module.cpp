@@ -1039,6 +1039,9 @@ public:
   std::size_t vertex_count() {
     return locked([&] { return dt_.vertex_count(); });
   }
+  std::size_t parallel_insertions() {
+    return locked([&] { return dt_.parallel_insertions(); });
+  }
 
   // ---- the Voronoi cells clipped to a box (xmin, ymin, zmin, xmax, ymax, zmax), per input
   // point (a merged duplicate repeats its representative's cell): vertices (total, 3) with
@@ -1388,6 +1391,7 @@ PYBIND11_MODULE(_tessera, m) {
       .def("plane_axis", &Triangulation3::plane_axis)
       .def("npoints", &Triangulation3::npoints)
       .def("vertex_count", &Triangulation3::vertex_count)
+      .def("parallel_insertions", &Triangulation3::parallel_insertions)
       .def("voronoi_cells", &Triangulation3::voronoi_cells, py::arg("clip"), py::arg("threads") = 0,
            py::arg("geometry") = true);
 }

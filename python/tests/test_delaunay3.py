@@ -329,6 +329,16 @@ def test_threads():
         assert results[k] == canonical(scipy_spatial.Delaunay(sets[k]).simplices)
 
 
+def test_threads_argument_gives_the_same_tetrahedra():
+    # Enough points for parallel rounds; the result does not depend on the threads.
+    points = uniform3(30000, 7)
+    one = tessera.Delaunay(points, threads=1)
+    two = tessera.Delaunay(points, threads=2)
+    assert one._core.parallel_insertions() == 0
+    assert two._core.parallel_insertions() > len(points) // 3
+    assert canonical(one.simplices) == canonical(two.simplices)
+
+
 # ---- ConvexHull in 3D
 
 @pytest.mark.parametrize("points", [uniform3(1000, 31), np.random.default_rng(32).normal(size=(5000, 3)),
