@@ -8,8 +8,9 @@
 // last round, for peak memory; below) goes to slab workers that need no owner bytes
 // (Sharing::kSlab), in slabs by x; the points given back, which lie near the cuts between
 // the slabs by x, to slabs by y, what is left then to slabs by z, and the few left after
-// that one by one. The Delaunay triangulation of the (perturbed) points is unique, so the
-// result is the sequential build's, cell for cell up to the numbering of the slots.
+// that to one slab worker over all of space. The Delaunay triangulation of the (perturbed)
+// points is unique, so the result is the sequential build's, cell for cell up to the
+// numbering of the slots.
 #include <omp.h>
 #if defined(__linux__)
 #include <sys/mman.h>
