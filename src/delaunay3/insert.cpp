@@ -360,11 +360,8 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   for (const std::uint32_t t : cavity_) {
     finite_delta_ -= !has_infinite(cell(t));
     dt.tet_[4 * std::size_t{t}] = kFree;
-    if constexpr (kOwners) {
-      owner(t).store(tag_, std::memory_order_relaxed);  // kept, without its mark
-      own_free_.push_back(t);
-    } else if constexpr (kSlab) {
-      clear_mark<S>(t);
+    if constexpr (kOwners || kSlab) {
+      if constexpr (kOwners) owner(t).store(tag_, std::memory_order_relaxed);  // kept, without its mark
       own_free_.push_back(t);
     } else {
       clear_mark(t);
