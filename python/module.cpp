@@ -174,8 +174,8 @@ using Buffer = std::vector<Index, NoInit<Index>>;
 // Delaunay2::triangles() and neighbors() in two passes over the raw storage instead of
 // three, into huge pages: the same arrays, in the same order (finite slots in order).
 std::pair<Buffer, Buffer> finite_triangles(const Delaunay2& dt) {
-  const auto raw = dt.raw_triangles();
-  const auto adj = dt.raw_adjacency();
+  const auto raw = dt.tds().raw_triangles();
+  const auto adj = dt.tds().raw_adjacency();
   const std::size_t slots = raw.size() / 3;
   Buffer finite;
   finite.reserve(slots);
@@ -183,8 +183,8 @@ std::pair<Buffer, Buffer> finite_triangles(const Delaunay2& dt) {
   finite.resize(slots);
   Index count = 0;
   for (std::size_t t = 0; t < slots; ++t) {
-    const bool is_finite = raw[3 * t] < Delaunay2::kFree && raw[3 * t + 1] < Delaunay2::kFree &&
-                           raw[3 * t + 2] < Delaunay2::kFree;
+    const bool is_finite = raw[3 * t] < kFree && raw[3 * t + 1] < kFree &&
+                           raw[3 * t + 2] < kFree;
     finite[t] = is_finite ? count++ : kNone;
   }
   Buffer tri, nbr;
@@ -659,8 +659,8 @@ private:
 // ---- 3D
 
 bool finite_cell3(const Index* c) {
-  return c[0] < Delaunay3::kFree && c[1] < Delaunay3::kFree && c[2] < Delaunay3::kFree &&
-         c[3] < Delaunay3::kFree;
+  return c[0] < kFree && c[1] < kFree && c[2] < kFree &&
+         c[3] < kFree;
 }
 
 // The orientation of a, b, c projected onto the coordinate plane normal to `axis`, its other
@@ -685,8 +685,8 @@ Simplices3 finite_simplices(const Delaunay3& dt) {
   if (dt.dimension() < 2) return out;
   const std::size_t w = dt.dimension() == 3 ? 4 : 3;
   out.width = w;
-  const auto raw = dt.raw_tetrahedra();
-  const auto adj = dt.raw_adjacency();
+  const auto raw = dt.tds().raw_tetrahedra();
+  const auto adj = dt.tds().raw_adjacency();
   const std::size_t slots = raw.size() / 4;
   Buffer finite;
   finite.reserve(slots);
@@ -709,8 +709,8 @@ Simplices3 finite_simplices(const Delaunay3& dt) {
       if (finite[t] != kNone) {
         const Index* c = &raw[4 * t];
         std::size_t a = 0;
-        while (c[a] != Delaunay3::kApex) ++a;
-        const std::uint8_t* f = Delaunay3::kFacetVertex[a];
+        while (c[a] != kApex) ++a;
+        const std::uint8_t* f = Tds3::kFacetVertex[a];
         reverse = orient_projected(dt.point(c[f[0]]), dt.point(c[f[1]]), dt.point(c[f[2]]), dt.plane_axis()) < 0;
         break;
       }
@@ -726,8 +726,8 @@ Simplices3 finite_simplices(const Delaunay3& dt) {
       continue;
     }
     std::size_t a = 0;
-    while (c[a] != Delaunay3::kApex) ++a;
-    const std::uint8_t* facet = Delaunay3::kFacetVertex[a];
+    while (c[a] != kApex) ++a;
+    const std::uint8_t* facet = Tds3::kFacetVertex[a];
     const std::size_t k[3] = {facet[0], std::size_t{reverse ? facet[2] : facet[1]},
                               std::size_t{reverse ? facet[1] : facet[2]}};
     for (std::size_t j = 0; j < 3; ++j) {

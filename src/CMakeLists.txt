@@ -5,6 +5,8 @@ add_library(tessera
   kernel/predicates_d.cpp
   kernel/range.cpp
   kernel/spatial_sort.cpp
+  tds2/tds2.cpp
+  tds3/tds3.cpp
   delaunay2/assemble.cpp
   delaunay2/delaunay2.cpp
   delaunay2/divide_conquer.cpp

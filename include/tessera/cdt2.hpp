@@ -6,10 +6,10 @@
 // global constrained Delaunay property (every triangle's circumcircle holds no vertex
 // visible from its interior; seed 002, the CDT lemma).
 //
-// Storage follows delaunay2.hpp exactly (same picture): tri[3t+i] counter-clockwise,
-// adj[3t+i] = (t' << 2) | j, one infinite vertex closing the hull, kFree slots recycled.
-// Side arrays add what a CDT needs: per half-edge the input segment a constrained edge
-// belongs to (kNone: unconstrained), per triangle its region (-1: outside the domain).
+// The triangles are a Tds2, as in Delaunay2 (tds2.hpp: the picture, the half-edges, the
+// infinite vertex, the traversal). Side arrays add what a CDT needs: per half-edge slot the
+// input segment a constrained edge belongs to (kNone: unconstrained), per triangle its region
+// (-1: outside the domain).
 //
 // Degenerate input is handled, never rejected:
 //   * a point equal to an earlier one is merged onto it (vertex_of_input), as in Delaunay2;
@@ -135,13 +135,13 @@ public:
   // for a point that is not finite or outside the kernel's range together with the others.
   std::uint32_t insert(double x, double y);
 
-  // Raw storage, for the library's algorithms and validators (see the top of the file).
-  static constexpr std::uint32_t kInfinite = Delaunay2::kInfinite;
-  static constexpr std::uint32_t kFree = Delaunay2::kFree;
+  // All triangles, infinite and free slots included (tds2.hpp); empty below dimension 2.
+  const Tds2& tds() const noexcept { return tds_; }
+  // Dimension 2: a triangle slot having vertex v, kNone if v is no vertex (a merged
+  // duplicate); where the traversal around v starts (Tds2::for_each_edge_from).
+  std::uint32_t cell_of(std::uint32_t v) const noexcept { return v < vertex_tri_.size() ? vertex_tri_[v] : kNone; }
   // Constraint id of the hull edges that refinement turns into boundaries.
   static constexpr std::uint32_t kHullSegment = 0xFFFFFFFEu;
-  std::span<const std::uint32_t> raw_triangles() const noexcept { return tri_; }
-  std::span<const std::uint32_t> raw_adjacency() const noexcept { return adj_; }
   // Per half-edge slot 3t+i: the input segment the edge belongs to, kHullSegment, or kNone.
   std::span<const std::uint32_t> raw_constraints() const noexcept { return constraint_; }
   // Per triangle slot: -1 outside the domain, 0 in it outside every region, k for region k-1.
@@ -161,13 +161,13 @@ private:
   std::vector<std::uint32_t> vertex_of_input_;
   std::vector<std::uint32_t> segments_;
   std::vector<int> segment_markers_;
-  std::vector<std::uint32_t> tri_, adj_, constraint_;
+  Tds2 tds_;
+  std::vector<std::uint32_t> constraint_;
   std::vector<std::int32_t> region_;
   std::vector<std::uint32_t> vertex_tri_;      // one triangle slot per vertex (kNone if unused)
   std::vector<std::uint32_t> vertex_segment_;  // see raw_vertex_segments()
   std::size_t attribute_count_ = 0;
   std::vector<double> attributes_;             // attribute_count_ per vertex
-  std::vector<std::uint32_t> free_slots_;
   std::uint32_t last_slot_ = 0;  // near the last change: where walks start
   Domain2 domain_{DomainRule::hull, {}, {}};
   Cdt2Report report_;

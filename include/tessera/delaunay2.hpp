@@ -4,18 +4,8 @@
 // kernel's lexicographic symbolic perturbation, so the triangulation of a point set is
 // unique (whatever the input order, the labels, or the duplicates).
 //
-// Index conventions (one picture, used by every 2D algorithm):
-//
-//              v2                 triangle t has vertices tri[3t], tri[3t+1], tri[3t+2],
-//             /  \                counter-clockwise; edge i of t is the edge opposite
-//     edge 1 /    \ edge 0        vertex i, from v(i+1) to v(i+2) (mod 3). Its neighbour
-//           /  t   \              across edge i is the triangle on the other side.
-//         v0 ------ v1
-//            edge 2
-//
-// Internally the hull is closed by one infinite vertex, as in CGAL: every hull edge (u, v)
-// has an infinite triangle (v, u, infinite) beyond it, so insertion outside the hull is no
-// special case. The public arrays below list finite triangles only.
+// The triangles are a Tds2 (tds2.hpp: the index picture, the half-edges, the infinite vertex
+// closing the hull, the traversal). The public arrays below list finite triangles only.
 //
 // Vertex ids are input indices. A point equal to an earlier one is merged onto the first
 // occurrence: vertex_of_input()[i] names the vertex that represents input point i.
@@ -23,13 +13,12 @@
 
 #include <cstdint>
 #include <span>
-#include <string>
 #include <vector>
 
-namespace tessera {
+#include "tessera/core.hpp"
+#include "tessera/tds2.hpp"
 
-// "No such triangle or vertex" in every index array.
-inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+namespace tessera {
 
 // Where a query point lies (Delaunay2::locate).
 enum class LocationKind {
@@ -114,11 +103,12 @@ public:
   }
 
   // Takes the storage out, leaving an empty object: the coordinates, vertex_of_input, and
-  // the raw triangles and adjacency (raw_triangles(), raw_adjacency()); for structures
-  // built on a Delaunay triangulation (Cdt2), without copying it.
+  // the triangles; for structures built on a Delaunay triangulation (Cdt2), without
+  // copying it.
   struct Storage {
     std::vector<double> points;
-    std::vector<std::uint32_t> vertex_of_input, triangles, adjacency;
+    std::vector<std::uint32_t> vertex_of_input;
+    Tds2 tds;
   };
   Storage release() &&;
 
@@ -133,14 +123,14 @@ public:
   std::vector<std::uint32_t> nearest_vertices(double x, double y, std::size_t k,
                                               std::uint32_t hint = kNone) const;
 
-  // Raw storage, all triangles including infinite and free ones: for the algorithms and
-  // validators of the library. tri[3t] == kFree marks a free slot.
-  static constexpr std::uint32_t kInfinite = 0xFFFFFFFEu;
-  static constexpr std::uint32_t kFree = 0xFFFFFFFDu;
-  std::span<const std::uint32_t> raw_triangles() const noexcept { return tri_; }
-  // adj[3t+i] = (t' << 2) | j: the neighbour t' across edge i, whose edge j is the same
-  // edge (a shift, not 3t'+j, so that walking needs no division).
-  std::span<const std::uint32_t> raw_adjacency() const noexcept { return adj_; }
+  // All triangles, infinite and free slots included (tds2.hpp), in dimension 2 (empty
+  // otherwise).
+  const Tds2& tds() const noexcept { return tds_; }
+  // Dimension 2: a triangle slot having vertex v (v a vertex), kNone otherwise; where the
+  // traversal around v starts (Tds2::for_each_edge_from).
+  std::uint32_t cell_of(std::uint32_t v) const noexcept {
+    return v < vertex_cell_.size() ? vertex_cell_[v] : kNone;
+  }
   // The raw slot where a walk from slot `start` (kNone: near the last change) ends: a
   // triangle containing (x, y), closed, or an infinite one whose hull edge (x, y) is strictly
   // beyond. Checks the query as locate() does; dimension 2 only (else kNone).
@@ -178,11 +168,9 @@ private:
 
   std::vector<double> points_;
   std::vector<std::uint32_t> vertex_of_input_;
-  std::vector<std::uint32_t> tri_;
-  std::vector<std::uint32_t> adj_;
+  Tds2 tds_;
   std::vector<std::uint32_t> chain_;  // dimension <= 1: the vertices along the line
-  // Insertion state: recycled triangle slots, and the cavity marks of the search.
-  std::vector<std::uint32_t> free_slots_;
+  // Insertion state: the cavity marks of the search.
   std::vector<std::uint8_t> in_cavity_;
   // Dimension 2: one triangle slot per vertex (where walks from a hint start, and where
   // removal finds the star); kNone for inputs that are not vertices.
@@ -190,12 +178,6 @@ private:
   std::size_t vertex_count_ = 0;
   std::size_t finite_triangles_ = 0;
   int dimension_ = -1;
-};
-
-// Result of validate(): empty `problems` means valid.
-struct Validation {
-  std::vector<std::string> problems;
-  bool ok() const noexcept { return problems.empty(); }
 };
 
 // Checks a triangulation exactly: orientation of every triangle, neighbour symmetry, the

@@ -4,24 +4,11 @@
 // kernel's lexicographic symbolic perturbation, so the tetrahedralisation of a point set is
 // unique (whatever the input order, the labels, or the duplicates).
 //
-// Index conventions (one picture, used by every 3D algorithm):
-//
-//                 v3                tetrahedron t has vertices tet[4t..4t+3], positively
-//                /|\                oriented: orient3d(v0, v1, v2, v3) > 0 (predicates.hpp:
-//               / | \               v3 below the plane of v0, v1, v2 seen counter-clockwise
-//              /  |  \              from above; CGAL's Orientation_3 has the opposite sign).
-//             /   v2  \             Facet i of t is the triangle opposite vertex i; listed as
-//            /  .    . \            kFacetVertex[i] it is counter-clockwise seen from outside
-//          v0 ---------- v1         t:  0: (v1 v3 v2)  1: (v0 v2 v3)  2: (v0 v3 v1)  3: (v0 v1 v2).
-//
-// Replacing vertex i of a positively oriented tetrahedron by a point p gives a positively
-// oriented one iff p is strictly on the side of facet i where vertex i is: the walk and the
-// insertion use nothing else.
-//
-// Internally the hull is closed by one infinite vertex, as in CGAL: every hull triangle has an
-// infinite tetrahedron beyond it, whose vertex list is positively oriented when the infinite
-// vertex is replaced by any point strictly beyond that hull triangle. Insertion outside the
-// hull is then no special case. The public arrays list finite tetrahedra only.
+// The cells are a Tds3 (tds3.hpp: the index picture, the facets, the infinite vertex
+// closing the hull, the walks around a vertex). Replacing vertex i of a positively oriented
+// tetrahedron by a point p gives a positively oriented one iff p is strictly on the side of
+// facet i where vertex i is: the walk and the insertion use nothing else. The public arrays
+// list finite tetrahedra only.
 //
 // Vertex ids are input indices. A point equal to an earlier one is merged onto the first
 // occurrence: vertex_of_input()[i] names the vertex that represents input point i, or is
@@ -37,7 +24,8 @@
 #include <span>
 #include <vector>
 
-#include "tessera/delaunay2.hpp"  // kNone, Validation
+#include "tessera/core.hpp"
+#include "tessera/tds3.hpp"
 
 namespace tessera {
 
@@ -136,24 +124,19 @@ public:
   // The k vertices nearest to (x, y, z), nearest first (ties: smaller id first).
   std::vector<std::uint32_t> nearest_vertices(double x, double y, double z, std::size_t k) const;
 
-  // Raw storage, all cells including infinite and free ones: for the algorithms and
-  // validators of the library. tet[4t] == kFree marks a free slot. In dimension 2 every
-  // finite cell has the extra vertex kApex, a point off the plane (apex()): the planar
-  // triangulation is its link (see delaunay3.cpp).
-  static constexpr std::uint32_t kInfinite = 0xFFFFFFFEu;
-  static constexpr std::uint32_t kFree = 0xFFFFFFFDu;
-  static constexpr std::uint32_t kApex = 0xFFFFFFFCu;
-  std::span<const std::uint32_t> raw_tetrahedra() const noexcept { return tet_; }
-  // adj[4t+i] = (t' << 2) | j: the neighbour t' across facet i, whose facet j is the same
-  // triangle.
-  std::span<const std::uint32_t> raw_adjacency() const noexcept { return adj_; }
+  // All cells, infinite and free slots included (tds3.hpp), in dimensions 2 and 3. In
+  // dimension 2 every finite cell has the extra vertex kApex, a point off the plane
+  // (apex()): the planar triangulation is its link (see delaunay3.cpp).
+  const Tds3& tds() const noexcept { return tds_; }
+  // Dimensions 2 and 3: a cell having vertex v, kNone if v is no vertex (removed, or merged
+  // onto another); where the walks around v start (Tds3::for_each_cell_around). Without a
+  // vertex-to-cell map (a build alone keeps none) this searches the cells.
+  std::uint32_t cell_of(std::uint32_t v) const;
   const double* apex() const noexcept { return apex_; }
   // Coordinates of a vertex id, the apex included.
   const double* point(std::uint32_t v) const noexcept {
     return v == kApex ? apex_ : points_.data() + 3 * std::size_t{v};
   }
-
-  static constexpr std::uint8_t kFacetVertex[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 
 private:
   friend struct Delaunay3Builder;
@@ -168,29 +151,27 @@ private:
   bool remove_vertex(std::uint32_t v);
   // Input `id` takes over vertex v (an equal point) as its representative.
   void rename_vertex(std::uint32_t v, std::uint32_t id);
+  // cell_of(v) for a vertex of the cells (removal takes v out of vertex_of_input first).
+  std::uint32_t find_cell(std::uint32_t v) const;
   // The cells having vertex v (dimensions 2 and 3); makes the vertex-to-cell map.
   std::vector<std::uint32_t> star_of(std::uint32_t v);
   void check_query(const double* p) const;
   // A walk for queries from near `hint`: a cell containing p (closed) or an infinite cell
   // whose hull triangle p is strictly beyond.
   std::uint32_t walk(const double* p, std::uint32_t hint) const;
-  // A cell having vertex v (dimensions 2 and 3).
-  std::uint32_t cell_with_vertex(std::uint32_t v) const;
   void track_magnitudes(std::span<const double> xyz);
   double smallest_magnitude_ = 0.0, largest_magnitude_ = 0.0;
 
   std::vector<double> points_;
   std::vector<std::uint32_t> vertex_of_input_;
-  std::vector<std::uint32_t> tet_;
-  std::vector<std::uint32_t> adj_;
+  Tds3 tds_;
   std::vector<std::uint32_t> chain_;  // dimension <= 1: the vertices along the line
   // From the first removal on: per vertex, a cell that had it when it was written. Checked
   // before use (insertions leave stale entries), a walk otherwise.
   std::vector<std::uint32_t> vertex_cell_;
   void note_cell(std::uint32_t t);  // the map's entries for t's vertices, if it is kept
-  // Insertion state: recycled cell slots, and the marks of the cavity search, two bits per
-  // cell (in the cavity; tested and not in conflict), packed: 1 byte per 4 cells.
-  std::vector<std::uint32_t> free_slots_;
+  // Insertion state: the marks of the cavity search, two bits per cell (in the cavity;
+  // tested and not in conflict), packed: 1 byte per 4 cells.
   std::vector<std::uint64_t> cell_marks_;
   double apex_[3] = {0.0, 0.0, 0.0};
   std::uint32_t walk_start_ = 0;  // a live cell near the last change

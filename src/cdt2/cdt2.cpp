@@ -50,35 +50,26 @@ void Cdt2::build(std::vector<double> xy) {
   vertex_segment_.assign(n, kNone);
   vertex_tri_.assign(n, kNone);
   attributes_.resize(n * attribute_count_);
-  tri_.clear();
-  adj_.clear();
+  tds_.clear();
   constraint_.clear();
   region_.clear();
-  free_slots_.clear();
   report_ = {};
   for (std::size_t s = 0; s < segments_.size() / 2; ++s)
     if (vertex_of_input_[segments_[2 * s]] == vertex_of_input_[segments_[2 * s + 1]])
       report_.degenerate_segments.push_back(static_cast<std::uint32_t>(s));
   if (dimension_ < 2) return;
 
-  tri_ = std::move(storage.triangles);
-  adj_ = std::move(storage.adjacency);
-  const std::size_t slots = tri_.size() / 3;
-  constraint_.assign(tri_.size(), kNone);
-  region_.assign(slots, -1);
-  for (std::size_t t = 0; t < slots; ++t) {
-    const std::uint32_t* v = &tri_[3 * t];
-    if (v[0] == kFree) {
-      free_slots_.push_back(static_cast<std::uint32_t>(t));
-      continue;
-    }
-    const bool finite = v[0] != kInfinite && v[1] != kInfinite && v[2] != kInfinite;
-    if (finite) {
+  tds_ = std::move(storage.tds);
+  constraint_.assign(tds_.tri.size(), kNone);
+  region_.assign(tds_.slot_count(), -1);
+  for (std::uint32_t t = 0; t < tds_.slot_count(); ++t) {
+    if (tds_.is_free(t)) continue;
+    if (!tds_.is_infinite(t)) {
       region_[t] = 0;
-      last_slot_ = static_cast<std::uint32_t>(t);
+      last_slot_ = t;
     }
     for (int i = 0; i < 3; ++i)
-      if (v[i] != kInfinite) vertex_tri_[v[i]] = static_cast<std::uint32_t>(t);
+      if (const std::uint32_t v = tds_.vertex(t, static_cast<std::uint32_t>(i)); v != kInfinite) vertex_tri_[v] = t;
   }
 
   Cdt2Kernel kernel(*this);
@@ -158,7 +149,7 @@ std::uint32_t Cdt2::insert(double x, double y) {
 std::vector<std::uint32_t> Cdt2::triangles() const {
   std::vector<std::uint32_t> out;
   for (std::size_t t = 0; t < region_.size(); ++t)
-    if (region_[t] >= 0) out.insert(out.end(), &tri_[3 * t], &tri_[3 * t] + 3);
+    if (region_[t] >= 0) out.insert(out.end(), &tds_.tri[3 * t], &tds_.tri[3 * t] + 3);
   return out;
 }
 
@@ -175,7 +166,7 @@ std::vector<std::uint32_t> Cdt2::neighbors() const {
   out.reserve(3 * std::size_t{count});
   for (std::size_t t = 0; t < region_.size(); ++t)
     if (region_[t] >= 0)
-      for (int i = 0; i < 3; ++i) out.push_back(index[adj_[3 * t + i] >> 2]);
+      for (int i = 0; i < 3; ++i) out.push_back(index[tds_.adj[3 * t + i] >> 2]);
   return out;
 }
 
@@ -201,7 +192,7 @@ std::vector<std::uint32_t> Cdt2::constrained_edges() const {
   for (std::size_t s = 0; s < constraint_.size(); ++s) {
     if (constraint_[s] == kNone) continue;
     const std::size_t t = s / 3, i = s % 3;
-    const std::uint32_t a = tri_[3 * t + (i + 1) % 3], b = tri_[3 * t + (i + 2) % 3];
+    const std::uint32_t a = tds_.tri[3 * t + (i + 1) % 3], b = tds_.tri[3 * t + (i + 2) % 3];
     if (a < b) {
       out.push_back(a);
       out.push_back(b);
@@ -215,10 +206,10 @@ std::vector<int> Cdt2::constrained_edge_markers() const {
   for (std::size_t s = 0; s < constraint_.size(); ++s) {
     if (constraint_[s] == kNone) continue;
     const std::size_t t = s / 3, i = s % 3;
-    const std::uint32_t a = tri_[3 * t + (i + 1) % 3], b = tri_[3 * t + (i + 2) % 3];
+    const std::uint32_t a = tds_.tri[3 * t + (i + 1) % 3], b = tds_.tri[3 * t + (i + 2) % 3];
     if (a >= b) continue;
     int marker = marker_of(constraint_[s], segment_markers_);
-    const std::size_t u = adj_[s] >> 2;
+    const std::size_t u = tds_.adj[s] >> 2;
     if (marker == 0 && (region_[t] >= 0) != (region_[u] >= 0)) marker = 1;  // on the domain's boundary
     out.push_back(marker);
   }
@@ -228,12 +219,12 @@ std::vector<int> Cdt2::constrained_edge_markers() const {
 std::vector<int> Cdt2::vertex_markers() const {
   std::vector<int> out(point_count(), 0);
   std::vector<std::uint8_t> boundary(point_count(), 0);
-  for (std::size_t s = 0; s < adj_.size(); ++s) {
+  for (std::size_t s = 0; s < tds_.adj.size(); ++s) {
     const std::size_t t = s / 3, i = s % 3;
-    if (tri_[3 * t] == kFree) continue;
-    const std::uint32_t a = tri_[3 * t + (i + 1) % 3], b = tri_[3 * t + (i + 2) % 3];
+    if (tds_.tri[3 * t] == kFree) continue;
+    const std::uint32_t a = tds_.tri[3 * t + (i + 1) % 3], b = tds_.tri[3 * t + (i + 2) % 3];
     if (a == kInfinite || b == kInfinite) continue;
-    const std::size_t u = adj_[s] >> 2;
+    const std::size_t u = tds_.adj[s] >> 2;
     if (region_[t] >= 0 && region_[u] < 0) boundary[a] = boundary[b] = 1;
     if (constraint_[s] != kNone) {
       const int marker = marker_of(constraint_[s], segment_markers_);

@@ -8,39 +8,32 @@
 namespace tessera {
 
 std::uint32_t Cdt2Kernel::new_triangle() {
-  std::uint32_t t;
-  if (!c.free_slots_.empty()) {
-    t = c.free_slots_.back();
-    c.free_slots_.pop_back();
-  } else {
-    t = static_cast<std::uint32_t>(c.tri_.size() / 3);
-    c.tri_.resize(c.tri_.size() + 3, kFree);
-    c.adj_.resize(c.adj_.size() + 3, kNone);
-    c.constraint_.resize(c.constraint_.size() + 3, kNone);
-    c.region_.push_back(-1);
-  }
+  // The corners are written by set_triangle.
+  const std::uint32_t t = c.tds_.new_triangle(kFree, kFree, kFree);
+  c.constraint_.resize(c.tds_.tri.size(), kNone);
+  c.region_.resize(c.tds_.slot_count(), -1);
   for (int i = 0; i < 3; ++i) c.constraint_[3 * std::size_t{t} + i] = kNone;
   return t;
 }
 
 void Cdt2Kernel::free_triangle(std::uint32_t t) {
   for (int i = 0; i < 3; ++i) {
-    c.tri_[3 * std::size_t{t} + i] = kFree;
-    c.adj_[3 * std::size_t{t} + i] = kNone;
+    c.tds_.tri[3 * std::size_t{t} + i] = kFree;
+    c.tds_.adj[3 * std::size_t{t} + i] = kNone;
     c.constraint_[3 * std::size_t{t} + i] = kNone;
   }
   c.region_[t] = -1;
-  c.free_slots_.push_back(t);
+  c.tds_.free_triangle(t);
 }
 
 void Cdt2Kernel::set_triangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t d) {
-  std::uint32_t* v = &c.tri_[3 * std::size_t{t}];
+  std::uint32_t* v = &c.tds_.tri[3 * std::size_t{t}];
   v[0] = a;
   v[1] = b;
   v[2] = d;
   for (int i = 0; i < 3; ++i)
-    if (v[i] != kInf) c.vertex_tri_[v[i]] = t;
-  if (a != kInf && b != kInf && d != kInf) c.last_slot_ = t;
+    if (v[i] != kInfinite) c.vertex_tri_[v[i]] = t;
+  if (a != kInfinite && b != kInfinite && d != kInfinite) c.last_slot_ = t;
 }
 
 std::uint32_t Cdt2Kernel::add_point(const double* p) {
@@ -80,8 +73,8 @@ void Cdt2Kernel::interpolate_in_triangle(std::uint32_t v, std::uint32_t t) {
   const std::size_t k = c.attribute_count_;
   if (k == 0) return;
   const std::uint32_t a = vertex(t, 0), b = vertex(t, 1), d = vertex(t, 2);
-  if (a == kInf || b == kInf || d == kInf) {
-    const std::uint32_t i = a == kInf ? 0 : b == kInf ? 1 : 2;
+  if (a == kInfinite || b == kInfinite || d == kInfinite) {
+    const std::uint32_t i = a == kInfinite ? 0 : b == kInfinite ? 1 : 2;
     interpolate_on_edge(v, vertex(t, next3(i)), vertex(t, prev3(i)));
     return;
   }
@@ -100,21 +93,21 @@ void Cdt2Kernel::interpolate_in_triangle(std::uint32_t v, std::uint32_t t) {
 }
 
 std::uint32_t Cdt2Kernel::locate(const double* p, std::uint32_t start) {
-  if (start >= c.tri_.size() / 3 || c.tri_[3 * std::size_t{start}] == kFree) start = c.last_slot_;
-  if (start >= c.tri_.size() / 3 || c.tri_[3 * std::size_t{start}] == kFree) {
+  if (start >= c.tds_.tri.size() / 3 || c.tds_.tri[3 * std::size_t{start}] == kFree) start = c.last_slot_;
+  if (start >= c.tds_.tri.size() / 3 || c.tds_.tri[3 * std::size_t{start}] == kFree) {
     start = 0;
-    while (c.tri_[3 * std::size_t{start}] == kFree) ++start;
+    while (c.tds_.tri[3 * std::size_t{start}] == kFree) ++start;
   }
   // The stochastic visibility walk terminates in any triangulation, not only Delaunay ones
   // (Devillers, Pion and Teillaud), so it serves the CDT as it is.
-  return visibility_walk(c.tri_.data(), c.adj_.data(), c.points_.data(), p, start, walk_random_);
+  return visibility_walk(c.tds_.tri.data(), c.tds_.adj.data(), c.points_.data(), p, start, walk_random_);
 }
 
 std::uint32_t Cdt2Kernel::insert_point(const double* p, std::uint32_t start) {
   const std::uint32_t t = locate(p, start);
   for (int i = 0; i < 3; ++i) {
     const std::uint32_t w = vertex(t, static_cast<std::uint32_t>(i));
-    if (w != kInf && point(w)[0] == p[0] && point(w)[1] == p[1]) return w;
+    if (w != kInfinite && point(w)[0] == p[0] && point(w)[1] == p[1]) return w;
   }
   return insert_in(add_point(p), t);
 }
@@ -186,7 +179,7 @@ bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
   // the rounding of v, which only constrained hull edges (boundaries) see (an unconstrained
   // one is only split by a point exactly on it, from insert_in).
   auto side_ok = [&](std::uint32_t apex, std::uint32_t from, std::uint32_t to) {
-    if (apex == kInf) return c.constraint_[slot(h)] != kNone || orient2d(point(from), point(to), p) == 0;
+    if (apex == kInfinite) return c.constraint_[slot(h)] != kNone || orient2d(point(from), point(to), p) == 0;
     return orient2d(point(apex), point(from), p) > 0 && orient2d(point(apex), p, point(to)) > 0;
   };
   if (!side_ok(a, b, d_) || !side_ok(e, d_, b)) return false;
@@ -267,10 +260,10 @@ bool Cdt2Kernel::should_flip(std::uint32_t h) const {
   const std::uint32_t g = twin(h);
   const std::uint32_t p = vertex(t, i), a = vertex(t, next3(i)), b = vertex(t, prev3(i));
   const std::uint32_t q = vertex(g >> 2, g & 3);
-  if (q == kInf || p == kInf) return false;
+  if (q == kInfinite || p == kInfinite) return false;
   // Beyond the hull: flip while the new vertex sees a reflex hull vertex (convexity).
-  if (a == kInf) return orient2d(point(p), point(q), point(b)) > 0;
-  if (b == kInf) return orient2d(point(p), point(a), point(q)) > 0;
+  if (a == kInfinite) return orient2d(point(p), point(q), point(b)) > 0;
+  if (b == kInfinite) return orient2d(point(p), point(a), point(q)) > 0;
   if (incircle_sos(point(p), point(a), point(b), point(q)) <= 0) return false;
   // Always convex in exact arithmetic when q is in the circle; checked as insurance.
   return orient2d(point(p), point(a), point(q)) > 0 && orient2d(point(p), point(q), point(b)) > 0;
@@ -318,7 +311,7 @@ void Cdt2Kernel::unconstrain(std::uint32_t h) {
     const std::uint32_t e = general_stack_.back();
     general_stack_.pop_back();
     const std::uint32_t t = e >> 2;
-    if (c.tri_[3 * std::size_t{t}] == kFree) continue;
+    if (c.tds_.tri[3 * std::size_t{t}] == kFree) continue;
     const std::uint32_t g = should_flip(e) ? e : should_flip(twin(e)) ? twin(e) : kNone;
     if (g == kNone) continue;
     flip(g);
@@ -341,10 +334,10 @@ std::uint32_t Cdt2Kernel::find_edge(std::uint32_t u, std::uint32_t w) const {
   if (start == kNone) return kNone;
   std::uint32_t t = start;
   do {
-    const std::uint32_t* v = &c.tri_[3 * std::size_t{t}];
+    const std::uint32_t* v = &c.tds_.tri[3 * std::size_t{t}];
     const std::uint32_t k = v[0] == u ? 0 : v[1] == u ? 1 : 2;
     if (v[next3(k)] == w) return half_edge(t, prev3(k));
-    t = c.adj_[3 * std::size_t{t} + next3(k)] >> 2;
+    t = c.tds_.adj[3 * std::size_t{t} + next3(k)] >> 2;
   } while (t != start);
   return kNone;
 }

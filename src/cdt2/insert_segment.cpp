@@ -44,10 +44,10 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
     const std::uint32_t first = t;
     bool done = false;
     do {
-      const std::uint32_t* v = &c.tri_[3 * std::size_t{t}];
+      const std::uint32_t* v = &c.tds_.tri[3 * std::size_t{t}];
       const std::uint32_t k = v[0] == a ? 0 : v[1] == a ? 1 : 2;
       const std::uint32_t x = v[next3(k)], y = v[prev3(k)];
-      if (x != kInf) {
+      if (x != kInfinite) {
         const int ox = x == b ? 0 : orient2d(pa, pb, point(x));
         if (ox == 0 && (x == b || dot_sign2d(pa, point(x), pa, pb) > 0)) {
           // Edge a -> x lies along the segment: constrain it and go on from x.
@@ -60,12 +60,12 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
           done = true;
           break;
         }
-        if (y != kInf && ox < 0 && orient2d(pa, pb, point(y)) > 0) {
+        if (y != kInfinite && ox < 0 && orient2d(pa, pb, point(y)) > 0) {
           start_edge = half_edge(t, k);
           break;
         }
       }
-      t = c.adj_[3 * std::size_t{t} + next3(k)] >> 2;
+      t = c.tds_.adj[3 * std::size_t{t} + next3(k)] >> 2;
     } while (t != first);
     if (done) continue;
     if (start_edge == kNone) throw std::logic_error("Cdt2: no triangle at a segment's start");
@@ -93,7 +93,7 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
       }
       const std::uint32_t g = twin(h), n = g >> 2, j = g & 3;
       const std::uint32_t q = vertex(n, j);
-      if (q == kInf) throw std::logic_error("Cdt2: a segment left the convex hull");
+      if (q == kInfinite) throw std::logic_error("Cdt2: a segment left the convex hull");
       crossed_.push_back(n);
       const int o = q == b ? 0 : orient2d(pa, pb, point(q));
       if (o == 0) {

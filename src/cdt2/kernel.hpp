@@ -27,28 +27,21 @@ namespace tessera {
 struct Cdt2Kernel {
   explicit Cdt2Kernel(Cdt2& target) : c(target) {}
 
-  static constexpr std::uint32_t kInf = Cdt2::kInfinite;
-  static constexpr std::uint32_t kFree = Cdt2::kFree;
-  static std::uint32_t half_edge(std::uint32_t t, std::uint32_t i) { return t << 2 | i; }
-  static std::size_t slot(std::uint32_t h) { return 3 * std::size_t{h >> 2} + (h & 3); }
+  // Half-edges are the codes of tds2.hpp (HalfEdge::code()), as stored in the adjacency.
+  static std::uint32_t half_edge(std::uint32_t t, std::uint32_t i) { return HalfEdge(t, i).code(); }
+  static std::size_t slot(std::uint32_t h) { return HalfEdge::from_code(h).slot(); }
 
   const double* point(std::uint32_t v) const { return c.points_.data() + 2 * std::size_t{v}; }
-  std::uint32_t vertex(std::uint32_t t, std::uint32_t i) const { return c.tri_[3 * std::size_t{t} + i]; }
-  bool is_infinite(std::uint32_t t) const {
-    const std::uint32_t* v = &c.tri_[3 * std::size_t{t}];
-    return v[0] == kInf || v[1] == kInf || v[2] == kInf;
-  }
-  // Tail and head of half-edge h (edge i of t runs from v(i+1) to v(i+2)).
-  std::uint32_t tail(std::uint32_t h) const { return vertex(h >> 2, next3(h & 3)); }
-  std::uint32_t head(std::uint32_t h) const { return vertex(h >> 2, prev3(h & 3)); }
+  std::uint32_t vertex(std::uint32_t t, std::uint32_t i) const { return c.tds_.tri[3 * std::size_t{t} + i]; }
+  bool is_infinite(std::uint32_t t) const { return c.tds_.is_infinite(t); }
+  // Tail and head of half-edge h.
+  std::uint32_t tail(std::uint32_t h) const { return c.tds_.origin(HalfEdge::from_code(h)); }
+  std::uint32_t head(std::uint32_t h) const { return c.tds_.destination(HalfEdge::from_code(h)); }
   std::uint32_t vertex_triangle(std::uint32_t v) const { return c.vertex_tri_[v]; }
-  std::uint32_t twin(std::uint32_t h) const { return c.adj_[slot(h)]; }
+  std::uint32_t twin(std::uint32_t h) const { return c.tds_.twin(HalfEdge::from_code(h)).code(); }
   bool constrained(std::uint32_t h) const { return c.constraint_[slot(h)] != kNone; }
 
-  void link(std::uint32_t h, std::uint32_t g) {
-    c.adj_[slot(h)] = g;
-    c.adj_[slot(g)] = h;
-  }
+  void link(std::uint32_t h, std::uint32_t g) { c.tds_.link(HalfEdge::from_code(h), HalfEdge::from_code(g)); }
   // Marks both sides of edge h with constraint id `id` (kNone clears).
   void set_constraint(std::uint32_t h, std::uint32_t id) {
     c.constraint_[slot(h)] = id;

@@ -127,13 +127,13 @@ struct Cdt2Refiner {
     bool below(double factor) const { return radius < factor * this->size; }
   };
   void reach_add(Reach& r, const double* p, std::uint32_t v) const {
-    if (v != Cdt2::kInfinite) r.add(p, v, P(v), v < size.size() ? size[v] : INFINITY);
+    if (v != kInfinite) r.add(p, v, P(v), v < size.size() ? size[v] : INFINITY);
   }
   void set_size(std::uint32_t w, double s) {
     if (size.size() <= w) size.resize(std::size_t{w} + 1, INFINITY);
     size[w] = s;
   }
-  bool live(std::uint32_t t) const { return cdt.tri_[3 * std::size_t{t}] != Cdt2::kFree; }
+  bool live(std::uint32_t t) const { return cdt.tds_.tri[3 * std::size_t{t}] != kFree; }
   bool side(std::uint32_t t) const {
     return opt.conforming ? live(t) && !k.is_infinite(t) : cdt.region_[t] >= 0;
   }
@@ -148,7 +148,7 @@ struct Cdt2Refiner {
     const std::uint32_t a = k.tail(h), b = k.head(h);
     for (const std::uint32_t g : {h, k.twin(h)}) {
       const std::uint32_t t = g >> 2, apex = k.vertex(t, g & 3);
-      if (apex != Cdt2::kInfinite && side(t) && dot_sign2d(P(a), P(b), P(apex)) < 0) return true;
+      if (apex != kInfinite && side(t) && dot_sign2d(P(a), P(b), P(apex)) < 0) return true;
     }
     return false;
   }
@@ -160,10 +160,10 @@ struct Cdt2Refiner {
     if (first == kNone) return;
     std::uint32_t t = first;
     do {
-      const std::uint32_t* c = &cdt.tri_[3 * std::size_t{t}];
+      const std::uint32_t* c = &cdt.tds_.tri[3 * std::size_t{t}];
       const std::uint32_t i = c[0] == v ? 0 : c[1] == v ? 1 : 2;
       f(t, i);
-      t = cdt.adj_[3 * std::size_t{t} + next3(i)] >> 2;
+      t = cdt.tds_.adj[3 * std::size_t{t} + next3(i)] >> 2;
     } while (t != first);
   }
 
@@ -171,7 +171,7 @@ struct Cdt2Refiner {
     around(v, [&](std::uint32_t t, std::uint32_t i) {
       for (const std::uint32_t e : {i, prev3(i)}) {  // the edge opposite v, and v -> next
         const std::uint32_t h = Cdt2Kernel::half_edge(t, e);
-        if (k.constrained(h) && k.vertex(t, next3(e)) != Cdt2::kInfinite && k.vertex(t, prev3(e)) != Cdt2::kInfinite &&
+        if (k.constrained(h) && k.vertex(t, next3(e)) != kInfinite && k.vertex(t, prev3(e)) != kInfinite &&
             encroached_edge(h))
           subsegments.push_back({k.tail(h), k.head(h)});
       }
@@ -240,9 +240,9 @@ struct Cdt2Refiner {
           seg_ccw = cdt.constraint_[Cdt2Kernel::slot(h)];
           break;
         }
-        s = cdt.adj_[Cdt2Kernel::slot(h)] >> 2;
+        s = cdt.tds_.adj[Cdt2Kernel::slot(h)] >> 2;
         if (s == t) break;
-        i = cdt.tri_[3 * std::size_t{s}] == apex ? 0 : cdt.tri_[3 * std::size_t{s} + 1] == apex ? 1 : 2;
+        i = cdt.tds_.tri[3 * std::size_t{s}] == apex ? 0 : cdt.tds_.tri[3 * std::size_t{s} + 1] == apex ? 1 : 2;
       }
       s = t;
       i = static_cast<std::uint32_t>(m);
@@ -253,12 +253,12 @@ struct Cdt2Refiner {
           seg_cw = cdt.constraint_[Cdt2Kernel::slot(h)];
           break;
         }
-        s = cdt.adj_[Cdt2Kernel::slot(h)] >> 2;
+        s = cdt.tds_.adj[Cdt2Kernel::slot(h)] >> 2;
         if (s == t) break;
-        i = cdt.tri_[3 * std::size_t{s}] == apex ? 0 : cdt.tri_[3 * std::size_t{s} + 1] == apex ? 1 : 2;
+        i = cdt.tds_.tri[3 * std::size_t{s}] == apex ? 0 : cdt.tds_.tri[3 * std::size_t{s} + 1] == apex ? 1 : 2;
       }
     }
-    if (ccw != kNone && cw != kNone && ccw != Cdt2::kInfinite && cw != Cdt2::kInfinite) {
+    if (ccw != kNone && cw != kNone && ccw != kInfinite && cw != kInfinite) {
       const double* o = P(apex);
       const double a1 = std::atan2(P(cw)[1] - o[1], P(cw)[0] - o[0]);
       const double a2 = std::atan2(P(ccw)[1] - o[1], P(ccw)[0] - o[0]);
@@ -331,7 +331,7 @@ struct Cdt2Refiner {
     if (h == kNone) return false;
     for (const std::uint32_t g : {h, k.twin(h)}) {
       const std::uint32_t t = g >> 2, apex = k.vertex(t, g & 3);
-      if (apex == Cdt2::kInfinite || !side(t)) continue;
+      if (apex == kInfinite || !side(t)) continue;
       const double* o = P(apex);
       const double* x = P(k.tail(g));
       const double* y = P(k.head(g));
@@ -699,8 +699,8 @@ struct Cdt2Refiner {
     if (!opt.conforming)
       for (std::size_t t = 0; t < slots; ++t) {
         if (!live(static_cast<std::uint32_t>(t)) || !k.is_infinite(static_cast<std::uint32_t>(t))) continue;
-        const std::uint32_t i = k.vertex(static_cast<std::uint32_t>(t), 0) == Cdt2::kInfinite ? 0
-                                : k.vertex(static_cast<std::uint32_t>(t), 1) == Cdt2::kInfinite ? 1 : 2;
+        const std::uint32_t i = k.vertex(static_cast<std::uint32_t>(t), 0) == kInfinite ? 0
+                                : k.vertex(static_cast<std::uint32_t>(t), 1) == kInfinite ? 1 : 2;
         const std::uint32_t h = Cdt2Kernel::half_edge(static_cast<std::uint32_t>(t), i);
         if (!k.constrained(h) && cdt.region_[k.twin(h) >> 2] >= 0) k.set_constraint(h, Cdt2::kHullSegment);
       }

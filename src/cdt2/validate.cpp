@@ -8,7 +8,6 @@
 namespace tessera {
 namespace {
 
-constexpr std::uint32_t kInf = Cdt2::kInfinite;
 
 }  // namespace
 
@@ -31,8 +30,8 @@ Validation validate(const Cdt2& cdt) {
     if (cdt.triangle_count() != 0) problem("a degenerate CDT has triangles");
     return result;
   }
-  const auto tri = cdt.raw_triangles();
-  const auto adj = cdt.raw_adjacency();
+  const auto tri = cdt.tds().raw_triangles();
+  const auto adj = cdt.tds().raw_adjacency();
   const auto con = cdt.raw_constraints();
   const auto reg = cdt.raw_regions();
   const std::size_t slots = tri.size() / 3;
@@ -40,22 +39,22 @@ Validation validate(const Cdt2& cdt) {
   std::size_t finite = 0, hull = 0;
   for (std::size_t t = 0; t < slots; ++t) {
     const std::uint32_t* c = &tri[3 * t];
-    if (c[0] == Cdt2::kFree) continue;
+    if (c[0] == kFree) continue;
     const std::string name = "triangle " + std::to_string(t);
-    const int inf = (c[0] == kInf) + (c[1] == kInf) + (c[2] == kInf);
+    const int inf = (c[0] == kInfinite) + (c[1] == kInfinite) + (c[2] == kInfinite);
     if (inf > 1 || c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) {
       problem(name + " repeats a vertex");
       continue;
     }
     bool bad_vertex = false;
     for (int i = 0; i < 3; ++i)
-      if (c[i] != kInf && (c[i] >= n || voi[c[i]] != c[i])) bad_vertex = true;
+      if (c[i] != kInfinite && (c[i] >= n || voi[c[i]] != c[i])) bad_vertex = true;
     if (bad_vertex) {
       problem(name + " uses a merged or unknown vertex");
       continue;
     }
     for (int i = 0; i < 3; ++i)
-      if (c[i] != kInf) used[c[i]] = 1;
+      if (c[i] != kInfinite) used[c[i]] = 1;
     if (inf == 0) {
       ++finite;
       if (orient2d(P(c[0]), P(c[1]), P(c[2])) <= 0) problem(name + " is not counter-clockwise");
@@ -79,22 +78,22 @@ Validation validate(const Cdt2& cdt) {
       if (con[3 * t + i] != con[3 * std::size_t{u} + j]) problem(name + ": constraint mark differs across edge " + std::to_string(i));
       const std::uint32_t q = d[j];
       if (con[3 * t + i] != kNone) {
-        if (a == kInf || b == kInf) problem(name + ": an edge to the infinite vertex is constrained");
+        if (a == kInfinite || b == kInfinite) problem(name + ": an edge to the infinite vertex is constrained");
         continue;
       }
-      if (inf == 0 && reg[u] != reg[t] && q != kInf) problem(name + ": an unconstrained edge separates two regions");
+      if (inf == 0 && reg[u] != reg[t] && q != kInfinite) problem(name + ": an unconstrained edge separates two regions");
       // Outside the domain refinement may leave slivers against bent boundaries: only the
       // domain's edges (and all of them before refinement, where the domain is the hull) count.
-      if (inf == 0 && q != kInf && (reg[t] >= 0 || reg[u] >= 0) && incircle_sos(P(c[0]), P(c[1]), P(c[2]), P(q)) > 0)
+      if (inf == 0 && q != kInfinite && (reg[t] >= 0 || reg[u] >= 0) && incircle_sos(P(c[0]), P(c[1]), P(c[2]), P(q)) > 0)
         problem(name + ": unconstrained edge " + std::to_string(a) + "-" + std::to_string(b) + " is not locally Delaunay");
       // Around the infinite vertex, consecutive hull edges turn left (a convex hull).
-      if (c[i] != kInf && (a == kInf || b == kInf)) {
-        const std::uint32_t w = a == kInf ? b : a;  // shared finite vertex of two hull edges
+      if (c[i] != kInfinite && (a == kInfinite || b == kInfinite)) {
+        const std::uint32_t w = a == kInfinite ? b : a;  // shared finite vertex of two hull edges
         const std::uint32_t x = c[i];
         // Constrained hull edges (boundaries split at rounded points) may bend.
         const bool bounded = con[3 * t + prev3(i)] != kNone || con[3 * t + next3(i)] != kNone ||
                              con[3 * std::size_t{u} + next3(j)] != kNone || con[3 * std::size_t{u} + prev3(j)] != kNone;
-        if (!bounded && q != kInf && orient2d(P(x), P(w), P(q)) * (a == kInf ? 1 : -1) < 0)
+        if (!bounded && q != kInfinite && orient2d(P(x), P(w), P(q)) * (a == kInfinite ? 1 : -1) < 0)
           problem("the hull is not convex at vertex " + std::to_string(w));
       }
     }
@@ -134,7 +133,7 @@ Validation validate(const Cdt2& cdt) {
         const std::uint32_t* c = &tri[3 * std::size_t{t}];
         const std::uint32_t k = c[0] == v ? 0 : c[1] == v ? 1 : 2;
         const std::uint32_t x = c[next3(k)];
-        if (x != kInf && con[3 * std::size_t{t} + prev3(k)] != kNone && seen[x] != s &&
+        if (x != kInfinite && con[3 * std::size_t{t} + prev3(k)] != kNone && seen[x] != s &&
             dot_sign2d(P(v), P(x), P(a), P(b)) > 0) {
           bool on = x == b;
           if (!on) {

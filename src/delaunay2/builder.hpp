@@ -30,9 +30,6 @@ std::uint32_t visibility_walk(const std::uint32_t* tri, const std::uint32_t* adj
                               const double* coords, const double* p, std::uint32_t t,
                               std::uint64_t& random);
 
-inline std::uint32_t next3(std::uint32_t i) { return i == 2 ? 0 : i + 1; }
-inline std::uint32_t prev3(std::uint32_t i) { return i == 0 ? 2 : i - 1; }
-
 struct Delaunay2Builder {
   // Bulk construction of every point of target.points_, inserted in the given order (a
   // permutation of the input indices).
@@ -43,17 +40,11 @@ struct Delaunay2Builder {
   // Fills dt: triangles, and vertex_of_input (the duplicates merged).
   void build();
 
-  static constexpr std::uint32_t kInfinite = Delaunay2::kInfinite;
-  static constexpr std::uint32_t kFree = Delaunay2::kFree;
-
   const double* point(std::uint32_t v) const { return coords_ + 2 * std::size_t{v}; }
   std::uint32_t input_of(std::uint32_t v) const {
     return order_.empty() ? v : order_[v];
   }
-  bool is_infinite(std::uint32_t t) const {
-    const std::uint32_t* c = &dt.tri_[3 * std::size_t{t}];
-    return c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite;
-  }
+  bool is_infinite(std::uint32_t t) const { return dt.tds_.is_infinite(t); }
 
   // Triangle containing p (closed), or an infinite triangle whose hull edge p is strictly
   // beyond; walks from `start` across edges that separate it from p.
@@ -65,13 +56,8 @@ struct Delaunay2Builder {
   std::uint32_t insert(std::uint32_t v, std::uint32_t hint);
 
   std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
-  // Half-edge (t, i) as stored in adj, and where it is stored.
-  static std::uint32_t half_edge(std::uint32_t t, std::uint32_t i) { return t << 2 | i; }
-  static std::size_t slot(std::uint32_t h) { return 3 * std::size_t{h >> 2} + (h & 3); }
-  void link(std::uint32_t h, std::uint32_t g) {
-    dt.adj_[slot(h)] = g;
-    dt.adj_[slot(g)] = h;
-  }
+  // Half-edge codes as stored in adj (tds2.hpp).
+  void link(std::uint32_t h, std::uint32_t g) { dt.tds_.link(HalfEdge::from_code(h), HalfEdge::from_code(g)); }
   // Point v equals vertex w: keep the smaller input index as the vertex.
   void merge_duplicate(std::uint32_t v, std::uint32_t w, std::uint32_t t);
 

@@ -16,9 +16,6 @@
 namespace tessera {
 namespace {
 
-bool is_finite_triangle(const std::uint32_t* c) {
-  return c[0] < Delaunay2::kFree && c[1] < Delaunay2::kFree && c[2] < Delaunay2::kFree;
-}
 
 }  // namespace
 
@@ -71,7 +68,7 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
     vertex_count_ = 0;
     for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
     finite_triangles_ = 0;
-    for (std::size_t t = 0; t < tri_.size() / 3; ++t) finite_triangles_ += is_finite_triangle(&tri_[3 * t]);
+    for (std::size_t t = 0; t < tds_.tri.size() / 3; ++t) finite_triangles_ += tds_.is_finite(static_cast<std::uint32_t>(t));
     return;
   }
 
@@ -117,43 +114,18 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
   index_vertex_cells();
 }
 
-std::vector<std::uint32_t> Delaunay2::triangles() const {
-  std::vector<std::uint32_t> out;
-  out.reserve(3 * finite_triangles_);
-  for (std::size_t t = 0; t < tri_.size() / 3; ++t)
-    if (is_finite_triangle(&tri_[3 * t])) out.insert(out.end(), &tri_[3 * t], &tri_[3 * t] + 3);
-  return out;
-}
+std::vector<std::uint32_t> Delaunay2::triangles() const { return tds_.finite_triangles(); }
 
-std::vector<std::uint32_t> Delaunay2::neighbors() const {
-  // Slot -> index among finite triangles.
-  std::vector<std::uint32_t> finite_index(tri_.size() / 3, kNone);
-  std::uint32_t count = 0;
-  for (std::size_t t = 0; t < tri_.size() / 3; ++t)
-    if (is_finite_triangle(&tri_[3 * t])) finite_index[t] = count++;
-  std::vector<std::uint32_t> out;
-  out.reserve(3 * std::size_t{count});
-  for (std::size_t t = 0; t < tri_.size() / 3; ++t)
-    if (finite_index[t] != kNone)
-      for (int i = 0; i < 3; ++i) out.push_back(finite_index[adj_[3 * t + i] >> 2]);
-  return out;
-}
+std::vector<std::uint32_t> Delaunay2::neighbors() const { return tds_.finite_neighbors(); }
 
 std::vector<std::uint32_t> Delaunay2::hull() const {
   if (dimension_ < 2) return chain_;
-  // Each infinite triangle (u, v, infinite) holds the hull edge v -> u of the finite side.
   std::vector<std::uint32_t> next(input_size(), kNone);
   std::uint32_t start = kNone;
-  for (std::size_t t = 0; t < tri_.size() / 3; ++t) {
-    const std::uint32_t* c = &tri_[3 * t];
-    if (c[0] == kFree) continue;
-    for (int i = 0; i < 3; ++i)
-      if (c[i] == kInfinite) {
-        const std::uint32_t u = c[(i + 1) % 3], v = c[(i + 2) % 3];
-        next[v] = u;
-        start = v;
-      }
-  }
+  tds_.for_each_hull_edge([&](HalfEdge h) {
+    start = tds_.origin(h);
+    next[start] = tds_.destination(h);
+  });
   std::vector<std::uint32_t> out;
   std::uint32_t v = start;
   do {
@@ -166,9 +138,9 @@ std::vector<std::uint32_t> Delaunay2::hull() const {
 std::vector<std::uint32_t> Delaunay2::vertex_triangle() const {
   std::vector<std::uint32_t> out(input_size(), kNone);
   std::uint32_t count = 0;
-  for (std::size_t t = 0; t < tri_.size() / 3; ++t) {
-    const std::uint32_t* c = &tri_[3 * t];
-    if (!is_finite_triangle(c)) continue;
+  for (std::size_t t = 0; t < tds_.tri.size() / 3; ++t) {
+    if (!tds_.is_finite(static_cast<std::uint32_t>(t))) continue;
+    const std::uint32_t* c = tds_.vertices(static_cast<std::uint32_t>(t));
     for (int i = 0; i < 3; ++i)
       if (out[c[i]] == kNone) out[c[i]] = count;
     ++count;
@@ -177,7 +149,7 @@ std::vector<std::uint32_t> Delaunay2::vertex_triangle() const {
 }
 
 Delaunay2::Storage Delaunay2::release() && {
-  Storage storage{std::move(points_), std::move(vertex_of_input_), std::move(tri_), std::move(adj_)};
+  Storage storage{std::move(points_), std::move(vertex_of_input_), std::move(tds_)};
   *this = Delaunay2();
   return storage;
 }

@@ -20,18 +20,17 @@
 namespace tessera {
 namespace {
 
-constexpr std::uint32_t kInf = Delaunay2::kInfinite;
 
 }  // namespace
 
-void Delaunay2::prepare_insertion() { in_cavity_.resize(tri_.size() / 3, 0); }
+void Delaunay2::prepare_insertion() { in_cavity_.resize(tds_.tri.size() / 3, 0); }
 
 void Delaunay2::index_vertex_cells() {
   vertex_cell_.assign(dimension_ == 2 ? input_size() : 0, kNone);
   if (dimension_ < 2) return;
-  for (std::uint32_t t = 0; t < tri_.size() / 3; ++t)
+  for (std::uint32_t t = 0; t < tds_.tri.size() / 3; ++t)
     for (int i = 0; i < 3; ++i)
-      if (tri_[3 * t + i] < kFree) vertex_cell_[tri_[3 * t + i]] = t;
+      if (tds_.tri[3 * t + i] < kFree) vertex_cell_[tds_.tri[3 * t + i]] = t;
 }
 
 void Delaunay2::rebuild_from_live_points() {
@@ -45,14 +44,14 @@ void Delaunay2::rebuild_from_live_points() {
     }
   Delaunay2 sub(std::move(xy));
   auto global = [&](std::uint32_t v) { return v < kFree ? live[v] : v; };
-  tri_.resize(sub.tri_.size());
-  std::transform(sub.tri_.begin(), sub.tri_.end(), tri_.begin(), global);
-  adj_ = std::move(sub.adj_);
+  tds_.tri.resize(sub.tds_.tri.size());
+  std::transform(sub.tds_.tri.begin(), sub.tds_.tri.end(), tds_.tri.begin(), global);
+  tds_.adj = std::move(sub.tds_.adj);
   chain_.resize(sub.chain_.size());
   std::transform(sub.chain_.begin(), sub.chain_.end(), chain_.begin(), global);
   for (std::size_t k = 0; k < live.size(); ++k) vertex_of_input_[live[k]] = live[sub.vertex_of_input_[k]];
-  free_slots_ = std::move(sub.free_slots_);
-  in_cavity_.assign(tri_.size() / 3, 0);
+  tds_.free_slots = std::move(sub.tds_.free_slots);
+  in_cavity_.assign(tds_.tri.size() / 3, 0);
   dimension_ = sub.dimension_;
   vertex_count_ = sub.vertex_count_;
   finite_triangles_ = sub.finite_triangles_;
@@ -133,7 +132,6 @@ void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
   Delaunay2Builder builder(*this);
   const std::uint32_t d = static_cast<std::uint32_t>(link.size());
   auto point = [&](std::uint32_t j) { return &points_[2 * std::size_t{link[j]}]; };
-  auto half_edge = Delaunay2Builder::half_edge;
   pending.assign(1, {0, d - 1, outside[d - 1]});
   while (!pending.empty()) {
     const Polygon p = pending.back();
@@ -148,11 +146,11 @@ void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
     // Triangle (link[b], link[a], link[apex]): edge 2 is the base, edge 0 runs
     // link[a] -> link[apex], edge 1 link[apex] -> link[b].
     const std::uint32_t t = builder.new_triangle(link[p.b], link[p.a], link[apex]);
-    builder.link(half_edge(t, 2), p.parent);
-    if (apex == p.a + 1) builder.link(half_edge(t, 0), outside[p.a]);
-    else pending.push_back({p.a, apex, half_edge(t, 0)});
-    if (p.b == apex + 1) builder.link(half_edge(t, 1), outside[apex]);
-    else pending.push_back({apex, p.b, half_edge(t, 1)});
+    builder.link(HalfEdge(t, 2).code(), p.parent);
+    if (apex == p.a + 1) builder.link(HalfEdge(t, 0).code(), outside[p.a]);
+    else pending.push_back({p.a, apex, HalfEdge(t, 0).code()});
+    if (p.b == apex + 1) builder.link(HalfEdge(t, 1).code(), outside[apex]);
+    else pending.push_back({apex, p.b, HalfEdge(t, 1).code()});
   }
   // d triangles were removed, d - 2 made, all finite.
   finite_triangles_ -= 2;
@@ -170,21 +168,21 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
   std::uint32_t t = start;
   std::size_t finite_star = 0;
   do {
-    const std::uint32_t* c = &tri_[3 * std::size_t{t}];
+    const std::uint32_t* c = &tds_.tri[3 * std::size_t{t}];
     const std::uint32_t i = c[0] == v ? 0 : c[1] == v ? 1 : 2;
     star.push_back(t);
     link.push_back(c[next3(i)]);
-    outside.push_back(adj_[3 * t + i]);
-    finite_star += c[0] != kInf && c[1] != kInf && c[2] != kInf;
-    t = adj_[3 * t + next3(i)] >> 2;
+    outside.push_back(tds_.adj[3 * t + i]);
+    finite_star += c[0] != kInfinite && c[1] != kInfinite && c[2] != kInfinite;
+    t = tds_.adj[3 * t + next3(i)] >> 2;
   } while (t != start);
   const std::size_t m = star.size();
   for (const std::uint32_t s : star) {
-    tri_[3 * std::size_t{s}] = kFree;
-    free_slots_.push_back(s);
+    tds_.tri[3 * std::size_t{s}] = kFree;
+    tds_.free_slots.push_back(s);
   }
   vertex_cell_[v] = kNone;
-  if (std::find(link.begin(), link.end(), kInf) == link.end()) {
+  if (std::find(link.begin(), link.end(), kInfinite) == link.end()) {
     fill_star_polygon(link, outside);
     walk_start_ = vertex_cell_[link[0]];
     return;
@@ -194,8 +192,8 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
   std::vector<std::uint32_t> local_to_global, link_local(m);
   std::vector<double> xy;
   for (std::size_t j = 0; j < m; ++j) {
-    if (link[j] == kInf) {
-      link_local[j] = kInf;
+    if (link[j] == kInfinite) {
+      link_local[j] = kInfinite;
       continue;
     }
     link_local[j] = static_cast<std::uint32_t>(local_to_global.size());
@@ -207,9 +205,9 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
   // link vertex starts exactly one link edge.
   std::vector<std::size_t> edge_from(local_to_global.size() + 1, m);  // m: starts none
   for (std::size_t j = 0; j < m; ++j)
-    edge_from[link_local[j] == kInf ? local_to_global.size() : link_local[j]] = j;
+    edge_from[link_local[j] == kInfinite ? local_to_global.size() : link_local[j]] = j;
   auto link_edge = [&](std::uint32_t from, std::uint32_t to) -> std::size_t {
-    const std::size_t j = edge_from[from == kInf ? local_to_global.size() : from];
+    const std::size_t j = edge_from[from == kInfinite ? local_to_global.size() : from];
     return j < m && link_local[(j + 1) % m] == to ? j : m;
   };
 
@@ -223,22 +221,22 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     // A hull vertex whose finite link is a straight chain: the chain becomes hull.
     std::vector<std::uint32_t> made(m, kNone);
     for (std::size_t j = 0; j < m; ++j)
-      if (link[j] != kInf && link[(j + 1) % m] != kInf) {
-        made[j] = builder.new_triangle(link[j], link[(j + 1) % m], kInf);
-        builder.link(Delaunay2Builder::half_edge(made[j], 2), outside[j]);
+      if (link[j] != kInfinite && link[(j + 1) % m] != kInfinite) {
+        made[j] = builder.new_triangle(link[j], link[(j + 1) % m], kInfinite);
+        builder.link(HalfEdge(made[j], 2).code(), outside[j]);
       }
     for (std::size_t j = 0; j < m; ++j) {
       if (made[j] == kNone) continue;
       const std::size_t next = (j + 1) % m;  // edge link[j+1] -> inf
       const std::size_t previous = (j + m - 1) % m;
-      if (made[next] != kNone) builder.link(Delaunay2Builder::half_edge(made[j], 0), Delaunay2Builder::half_edge(made[next], 1));
-      else builder.link(Delaunay2Builder::half_edge(made[j], 0), outside[next]);
-      if (made[previous] == kNone) builder.link(Delaunay2Builder::half_edge(made[j], 1), outside[previous]);
+      if (made[next] != kNone) builder.link(HalfEdge(made[j], 0).code(), HalfEdge(made[next], 1).code());
+      else builder.link(HalfEdge(made[j], 0).code(), outside[next]);
+      if (made[previous] == kNone) builder.link(HalfEdge(made[j], 1).code(), outside[previous]);
     }
   } else {
     // Flood the hole's triangles from the inner side of every link edge.
-    const auto& htri = hole.tri_;
-    const auto& hadj = hole.adj_;
+    const auto& htri = hole.tds_.tri;
+    const auto& hadj = hole.tds_.adj;
     const std::size_t slots = htri.size() / 3;
     std::vector<std::uint32_t> made(slots, kNone);
     std::vector<std::uint32_t> queue;
@@ -261,31 +259,31 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
         }
       }
     }
-    auto global = [&](std::uint32_t u) { return u == kInf ? kInf : local_to_global[u]; };
+    auto global = [&](std::uint32_t u) { return u == kInfinite ? kInfinite : local_to_global[u]; };
     for (const std::uint32_t s : queue)
       made[s] = builder.new_triangle(global(htri[3 * s]), global(htri[3 * s + 1]), global(htri[3 * s + 2]));
     for (const std::uint32_t s : queue)
       for (std::uint32_t i = 0; i < 3; ++i) {
         const std::size_t j = link_edge(htri[3 * s + next3(i)], htri[3 * s + prev3(i)]);
-        const std::uint32_t here = Delaunay2Builder::half_edge(made[s], i);
+        const std::uint32_t here = HalfEdge(made[s], i).code();
         if (j < m) {
           builder.link(here, outside[j]);
         } else {
           const std::uint32_t h = hadj[3 * s + i];
-          builder.link(here, Delaunay2Builder::half_edge(made[h >> 2], h & 3));
+          builder.link(here, HalfEdge(made[HalfEdge::from_code(h).cell()], HalfEdge::from_code(h).index()).code());
         }
       }
   }
   // The star's slots were marked free above; the two the new triangles did not reuse stay so.
   finite_triangles_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_triangles_) + builder.finite_delta_);
-  walk_start_ = vertex_cell_[link[0] != kInf ? link[0] : link[1]];
+  walk_start_ = vertex_cell_[link[0] != kInfinite ? link[0] : link[1]];
 }
 
 void Delaunay2::triangulate_small(std::span<const double> xy) {
   const std::size_t n = xy.size() / 2;
-  tri_.clear();
-  adj_.clear();
-  free_slots_.clear();
+  tds_.tri.clear();
+  tds_.adj.clear();
+  tds_.free_slots.clear();
   in_cavity_.clear();
   chain_.clear();
   vertex_cell_.clear();
@@ -329,7 +327,7 @@ void Delaunay2::move(std::uint32_t id, double x, double y) {
     if (dimension_ < 2) {
       std::replace(chain_.begin(), chain_.end(), v, heir);
     } else {
-      std::replace(tri_.begin(), tri_.end(), v, heir);
+      std::replace(tds_.tri.begin(), tds_.tri.end(), v, heir);
       vertex_cell_[heir] = vertex_cell_[v];
       vertex_cell_[v] = kNone;
     }

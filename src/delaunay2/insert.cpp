@@ -100,7 +100,7 @@ void scatter_points(std::vector<double>& xy, std::span<const std::uint32_t> orde
 }  // namespace
 
 bool Delaunay2Builder::in_conflict(std::uint32_t t, const double* p) const {
-  const std::uint32_t* c = &dt.tri_[3 * std::size_t{t}];
+  const std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
   // The infinite triangle (u, v, infinite) lies left of u -> v.
   auto beyond = [&](std::uint32_t u, std::uint32_t v) {
     const int o = orient2d(point(u), point(v), p);
@@ -115,10 +115,9 @@ bool Delaunay2Builder::in_conflict(std::uint32_t t, const double* p) const {
 std::uint32_t visibility_walk(const std::uint32_t* tri, const std::uint32_t* adj,
                               const double* coords, const double* p, std::uint32_t t,
                               std::uint64_t& random) {
-  constexpr std::uint32_t kInf = Delaunay2::kInfinite;
   auto infinite_index = [&](std::uint32_t s) -> int {
     const std::uint32_t* c = &tri[3 * std::size_t{s}];
-    return c[0] == kInf ? 0 : c[1] == kInf ? 1 : c[2] == kInf ? 2 : -1;
+    return c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : -1;
   };
   auto point = [&](std::uint32_t v) { return coords + 2 * std::size_t{v}; };
   if (const int i = infinite_index(t); i >= 0) t = adj[3 * t + static_cast<std::uint32_t>(i)] >> 2;
@@ -149,27 +148,16 @@ std::uint32_t visibility_walk(const std::uint32_t* tri, const std::uint32_t* adj
 }
 
 std::uint32_t Delaunay2Builder::locate(const double* p, std::uint32_t t) {
-  return visibility_walk(dt.tri_.data(), dt.adj_.data(), coords_, p, t, walk_random_);
+  return visibility_walk(dt.tds_.tri.data(), dt.tds_.adj.data(), coords_, p, t, walk_random_);
 }
 
 std::uint32_t Delaunay2Builder::new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-  std::uint32_t t;
-  if (!dt.free_slots_.empty()) {
-    t = dt.free_slots_.back();
-    dt.free_slots_.pop_back();
-  } else {
-    t = static_cast<std::uint32_t>(dt.tri_.size() / 3);
-    dt.tri_.resize(dt.tri_.size() + 3);
-    dt.adj_.resize(dt.adj_.size() + 3, kNone);
-    dt.in_cavity_.push_back(0);
-  }
+  const std::uint32_t t = dt.tds_.new_triangle(a, b, c);
+  if (dt.in_cavity_.size() < dt.tds_.slot_count()) dt.in_cavity_.resize(dt.tds_.slot_count(), 0);
   if (!dt.vertex_cell_.empty())
     for (const std::uint32_t v : {a, b, c})
       if (v < kFree) dt.vertex_cell_[v] = t;
   finite_delta_ += (a != kInfinite && b != kInfinite && c != kInfinite);
-  dt.tri_[3 * t] = a;
-  dt.tri_[3 * t + 1] = b;
-  dt.tri_[3 * t + 2] = c;
   return t;
 }
 
@@ -215,11 +203,11 @@ void Delaunay2Builder::merge_duplicate(std::uint32_t v, std::uint32_t w, std::ui
   // and the perturbation is lexicographic, so no predicate changes.
   const std::uint32_t start = t;
   do {
-    std::uint32_t* c = &dt.tri_[3 * std::size_t{t}];
+    std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
     const std::uint32_t i = c[0] == w ? 0 : c[1] == w ? 1 : 2;
     c[i] = v;
     // Turn around w: across the edge from c[i+2] to w, w is the first vertex of that edge.
-    t = dt.adj_[3 * t + next3(i)] >> 2;
+    t = dt.tds_.adj[3 * t + next3(i)] >> 2;
   } while (t != start);
 }
 
@@ -227,7 +215,7 @@ std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {
   const double* p = point(v);
   const std::uint32_t t0 = locate(p, hint);
   if (!is_infinite(t0)) {
-    const std::uint32_t* c = &dt.tri_[3 * std::size_t{t0}];
+    const std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t0}];
     for (int i = 0; i < 3; ++i)
       if (same_point(point(c[i]), p)) {
         merge_duplicate(v, c[i], t0);
@@ -254,7 +242,7 @@ std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {
     const std::uint32_t t = f.triangle, i = f.next_edge;
     f.next_edge = next3(i);
     --f.remaining;
-    const std::uint32_t h = dt.adj_[3 * t + i];
+    const std::uint32_t h = dt.tds_.adj[3 * t + i];
     const std::uint32_t n = h >> 2;
     if (in_cavity[n]) continue;
     if (in_conflict(n, p)) {
@@ -262,7 +250,7 @@ std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {
       cavity_.push_back(n);
       stack_.push_back({n, next3(h & 3), 2});
     } else {
-      const std::uint32_t* c = &dt.tri_[3 * std::size_t{t}];
+      const std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
       boundary_.push_back({c[next3(i)], c[prev3(i)], h});
     }
   }
@@ -270,7 +258,7 @@ std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {
   // The fan: one triangle (from, to, v) per boundary edge; cavity slots are reused.
   for (const std::uint32_t t : cavity_) {
     in_cavity[t] = 0;
-    dt.free_slots_.push_back(t);
+    dt.tds_.free_slots.push_back(t);
     finite_delta_ -= !is_infinite(t);
   }
   const std::size_t k = boundary_.size();
@@ -279,12 +267,12 @@ std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {
   for (std::size_t e = 0; e < k; ++e) {
     const BoundaryEdge& b = boundary_[e];
     const std::uint32_t t = new_triangle(b.from, b.to, v);
-    link(half_edge(t, 2), b.outside);
-    if (previous != kNone) link(half_edge(previous, 0), half_edge(t, 1));
+    link(HalfEdge(t, 2).code(), b.outside);
+    if (previous != kNone) link(HalfEdge(previous, 0).code(), HalfEdge(t, 1).code());
     else first = t;
     previous = t;
   }
-  link(half_edge(previous, 0), half_edge(first, 1));
+  link(HalfEdge(previous, 0).code(), HalfEdge(first, 1).code());
   return previous;
 }
 
@@ -303,34 +291,34 @@ void Delaunay2Builder::build() {
   if (orient2d(point(a), point(b), point(c)) < 0) std::swap(bb, c);
 
   const std::size_t n = n32;
-  dt.tri_.reserve(6 * n + 12);
-  dt.adj_.reserve(6 * n + 12);
+  dt.tds_.tri.reserve(6 * n + 12);
+  dt.tds_.adj.reserve(6 * n + 12);
   dt.in_cavity_.reserve(2 * n + 4);
-  detail::advise_huge_pages(dt.tri_);
-  detail::advise_huge_pages(dt.adj_);
+  detail::advise_huge_pages(dt.tds_.tri);
+  detail::advise_huge_pages(dt.tds_.adj);
   detail::advise_huge_pages(dt.in_cavity_);
   // Triangle (a, bb, c) and the three infinite triangles beyond its edges.
   const std::uint32_t t = new_triangle(a, bb, c);
   const std::uint32_t t_bc = new_triangle(c, bb, kInfinite);  // beyond edge 0 (bb -> c)
   const std::uint32_t t_ca = new_triangle(a, c, kInfinite);   // beyond edge 1 (c -> a)
   const std::uint32_t t_ab = new_triangle(bb, a, kInfinite);  // beyond edge 2 (a -> bb)
-  link(half_edge(t, 0), half_edge(t_bc, 2));
-  link(half_edge(t, 1), half_edge(t_ca, 2));
-  link(half_edge(t, 2), half_edge(t_ab, 2));
+  link(HalfEdge(t, 0).code(), HalfEdge(t_bc, 2).code());
+  link(HalfEdge(t, 1).code(), HalfEdge(t_ca, 2).code());
+  link(HalfEdge(t, 2).code(), HalfEdge(t_ab, 2).code());
   // Around the infinite vertex: (c, bb, inf) meets (bb, a, inf) along bb-inf, and so on.
-  link(half_edge(t_bc, 0), half_edge(t_ab, 1));
-  link(half_edge(t_ab, 0), half_edge(t_ca, 1));
-  link(half_edge(t_ca, 0), half_edge(t_bc, 1));
+  link(HalfEdge(t_bc, 0).code(), HalfEdge(t_ab, 1).code());
+  link(HalfEdge(t_ab, 0).code(), HalfEdge(t_ca, 1).code());
+  link(HalfEdge(t_ca, 0).code(), HalfEdge(t_bc, 1).code());
 
   std::uint32_t hint = t;
   for (std::uint32_t v = 1; v < n32; ++v)
     if (v != ib && v != ic) hint = insert(v, hint);
   dt.walk_start_ = hint;
   // Free slots are skipped by the exports; mark them.
-  for (const std::uint32_t f : dt.free_slots_) dt.tri_[3 * std::size_t{f}] = kFree;
+  for (const std::uint32_t f : dt.tds_.free_slots) dt.tds_.tri[3 * std::size_t{f}] = kFree;
 
   // Back to input indices and input order.
-  for (std::uint32_t& v : dt.tri_)
+  for (std::uint32_t& v : dt.tds_.tri)
     if (v < kFree) v = order_[v];
   scatter_points(dt.points_, order_, shift_);
   for (Merge& m : merges_) m = {order_[m.duplicate], order_[m.vertex]};

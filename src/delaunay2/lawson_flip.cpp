@@ -222,13 +222,13 @@ std::vector<std::uint32_t> lawson_flip(std::span<const double> xy,
   Mesh mesh;
   mesh.tri.assign(triangles.begin(), triangles.end());
   mesh.twin.assign(triangles.size(), kNone);
-  struct HalfEdge {
+  struct DirectedEdge {
     std::uint32_t from, to, h;
   };
-  std::vector<HalfEdge> edges(triangles.size());
+  std::vector<DirectedEdge> edges(triangles.size());
   for (std::uint32_t h = 0; h < triangles.size(); ++h)
     edges[h] = {mesh.tri[next_edge(h)], mesh.tri[prev_edge(h)], h};
-  const auto less = [](const HalfEdge& a, const HalfEdge& b) {
+  const auto less = [](const DirectedEdge& a, const DirectedEdge& b) {
     return a.from != b.from ? a.from < b.from : a.to < b.to;
   };
   std::sort(edges.begin(), edges.end(), less);
@@ -241,9 +241,9 @@ std::vector<std::uint32_t> lawson_flip(std::span<const double> xy,
   std::vector<std::uint32_t> boundary_out(n, kNone);  // boundary half-edge leaving a vertex
   std::vector<std::uint8_t> used(n, 0);
   std::size_t boundary = 0;
-  for (const HalfEdge& e : edges) {
+  for (const DirectedEdge& e : edges) {
     used[e.from] = 1;
-    const auto it = std::lower_bound(edges.begin(), edges.end(), HalfEdge{e.to, e.from, 0}, less);
+    const auto it = std::lower_bound(edges.begin(), edges.end(), DirectedEdge{e.to, e.from, 0}, less);
     if (it != edges.end() && it->from == e.to && it->to == e.from) {
       mesh.twin[e.h] = it->h;
     } else {

@@ -44,8 +44,8 @@
 namespace tessera::detail {
 namespace {
 
-constexpr std::uint32_t kUp = Delaunay2::kInfinite;  // the point at infinity straight up
-constexpr std::uint32_t kDead = Delaunay2::kFree;
+constexpr std::uint32_t kUp = kInfinite;  // the point at infinity straight up
+constexpr std::uint32_t kDead = kFree;
 
 inline std::uint32_t next3(std::uint32_t i) { return i == 2 ? 0 : i + 1; }
 inline std::uint32_t prev3(std::uint32_t i) { return i == 0 ? 2 : i - 1; }

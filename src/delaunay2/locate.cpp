@@ -12,7 +12,6 @@
 namespace tessera {
 namespace {
 
-constexpr std::uint32_t kInf = Delaunay2::kInfinite;
 
 // Vertices of p's triangle-fan neighbourhood: calls f(u, slot of a triangle with u) for the
 // finite neighbours u of the vertex w of slot s.
@@ -24,7 +23,7 @@ void for_each_neighbour(const std::vector<std::uint32_t>& tri, const std::vector
     const std::uint32_t* c = &tri[3 * std::size_t{s}];
     const std::uint32_t i = c[0] == w ? 0 : c[1] == w ? 1 : 2;
     const std::uint32_t u = c[next3(i)];
-    if (u != kInf) f(u, s);
+    if (u != kInfinite) f(u, s);
     s = adj[3 * std::size_t{s} + next3(i)] >> 2;
   } while (s != start);
 }
@@ -65,12 +64,12 @@ std::uint32_t Delaunay2::walk(const double* p, std::uint32_t hint) const {
   std::uint32_t start = walk_start_;
   if (hint < input_size() && vertex_of_input_[hint] != kNone && dimension_ == 2)
     start = vertex_cell_[vertex_of_input_[hint]];
-  if (start >= tri_.size() / 3 || tri_[3 * std::size_t{start}] == kFree) {
+  if (start >= tds_.tri.size() / 3 || tds_.tri[3 * std::size_t{start}] == kFree) {
     start = 0;
-    while (tri_[3 * std::size_t{start}] == kFree) ++start;
+    while (tds_.tri[3 * std::size_t{start}] == kFree) ++start;
   }
   std::uint64_t random = 0x9e3779b97f4a7c15ull;
-  return visibility_walk(tri_.data(), adj_.data(), points_.data(), p, start, random);
+  return visibility_walk(tds_.tri.data(), tds_.adj.data(), points_.data(), p, start, random);
 }
 
 void Delaunay2::check_query(double x, double y) const {
@@ -86,11 +85,11 @@ void Delaunay2::check_query(double x, double y) const {
 std::uint32_t Delaunay2::locate_slot(double x, double y, std::uint32_t start) const {
   check_query(x, y);
   if (dimension_ < 2) return kNone;
-  if (start >= tri_.size() / 3 || tri_[3 * std::size_t{start}] == kFree) start = walk_start_;
-  if (start >= tri_.size() / 3 || tri_[3 * std::size_t{start}] == kFree) return walk(std::array{x, y}.data(), kNone);
+  if (start >= tds_.tri.size() / 3 || tds_.tri[3 * std::size_t{start}] == kFree) start = walk_start_;
+  if (start >= tds_.tri.size() / 3 || tds_.tri[3 * std::size_t{start}] == kFree) return walk(std::array{x, y}.data(), kNone);
   const double p[2] = {x, y};
   std::uint64_t random = 0x9e3779b97f4a7c15ull;
-  return visibility_walk(tri_.data(), adj_.data(), points_.data(), p, start, random);
+  return visibility_walk(tds_.tri.data(), tds_.adj.data(), points_.data(), p, start, random);
 }
 
 Location2 Delaunay2::locate(double x, double y, std::uint32_t hint) const {
@@ -125,8 +124,8 @@ Location2 Delaunay2::locate(double x, double y, std::uint32_t hint) const {
     return out;
   }
   const std::uint32_t t = walk(p, hint);
-  const std::uint32_t* c = &tri_[3 * std::size_t{t}];
-  const int inf = c[0] == kInf ? 0 : c[1] == kInf ? 1 : c[2] == kInf ? 2 : -1;
+  const std::uint32_t* c = &tds_.tri[3 * std::size_t{t}];
+  const int inf = c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : -1;
   if (inf >= 0) {
     // Infinite triangle (u, v, inf): the hull edge is v -> u counter-clockwise.
     out.kind = LocationKind::outside_hull;
@@ -170,16 +169,16 @@ std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) 
     return best;
   }
   std::uint32_t s = walk(p, hint);
-  const std::uint32_t* c = &tri_[3 * std::size_t{s}];
+  const std::uint32_t* c = &tds_.tri[3 * std::size_t{s}];
   std::uint32_t best = kNone;
   for (int i = 0; i < 3; ++i)
-    if (c[i] != kInf && (best == kNone || better(c[i], best))) best = c[i];
+    if (c[i] != kInfinite && (best == kNone || better(c[i], best))) best = c[i];
   // Greedy descent on the Delaunay graph: a vertex that is not nearest has a Delaunay
   // neighbour closer to p (the segment to p leaves its Voronoi cell through a neighbour's).
   for (bool moved = true; moved;) {
     moved = false;
     std::uint32_t next = best, next_slot = s;
-    for_each_neighbour(tri_, adj_, best, s, [&](std::uint32_t u, std::uint32_t slot) {
+    for_each_neighbour(tds_.tri, tds_.adj, best, s, [&](std::uint32_t u, std::uint32_t slot) {
       if (better(u, next)) {
         next = u;
         next_slot = slot;
@@ -197,7 +196,7 @@ std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ties = {{best, s}};
   std::uint32_t smallest = best;
   for (std::size_t q = 0; q < ties.size(); ++q)
-    for_each_neighbour(tri_, adj_, ties[q].first, ties[q].second, [&](std::uint32_t u, std::uint32_t slot) {
+    for_each_neighbour(tds_.tri, tds_.adj, ties[q].first, ties[q].second, [&](std::uint32_t u, std::uint32_t slot) {
       if (compare_distance2d(p, P(u), P(best)) != 0) return;
       for (const auto& known : ties)
         if (known.first == u) return;
@@ -251,7 +250,7 @@ std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::
     const Entry e = frontier.top();
     frontier.pop();
     out.push_back(e.vertex);
-    for_each_neighbour(tri_, adj_, e.vertex, e.slot, [&](std::uint32_t u, std::uint32_t slot) {
+    for_each_neighbour(tds_.tri, tds_.adj, e.vertex, e.slot, [&](std::uint32_t u, std::uint32_t slot) {
       if (seen.insert(u)) frontier.push(entry(u, slot));
     });
   }

@@ -7,7 +7,6 @@
 namespace tessera {
 namespace {
 
-constexpr std::uint32_t kInf = Delaunay2::kInfinite;
 
 bool strictly_between(const double* a, const double* b, const double* p) {
   const int k = a[0] != b[0] ? 0 : 1;
@@ -48,21 +47,21 @@ Validation validate(const Delaunay2& dt) {
     }
     if (dt.triangle_count() != 0) problem("a degenerate triangulation has triangles");
   } else {
-    const auto tri = dt.raw_triangles();
-    const auto adj = dt.raw_adjacency();
+    const auto tri = dt.tds().raw_triangles();
+    const auto adj = dt.tds().raw_adjacency();
     const std::size_t slots = tri.size() / 3;
     std::size_t finite = 0, infinite = 0;
     for (std::size_t t = 0; t < slots; ++t) {
       const std::uint32_t* c = &tri[3 * t];
-      if (c[0] == Delaunay2::kFree) continue;
-      const int infinite_count = (c[0] == kInf) + (c[1] == kInf) + (c[2] == kInf);
+      if (c[0] == kFree) continue;
+      const int infinite_count = (c[0] == kInfinite) + (c[1] == kInfinite) + (c[2] == kInfinite);
       const std::string name = "triangle " + std::to_string(t);
       if (infinite_count > 1 || c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) {
         problem(name + " repeats a vertex");
         continue;
       }
       for (int i = 0; i < 3; ++i) {
-        if (c[i] != kInf) {
+        if (c[i] != kInfinite) {
           if (c[i] >= n || vertex_of_input[c[i]] != c[i]) problem(name + " uses a merged or unknown vertex");
           else used[c[i]] = 1;
         }
@@ -82,15 +81,15 @@ Validation validate(const Delaunay2& dt) {
         ++infinite;
         // Convexity at the hull vertex v of the hull edge u -> v: the next hull edge v -> x
         // turns right (seen from outside) or goes straight on.
-        const int i = c[0] == kInf ? 0 : c[1] == kInf ? 1 : 2;
+        const int i = c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : 2;
         const std::uint32_t u = c[(i + 1) % 3], v = c[(i + 2) % 3];
         const std::uint32_t h = adj[3 * t + (i + 1) % 3];  // edge v -> infinite
         // That neighbour is (v, x, infinite) up to rotation: x is its third vertex.
         const std::uint32_t* d = &tri[3 * (h >> 2)];
-        std::uint32_t x = kInf;
+        std::uint32_t x = kInfinite;
         for (int k = 0; k < 3; ++k)
-          if (d[k] != kInf && d[k] != v) x = d[k];
-        if (x == kInf) {
+          if (d[k] != kInfinite && d[k] != v) x = d[k];
+        if (x == kInfinite) {
           problem("hull edge at vertex " + std::to_string(v) + " has no successor");
           continue;
         }
@@ -106,7 +105,7 @@ Validation validate(const Delaunay2& dt) {
       for (int i = 0; i < 3; ++i) {
         const std::uint32_t h = adj[3 * t + i];
         const std::uint32_t q = tri[3 * (h >> 2) + (h & 3)];  // opposite the shared edge
-        if (q == kInf || (h >> 2) < t) continue;  // each finite edge once
+        if (q == kInfinite || (h >> 2) < t) continue;  // each finite edge once
         if (incircle_sos(P(c[0]), P(c[1]), P(c[2]), P(q)) >= 0)
           problem(name + ": vertex " + std::to_string(q) + " across edge " + std::to_string(i) +
                   " is not outside its circumcircle");

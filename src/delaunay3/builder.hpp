@@ -30,9 +30,6 @@ namespace tessera {
 // the same machinery serves dynamic insertion, with input indices and the object's own
 // coordinates.
 struct Delaunay3Builder {
-  static constexpr std::uint32_t kInfinite = Delaunay3::kInfinite;
-  static constexpr std::uint32_t kFree = Delaunay3::kFree;
-  static constexpr std::uint32_t kApex = Delaunay3::kApex;
   static_assert(kApex < kFree && kApex < kInfinite);
 
   // Bulk construction of every point of xyz, in the given order (copied with it, so the
@@ -54,13 +51,7 @@ struct Delaunay3Builder {
   const double* point(std::uint32_t v) const {
     return v == kApex ? apex_ : coords_ + 3 * std::size_t{v};
   }
-  const std::uint32_t* cell(std::uint32_t t) const { return &dt.tet_[4 * std::size_t{t}]; }
-  static bool has_infinite(const std::uint32_t* c) {
-    return (c[0] == kInfinite) | (c[1] == kInfinite) | (c[2] == kInfinite) | (c[3] == kInfinite);
-  }
-  static int infinite_index(const std::uint32_t* c) {
-    return c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : c[3] == kInfinite ? 3 : -1;
-  }
+  const std::uint32_t* cell(std::uint32_t t) const { return &dt.tds_.tet[4 * std::size_t{t}]; }
 
   // Cell containing p (closed), or an infinite cell whose hull triangle p is strictly
   // beyond; walks from `start` across facets that separate it from p.
@@ -85,7 +76,7 @@ struct Delaunay3Builder {
       }
       return insphere_sos(a, b, d, e, p) > 0;
     }
-    if (infinite_index(c) < 0) return finite_conflict(t, p);
+    if (Tds3::infinite_index(c) < 0) return finite_conflict(t, p);
     return infinite_conflict(t, p);
   }
   bool infinite_conflict(std::uint32_t t, const double* p) const;
@@ -153,19 +144,17 @@ struct Delaunay3Builder {
   // A free slot, else the next unused one; the arrays grow in the out-of-line part (the
   // insertion loop takes about 27 cells per point: this stays inlined there).
   std::uint32_t new_cell() {
-    if (!dt.free_slots_.empty()) [[likely]] {
-      const std::uint32_t t = dt.free_slots_.back();
-      dt.free_slots_.pop_back();
+    if (!dt.tds_.free_slots.empty()) [[likely]] {
+      const std::uint32_t t = dt.tds_.free_slots.back();
+      dt.tds_.free_slots.pop_back();
       return t;
     }
-    if (4 * (used_cells_ + 1) <= dt.tet_.size()) return static_cast<std::uint32_t>(used_cells_++);
+    if (4 * (used_cells_ + 1) <= dt.tds_.tet.size()) return static_cast<std::uint32_t>(used_cells_++);
     return grow_cells();
   }
   std::uint32_t grow_cells();
-  void link(std::uint32_t h, std::uint32_t g) {
-    dt.adj_[(h >> 2) * std::size_t{4} + (h & 3)] = g;
-    dt.adj_[(g >> 2) * std::size_t{4} + (g & 3)] = h;
-  }
+  // Facet codes as stored in adj (tds3.hpp).
+  void link(std::uint32_t h, std::uint32_t g) { dt.tds_.link(Facet::from_code(h), Facet::from_code(g)); }
   // Point v equals vertex w: v is merged onto w (renumber() then makes the smallest input
   // index of each class its vertex).
   void merge_duplicate(std::uint32_t v, std::uint32_t w);
@@ -228,7 +217,7 @@ struct Delaunay3Builder {
   template <Sharing S>
   void abandon() {
     for (const std::uint32_t t : cavity_) clear_mark<S>(t);
-    for (const std::uint32_t f : boundary_) clear_mark<S>(dt.adj_[f] >> 2);
+    for (const std::uint32_t f : boundary_) clear_mark<S>(dt.tds_.adj[f] >> 2);
     if constexpr (S == Sharing::kOwnerBytes) release_held();
   }
   bool bulk_ = false;  // vertices numbered by insertion rank (else by input index)
@@ -367,16 +356,10 @@ struct Delaunay3Builder {
 template <class Point, class Visit>
 std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* adj, Point point,
                                const double* p, std::uint32_t t, std::uint64_t& random, Visit&& visit) {
-  constexpr std::uint32_t kInf = Delaunay3::kInfinite;
   if (!visit(t)) return kNone;
-  auto infinite = [&](std::uint32_t s) {
-    const std::uint32_t* c = tet + 4 * std::size_t{s};
-    return c[0] == kInf || c[1] == kInf || c[2] == kInf || c[3] == kInf;
-  };
-  if (infinite(t)) {
-    const std::uint32_t* c = tet + 4 * std::size_t{t};
-    const std::uint32_t i = c[0] == kInf ? 0 : c[1] == kInf ? 1 : c[2] == kInf ? 2 : 3;
-    t = adj[4 * std::size_t{t} + i] >> 2;
+  auto infinite = [&](std::uint32_t s) { return Tds3::has_infinite(tet + 4 * std::size_t{s}); };
+  if (const int i = Tds3::infinite_index(tet + 4 * std::size_t{t}); i >= 0) {
+    t = Facet::from_code(adj[4 * std::size_t{t} + static_cast<std::uint32_t>(i)]).cell();
     if (!visit(t)) return kNone;
   }
   std::uint32_t previous = kNone;

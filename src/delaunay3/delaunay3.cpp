@@ -37,16 +37,6 @@ using detail::collinear;
 using detail::orient_projected;
 using detail::same_point;
 
-constexpr std::uint32_t kInf = Delaunay3::kInfinite;
-
-
-
-
-bool is_finite_cell(const std::uint32_t* c) {
-  return c[0] < Delaunay3::kFree && c[1] < Delaunay3::kFree && c[2] < Delaunay3::kFree &&
-         c[3] < Delaunay3::kFree;
-}
-
 }  // namespace
 
 void Delaunay3::track_magnitudes(std::span<const double> xyz) {
@@ -149,52 +139,22 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
   vertex_count_ = 0;
   for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
   std::size_t finite = 0;
-  const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(tet_.size() / 4);
+  const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(tds_.tet.size() / 4);
 #pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) reduction(+ : finite)
-  for (std::ptrdiff_t t = 0; t < cells; ++t) finite += is_finite_cell(&tet_[4 * static_cast<std::size_t>(t)]);
+  for (std::ptrdiff_t t = 0; t < cells; ++t) finite += Tds3::is_finite(&tds_.tet[4 * static_cast<std::size_t>(t)]);
   finite_cells_ = finite;
 }
 
 std::vector<std::uint32_t> Delaunay3::tetrahedra() const {
-  std::vector<std::uint32_t> out;
-  if (dimension_ != 3) return out;
-  out.reserve(4 * finite_cells_);
-  for (std::size_t t = 0; t < tet_.size() / 4; ++t)
-    if (is_finite_cell(&tet_[4 * t])) out.insert(out.end(), &tet_[4 * t], &tet_[4 * t] + 4);
-  return out;
+  return dimension_ == 3 ? tds_.finite_cells() : std::vector<std::uint32_t>{};
 }
 
 std::vector<std::uint32_t> Delaunay3::neighbors() const {
-  std::vector<std::uint32_t> out;
-  if (dimension_ != 3) return out;
-  // Slot -> index among finite cells.
-  std::vector<std::uint32_t> finite_index(tet_.size() / 4, kNone);
-  std::uint32_t count = 0;
-  for (std::size_t t = 0; t < tet_.size() / 4; ++t)
-    if (is_finite_cell(&tet_[4 * t])) finite_index[t] = count++;
-  out.reserve(4 * std::size_t{count});
-  for (std::size_t t = 0; t < tet_.size() / 4; ++t)
-    if (finite_index[t] != kNone)
-      for (int i = 0; i < 4; ++i) out.push_back(finite_index[adj_[4 * t + i] >> 2]);
-  return out;
+  return dimension_ == 3 ? tds_.finite_neighbors() : std::vector<std::uint32_t>{};
 }
 
 std::vector<std::uint32_t> Delaunay3::hull() const {
-  std::vector<std::uint32_t> out;
-  if (dimension_ != 3) return out;
-  // The hull triangle of an infinite cell is a facet of the finite cell across it, listed
-  // counter-clockwise seen from outside that cell, hence from outside the hull.
-  for (std::size_t t = 0; t < tet_.size() / 4; ++t) {
-    const std::uint32_t* c = &tet_[4 * t];
-    if (c[0] == kFree) continue;
-    for (int i = 0; i < 4; ++i)
-      if (c[i] == kInf) {
-        const std::uint32_t h = adj_[4 * t + i];
-        const std::uint32_t* d = &tet_[4 * std::size_t{h >> 2}];
-        for (const std::uint8_t k : kFacetVertex[h & 3]) out.push_back(d[k]);
-      }
-  }
-  return out;
+  return dimension_ == 3 ? tds_.hull_triangles() : std::vector<std::uint32_t>{};
 }
 
 std::vector<std::uint32_t> Delaunay3::triangles() const {
@@ -203,12 +163,12 @@ std::vector<std::uint32_t> Delaunay3::triangles() const {
   out.reserve(3 * finite_cells_);
   // Facet i opposite the apex is counter-clockwise seen from the apex's other side: from
   // above the plane (projected: counter-clockwise) when the apex is below it on the axis.
-  for (std::size_t t = 0; t < tet_.size() / 4; ++t) {
-    const std::uint32_t* c = &tet_[4 * t];
-    if (!is_finite_cell(c)) continue;
+  for (std::size_t t = 0; t < tds_.tet.size() / 4; ++t) {
+    const std::uint32_t* c = &tds_.tet[4 * t];
+    if (!Tds3::is_finite(c)) continue;
     int i = 0;
     while (c[i] != kApex) ++i;
-    const std::uint8_t* f = kFacetVertex[i];
+    const std::uint8_t* f = Tds3::kFacetVertex[i];
     const std::uint32_t a = c[f[0]], b = c[f[1]], d = c[f[2]];
     if (apex_below_) out.insert(out.end(), {a, b, d});
     else out.insert(out.end(), {a, d, b});
@@ -229,13 +189,13 @@ void Delaunay3::rebuild() {
     }
   Delaunay3 sub(xyz);
   auto global = [&](std::uint32_t v) { return v < kApex ? live[v] : v; };
-  tet_.resize(sub.tet_.size());
-  std::transform(sub.tet_.begin(), sub.tet_.end(), tet_.begin(), global);
+  tds_.tet.resize(sub.tds_.tet.size());
+  std::transform(sub.tds_.tet.begin(), sub.tds_.tet.end(), tds_.tet.begin(), global);
   chain_.resize(sub.chain_.size());
   std::transform(sub.chain_.begin(), sub.chain_.end(), chain_.begin(), global);
   for (std::size_t k = 0; k < live.size(); ++k) vertex_of_input_[live[k]] = live[sub.vertex_of_input_[k]];
-  adj_ = std::move(sub.adj_);
-  free_slots_ = std::move(sub.free_slots_);
+  tds_.adj = std::move(sub.tds_.adj);
+  tds_.free_slots = std::move(sub.tds_.free_slots);
   cell_marks_ = {};
   vertex_cell_ = {};
   std::copy(sub.apex_, sub.apex_ + 3, apex_);
@@ -270,8 +230,8 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
   if (dimension_ == 2) {
     // Off the plane of a planar triangle: the dimension grows.
     std::size_t t = 0;
-    while (!is_finite_cell(&tet_[4 * t])) ++t;
-    const std::uint32_t* c = &tet_[4 * t];
+    while (!Tds3::is_finite(&tds_.tet[4 * t])) ++t;
+    const std::uint32_t* c = &tds_.tet[4 * t];
     const double* q[3];
     int m = 0;
     for (int i = 0; i < 4; ++i)
@@ -294,12 +254,12 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
 }
 
 void Delaunay3::insert_vertices(std::span<const std::uint32_t> ids) {
-  cell_marks_.resize((tet_.size() / 4 + 31) / 32, 0);
+  cell_marks_.resize((tds_.tet.size() / 4 + 31) / 32, 0);
   Delaunay3Builder builder(*this);
   std::uint32_t hint = walk_start_;
-  if (hint >= tet_.size() / 4 || tet_[4 * std::size_t{hint}] == kFree) {
+  if (hint >= tds_.tet.size() / 4 || tds_.tet[4 * std::size_t{hint}] == kFree) {
     hint = 0;
-    while (tet_[4 * std::size_t{hint}] == kFree) ++hint;
+    while (tds_.tet[4 * std::size_t{hint}] == kFree) ++hint;
   }
   if (!vertex_cell_.empty()) vertex_cell_.resize(input_size(), kNone);
   for (const std::uint32_t v : ids) {

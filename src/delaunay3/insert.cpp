@@ -21,7 +21,7 @@ using detail::same_point;
 
 bool Delaunay3Builder::infinite_conflict(std::uint32_t t, const double* p) const {
   const std::uint32_t* c = cell(t);
-  const int i = infinite_index(c);
+  const int i = Tds3::infinite_index(c);
   // Positively oriented with p in place of the infinite vertex iff p is strictly beyond
   // the hull triangle.
   const double* r[4];
@@ -32,26 +32,26 @@ bool Delaunay3Builder::infinite_conflict(std::uint32_t t, const double* p) const
   // plane in its circumcircle, and the perturbed in-sphere sign of p does not depend on
   // that fourth point (its cofactor is the zero orientation of the plane), so the finite
   // cell across decides, consistently with its own test.
-  return finite_conflict(dt.adj_[4 * std::size_t{t} + static_cast<std::size_t>(i)] >> 2, p);
+  return finite_conflict(dt.tds_.adj[4 * std::size_t{t} + static_cast<std::size_t>(i)] >> 2, p);
 }
 
 std::uint32_t Delaunay3Builder::locate(const double* p, std::uint32_t t) {
   if (dt.dimension_ == 3)  // no cell has the apex
     return visibility_walk3(
-        dt.tet_.data(), dt.adj_.data(), [q = coords_](std::uint32_t v) { return q + 3 * std::size_t{v}; }, p, t,
+        dt.tds_.tet.data(), dt.tds_.adj.data(), [q = coords_](std::uint32_t v) { return q + 3 * std::size_t{v}; }, p, t,
         walk_random_);
   return visibility_walk3(
-      dt.tet_.data(), dt.adj_.data(), [this](std::uint32_t v) { return point(v); }, p, t,
+      dt.tds_.tet.data(), dt.tds_.adj.data(), [this](std::uint32_t v) { return point(v); }, p, t,
       walk_random_);
 }
 
 std::uint32_t Delaunay3Builder::grow_cells() {
   const std::size_t t = used_cells_++;
-  if (4 * used_cells_ > dt.tet_.size()) {
+  if (4 * used_cells_ > dt.tds_.tet.size()) {
     if (t >= kMaxCells) throw Error("Delaunay3: more than 2^30 cells");
     const std::size_t cells = std::min(kMaxCells, used_cells_ + 4096);
-    dt.tet_.resize(4 * cells);
-    dt.adj_.resize(4 * cells, kNone);
+    dt.tds_.tet.resize(4 * cells);
+    dt.tds_.adj.resize(4 * cells, kNone);
     dt.cell_marks_.resize((cells + 31) / 32, 0);
   }
   return static_cast<std::uint32_t>(t);
@@ -71,8 +71,8 @@ void Delaunay3Builder::grow_marks(std::size_t k) {
 // (cell_marks_ keeps its size: covering more cells is harmless, and resizing it would
 // write it.)
 void Delaunay3Builder::trim() {
-  dt.tet_.resize(4 * used_cells_);
-  dt.adj_.resize(4 * used_cells_);
+  dt.tds_.tet.resize(4 * used_cells_);
+  dt.tds_.adj.resize(4 * used_cells_);
 }
 
 Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
@@ -120,7 +120,7 @@ Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xy
 }
 
 Delaunay3Builder::Delaunay3Builder(Delaunay3& target)
-    : dt(target), coords_(target.points_.data()), used_cells_(target.tet_.size() / 4) {
+    : dt(target), coords_(target.points_.data()), used_cells_(target.tds_.tet.size() / 4) {
   std::copy(target.apex_, target.apex_ + 3, apex_);
 }
 
@@ -166,10 +166,10 @@ void Delaunay3Builder::link_new_cells() {
   // positions kFacetVertex[f] = x0 x1 x2; its facet x_k holds the edge u_{k+2} -> u_{k+1},
   // directed as the facet is seen counter-clockwise from outside, after the new vertex.
   auto edge = [](std::uint32_t from, std::uint32_t to) { return std::uint64_t{from} << 32 | to; };
-  const std::uint32_t* tet = dt.tet_.data();
+  const std::uint32_t* tet = dt.tds_.tet.data();
   for (const std::uint32_t f : boundary_) {
     const std::uint32_t* c = tet + 4 * std::size_t{f >> 2};
-    const std::uint8_t* x = Delaunay3::kFacetVertex[f & 3];
+    const std::uint8_t* x = Tds3::kFacetVertex[f & 3];
     const std::uint32_t u0 = c[x[0]], u1 = c[x[1]], u2 = c[x[2]];
     auto enter = [&](std::uint64_t e, std::uint32_t j) {
       std::size_t s = slot_of(e);
@@ -180,10 +180,10 @@ void Delaunay3Builder::link_new_cells() {
     enter(edge(u0, u2), x[1]);
     enter(edge(u1, u0), x[2]);
   }
-  std::uint32_t* adj = dt.adj_.data();
+  std::uint32_t* adj = dt.tds_.adj.data();
   for (const std::uint32_t f : boundary_) {
     const std::uint32_t* c = tet + 4 * std::size_t{f >> 2};
-    const std::uint8_t* x = Delaunay3::kFacetVertex[f & 3];
+    const std::uint8_t* x = Tds3::kFacetVertex[f & 3];
     const std::uint32_t u0 = c[x[0]], u1 = c[x[1]], u2 = c[x[2]];
     // The cell across holds the same edge reversed.
     auto join = [&](std::uint64_t reversed, std::uint32_t j) {
@@ -208,7 +208,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   if constexpr (kSlab) {
     // The hint is a cell of this worker's (or the start its pass found), so it is live.
     t0 = visibility_walk3(
-        dt.tet_.data(), dt.adj_.data(), [this](std::uint32_t u) { return point(u); }, p, hint, walk_random_,
+        dt.tds_.tet.data(), dt.tds_.adj.data(), [this](std::uint32_t u) { return point(u); }, p, hint, walk_random_,
         [this](std::uint32_t t) { return in_slab(cell(t)); });
     if (t0 == kNone) return kNone;
   } else if constexpr (kOwners) {
@@ -223,7 +223,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       hint = static_cast<std::uint32_t>(walk_random_ % stable_cells_);
     }
     t0 = visibility_walk3(
-        dt.tet_.data(), dt.adj_.data(), [this](std::uint32_t u) { return point(u); }, p, hint, walk_random_,
+        dt.tds_.tet.data(), dt.tds_.adj.data(), [this](std::uint32_t u) { return point(u); }, p, hint, walk_random_,
         [this](std::uint32_t t) { return acquire(t); });
     if (t0 == kNone) {
       release_held();
@@ -233,7 +233,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     t0 = locate(p, hint);
   }
   const std::uint32_t* c0 = cell(t0);
-  if (infinite_index(c0) < 0)
+  if (Tds3::infinite_index(c0) < 0)
     for (int i = 0; i < 4; ++i)
       if (same_point(point(c0[i]), p)) {
         merge_duplicate(v, c0[i]);
@@ -246,7 +246,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   // through the cavity list itself. Cells found not in conflict are marked too, so that
   // each is tested once. For each cavity cell, its unmarked neighbours are gathered first,
   // then tested; the outcomes steer counts, not branches.
-  std::uint32_t* adj = dt.adj_.data();
+  std::uint32_t* adj = dt.tds_.adj.data();
   cavity_.size = boundary_.size = 0;
   cavity_.make_room(1);
   if constexpr (kSlab) {
@@ -288,7 +288,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       // its cache line, here it has arrived.)
       if constexpr (kOwners) {
         // An infinite cell's conflict test reads the finite cell across its hull triangle.
-        const int infinite = infinite_index(cell(n));
+        const int infinite = Tds3::infinite_index(cell(n));
         if (infinite >= 0 && !acquire(adj[4 * std::size_t{n} + static_cast<std::size_t>(infinite)] >> 2)) {
           abandon<S>();
           return kNone;
@@ -327,7 +327,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       }
       const std::size_t t = chunk_next_++;
       if constexpr (kOwners) owner(t).store(tag_, std::memory_order_relaxed);
-      dt.tet_[4 * t] = kFree;
+      dt.tds_.tet[4 * t] = kFree;
       own_free_.push_back(static_cast<std::uint32_t>(t));
     }
   }
@@ -344,12 +344,12 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     } else {
       t = new_cell();
     }
-    std::uint32_t* c = &dt.tet_[4 * std::size_t{t}];
+    std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{t}];
     const std::uint32_t facet = f & 3;
     std::copy(cell(f >> 2), cell(f >> 2) + 4, c);
     c[facet] = v;
-    finite_delta_ += !has_infinite(c);
-    const std::uint32_t outside = dt.adj_[f];
+    finite_delta_ += !Tds3::has_infinite(c);
+    const std::uint32_t outside = dt.tds_.adj[f];
     clear_mark<S>(outside >> 2);  // found not in conflict
     link(t << 2 | facet, outside);  // the other three: link_new_cells
     f = t << 2 | facet;
@@ -358,14 +358,14 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   link_new_cells();
   // The cavity's cells are free (marked for the exports and for stale hints).
   for (const std::uint32_t t : cavity_) {
-    finite_delta_ -= !has_infinite(cell(t));
-    dt.tet_[4 * std::size_t{t}] = kFree;
+    finite_delta_ -= !Tds3::has_infinite(cell(t));
+    dt.tds_.tet[4 * std::size_t{t}] = kFree;
     if constexpr (kOwners || kSlab) {
       if constexpr (kOwners) owner(t).store(tag_, std::memory_order_relaxed);  // kept, without its mark
       own_free_.push_back(t);
     } else {
       clear_mark(t);
-      dt.free_slots_.push_back(t);
+      dt.tds_.free_slots.push_back(t);
     }
   }
   if constexpr (kOwners) {
@@ -374,7 +374,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
     // see them).
     for (const std::uint32_t t : held_) {
       const std::uint32_t* c = cell(t);
-      if (c[0] == kFree || (in_slab(c) && !has_infinite(c))) owner(t).store(tag_, std::memory_order_relaxed);
+      if (c[0] == kFree || (in_slab(c) && !Tds3::has_infinite(c))) owner(t).store(tag_, std::memory_order_relaxed);
       else owner(t).store(0, std::memory_order_release);
     }
     held_.clear();
@@ -393,25 +393,25 @@ void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned thre
   // About 6.7 n cells for uniform points (and fewer for most inputs): reserved once so that
   // the insertion loop allocates nothing.
   const std::size_t expected = n + n / 8 * 53 + 64;
-  dt.tet_.reserve(4 * expected);
-  dt.adj_.reserve(4 * expected);
+  dt.tds_.tet.reserve(4 * expected);
+  dt.tds_.adj.reserve(4 * expected);
   dt.cell_marks_.reserve(expected / 32 + 1);
-  detail::advise_huge_pages(dt.tet_);
-  detail::advise_huge_pages(dt.adj_);
+  detail::advise_huge_pages(dt.tds_.tet);
+  detail::advise_huge_pages(dt.tds_.adj);
 
   std::uint32_t v[4] = {first[0], first[1], first[2], first.size() > 3 ? first[3] : kApex};
   if (orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) < 0) std::swap(v[0], v[1]);
   assert(orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) > 0);
   std::uint32_t cells[5];
   cells[0] = new_cell();
-  std::copy(v, v + 4, &dt.tet_[4 * std::size_t{cells[0]}]);
+  std::copy(v, v + 4, &dt.tds_.tet[4 * std::size_t{cells[0]}]);
   ++finite_delta_;
   for (std::uint32_t i = 0; i < 4; ++i) {
     // Beyond facet i: its triangle reversed (counter-clockwise seen from inside), then the
     // infinite vertex.
-    const std::uint8_t* f = Delaunay3::kFacetVertex[i];
+    const std::uint8_t* f = Tds3::kFacetVertex[i];
     const std::uint32_t t = new_cell();
-    std::uint32_t* c = &dt.tet_[4 * std::size_t{t}];
+    std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{t}];
     c[0] = v[f[0]];
     c[1] = v[f[2]];
     c[2] = v[f[1]];
@@ -458,8 +458,8 @@ void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned thre
 }
 
 void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order, unsigned threads) {
-  std::uint32_t* tet = dt.tet_.data();
-  const std::ptrdiff_t entries = static_cast<std::ptrdiff_t>(dt.tet_.size());
+  std::uint32_t* tet = dt.tds_.tet.data();
+  const std::ptrdiff_t entries = static_cast<std::ptrdiff_t>(dt.tds_.tet.size());
 #pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) schedule(static)
   for (std::ptrdiff_t k = 0; k < entries; ++k)
     if (tet[k] < kApex) tet[k] = order[tet[k]];
@@ -484,7 +484,7 @@ void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order, unsigned thre
   }
   // Classes whose vertex is not their first input: the cells take that input's index.
   if (renamed)
-    for (std::uint32_t& u : dt.tet_)
+    for (std::uint32_t& u : dt.tds_.tet)
       if (u < kApex) u = rep[u];
 }
 

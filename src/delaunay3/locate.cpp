@@ -14,11 +14,9 @@ namespace {
 
 using detail::same_point;
 
-constexpr std::uint32_t kInf = Delaunay3::kInfinite;
-constexpr std::uint32_t kApex = Delaunay3::kApex;
 
 
-bool real_vertex(std::uint32_t v) { return v < Delaunay3::kApex; }
+bool real_vertex(std::uint32_t v) { return v < kApex; }
 
 // Orders vertices by exact distance to p, ties by id: the order of every nearest query.
 struct CloserTo {
@@ -30,45 +28,27 @@ struct CloserTo {
   }
 };
 
-// Calls f(u, cell) for every vertex u adjacent to w (neither infinite nor the apex), with a
-// cell having u as a vertex; `s` is a cell having w. Searches the cells around w across their
-// facets containing w.
-template <class F>
-void for_each_neighbour(std::span<const std::uint32_t> tet, std::span<const std::uint32_t> adj,
-                        std::uint32_t w, std::uint32_t s, std::vector<std::uint32_t>& seen_cells,
-                        std::vector<std::uint32_t>& seen_vertices, F&& f) {
-  seen_cells.assign(1, s);
-  seen_vertices.clear();
-  for (std::size_t q = 0; q < seen_cells.size(); ++q) {
-    const std::uint32_t t = seen_cells[q];
-    const std::uint32_t* c = &tet[4 * std::size_t{t}];
-    for (std::uint32_t i = 0; i < 4; ++i) {
-      if (c[i] == w) continue;
-      if (real_vertex(c[i]) && std::find(seen_vertices.begin(), seen_vertices.end(), c[i]) == seen_vertices.end()) {
-        seen_vertices.push_back(c[i]);
-        f(c[i], t);
-      }
-      const std::uint32_t n = adj[4 * std::size_t{t} + i] >> 2;  // across a facet with w
-      if (std::find(seen_cells.begin(), seen_cells.end(), n) == seen_cells.end()) seen_cells.push_back(n);
-    }
-  }
-}
+// Scratch of the walks around vertices (Tds3::for_each_vertex_around).
+struct AroundScratch {
+  IdSet cells, vertices;
+  std::vector<std::uint32_t> queue;
+};
 
 }  // namespace
 
 std::uint32_t Delaunay3::walk(const double* p, std::uint32_t hint) const {
-  auto live = [&](std::uint32_t t) { return t < tet_.size() / 4 && tet_[4 * std::size_t{t}] != kFree; };
+  auto live = [&](std::uint32_t t) { return t < tds_.tet.size() / 4 && tds_.tet[4 * std::size_t{t}] != kFree; };
   // Near the hint's vertex if the map is kept, else near the last query.
   std::uint32_t start = hint < vertex_cell_.size() ? vertex_cell_[hint] : kNone;
   if (!live(start)) start = last_query_.cell.load(std::memory_order_relaxed);
   if (!live(start)) start = walk_start_;
   if (!live(start)) {
     start = 0;
-    while (tet_[4 * std::size_t{start}] == kFree) ++start;
+    while (tds_.tet[4 * std::size_t{start}] == kFree) ++start;
   }
   std::uint64_t random = 0x9e3779b97f4a7c15ull;
   const std::uint32_t end = visibility_walk3(
-      tet_.data(), adj_.data(), [this](std::uint32_t v) { return point(v); }, p, start, random);
+      tds_.tet.data(), tds_.adj.data(), [this](std::uint32_t v) { return point(v); }, p, start, random);
   last_query_.cell.store(end, std::memory_order_relaxed);
   return end;
 }
@@ -86,27 +66,32 @@ void Delaunay3::check_query(const double* p) const {
 void Delaunay3::note_cell(std::uint32_t t) {
   if (vertex_cell_.empty()) return;
   for (int i = 0; i < 4; ++i) {
-    const std::uint32_t v = tet_[4 * std::size_t{t} + static_cast<std::size_t>(i)];
+    const std::uint32_t v = tds_.tet[4 * std::size_t{t} + static_cast<std::size_t>(i)];
     if (real_vertex(v)) vertex_cell_[v] = t;
   }
 }
 
-std::uint32_t Delaunay3::cell_with_vertex(std::uint32_t v) const {
+std::uint32_t Delaunay3::cell_of(std::uint32_t v) const {
+  if (dimension_ < 2 || v >= input_size() || vertex_of_input_[v] != v) return kNone;
+  return find_cell(v);
+}
+
+std::uint32_t Delaunay3::find_cell(std::uint32_t v) const {
   if (v < vertex_cell_.size()) {
     const std::uint32_t t = vertex_cell_[v];
-    if (t < tet_.size() / 4 && tet_[4 * std::size_t{t}] != kFree) {
-      const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+    if (t < tds_.tet.size() / 4 && tds_.tet[4 * std::size_t{t}] != kFree) {
+      const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
       if (c[0] == v || c[1] == v || c[2] == v || c[3] == v) return t;
     }
   }
   // The walk towards v's own position ends in a closed cell containing it: one of the
   // cells having v as a vertex.
   const std::uint32_t s = walk(point(v), kNone);
-  const std::uint32_t* c = &tet_[4 * std::size_t{s}];
+  const std::uint32_t* c = &tds_.tet[4 * std::size_t{s}];
   if (c[0] == v || c[1] == v || c[2] == v || c[3] == v) return s;
-  for (std::uint32_t t = 0; t < tet_.size() / 4; ++t)
+  for (std::uint32_t t = 0; t < tds_.tet.size() / 4; ++t)
     for (int i = 0; i < 4; ++i)
-      if (tet_[4 * std::size_t{t} + static_cast<std::size_t>(i)] == v) return t;
+      if (tds_.tet[4 * std::size_t{t} + static_cast<std::size_t>(i)] == v) return t;
   return kNone;
 }
 
@@ -148,24 +133,24 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
   }
   if (dimension_ == 2) {
     std::size_t t = 0;
-    while (tet_[4 * t] == kFree || std::find(&tet_[4 * t], &tet_[4 * t] + 4, kInf) != &tet_[4 * t] + 4) ++t;
+    while (tds_.tet[4 * t] == kFree || std::find(&tds_.tet[4 * t], &tds_.tet[4 * t] + 4, kInfinite) != &tds_.tet[4 * t] + 4) ++t;
     const double* q[3];
     int m = 0;
     for (int i = 0; i < 4; ++i)
-      if (tet_[4 * t + i] != kApex) q[m++] = point(tet_[4 * t + i]);
+      if (tds_.tet[4 * t + i] != kApex) q[m++] = point(tds_.tet[4 * t + i]);
     if (orient3d(q[0], q[1], q[2], p) != 0) {
       out.kind = Location3Kind::outside_hull;  // off the plane
       return out;
     }
   }
   const std::uint32_t t = walk(p, hint);
-  const std::uint32_t* c = &tet_[4 * std::size_t{t}];
-  const int inf = c[0] == kInf ? 0 : c[1] == kInf ? 1 : c[2] == kInf ? 2 : c[3] == kInf ? 3 : -1;
+  const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+  const int inf = c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : c[3] == kInfinite ? 3 : -1;
   if (inf >= 0) {
     // The hull triangle as the finite cell across lists it: outward.
-    const std::uint32_t h = adj_[4 * std::size_t{t} + static_cast<std::size_t>(inf)];
-    const std::uint32_t* d = &tet_[4 * std::size_t{h >> 2}];
-    const std::uint8_t* f = kFacetVertex[h & 3];
+    const std::uint32_t h = tds_.adj[4 * std::size_t{t} + static_cast<std::size_t>(inf)];
+    const std::uint32_t* d = &tds_.tet[4 * std::size_t{h >> 2}];
+    const std::uint8_t* f = Tds3::kFacetVertex[h & 3];
     out.kind = Location3Kind::outside_hull;
     if (dimension_ == 3) {
       for (int k = 0; k < 3; ++k) out.vertices[k] = d[f[k]];
@@ -179,7 +164,7 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
     {
       int ap = 0;
       while (d[ap] != kApex) ++ap;
-      const std::uint8_t* g = kFacetVertex[ap];
+      const std::uint8_t* g = Tds3::kFacetVertex[ap];
       inside[0] = d[g[0]];
       inside[1] = apex_below_ ? d[g[1]] : d[g[2]];
       inside[2] = apex_below_ ? d[g[2]] : d[g[1]];
@@ -193,7 +178,7 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
   if (dimension_ == 2) {
     int a = 0;
     while (c[a] != kApex) ++a;
-    const std::uint8_t* f = kFacetVertex[a];
+    const std::uint8_t* f = Tds3::kFacetVertex[a];
     std::uint32_t tri[3] = {c[f[0]], c[f[1]], c[f[2]]};
     if (!apex_below_) std::swap(tri[1], tri[2]);
     // Counter-clockwise in the projection normal to plane_axis_, which preserves planar
@@ -245,7 +230,7 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
     out.vertices[1] = c[nonzeros[1]];
   } else if (zero == 1) {
     out.kind = Location3Kind::on_facet;
-    const std::uint8_t* f = kFacetVertex[zeros[0]];
+    const std::uint8_t* f = Tds3::kFacetVertex[zeros[0]];
     for (int k = 0; k < 3; ++k) out.vertices[k] = c[f[k]];
   } else {
     out.kind = Location3Kind::in_cell;
@@ -266,11 +251,14 @@ std::uint32_t Delaunay3::nearest_vertex(double x, double y, double z, std::uint3
     return best;
   }
   std::uint32_t s = walk(p, hint);
-  const std::uint32_t* c = &tet_[4 * std::size_t{s}];
+  const std::uint32_t* c = &tds_.tet[4 * std::size_t{s}];
   std::uint32_t best = kNone;
   for (int i = 0; i < 4; ++i)
     if (real_vertex(c[i]) && (best == kNone || better(c[i], best))) best = c[i];
-  std::vector<std::uint32_t> cells, vertices;
+  AroundScratch scratch;
+  auto for_each_neighbour = [&](std::uint32_t w, std::uint32_t cell, auto&& f) {
+    tds_.for_each_vertex_around(w, cell, scratch.cells, scratch.queue, scratch.vertices, f);
+  };
   // Greedy descent on the Delaunay graph: a vertex that is not nearest has a Delaunay
   // neighbour closer to p (the segment to p leaves its Voronoi cell through a neighbour's).
   // In dimension 2 distances to p order the vertices as distances to p's projection onto
@@ -278,7 +266,7 @@ std::uint32_t Delaunay3::nearest_vertex(double x, double y, double z, std::uint3
   for (bool moved = true; moved;) {
     moved = false;
     std::uint32_t next = best, next_cell = s;
-    for_each_neighbour(tet_, adj_, best, s, cells, vertices, [&](std::uint32_t u, std::uint32_t cell) {
+    for_each_neighbour(best, s, [&](std::uint32_t u, std::uint32_t cell) {
       if (better(u, next)) {
         next = u;
         next_cell = cell;
@@ -295,8 +283,7 @@ std::uint32_t Delaunay3::nearest_vertex(double x, double y, double z, std::uint3
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ties = {{best, s}};
   std::uint32_t smallest = best;
   for (std::size_t q = 0; q < ties.size(); ++q)
-    for_each_neighbour(tet_, adj_, ties[q].first, ties[q].second, cells, vertices,
-                       [&](std::uint32_t u, std::uint32_t cell) {
+    for_each_neighbour(ties[q].first, ties[q].second, [&](std::uint32_t u, std::uint32_t cell) {
                          if (compare_distance3d(p, point(u), point(best)) != 0) return;
                          for (const auto& known : ties)
                            if (known.first == u) return;
@@ -328,8 +315,8 @@ std::vector<std::uint32_t> Delaunay3::nearest_vertices(double x, double y, doubl
   auto worse = [&](const Entry& a, const Entry& b) { return better(b.vertex, a.vertex); };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> frontier(worse);
   std::unordered_set<std::uint32_t> seen = {first};
-  frontier.push({first, cell_with_vertex(first)});
-  std::vector<std::uint32_t> cells, vertices;
+  frontier.push({first, cell_of(first)});
+  AroundScratch scratch;
   // Vertices come out by distance, but one tied with the k-th may be found after it:
   // go on while the next is as near as the farthest taken, then order ties by id.
   while (!frontier.empty() &&
@@ -337,7 +324,8 @@ std::vector<std::uint32_t> Delaunay3::nearest_vertices(double x, double y, doubl
     const Entry e = frontier.top();
     frontier.pop();
     out.push_back(e.vertex);
-    for_each_neighbour(tet_, adj_, e.vertex, e.cell, cells, vertices, [&](std::uint32_t u, std::uint32_t cell) {
+    tds_.for_each_vertex_around(e.vertex, e.cell, scratch.cells, scratch.queue, scratch.vertices,
+                                [&](std::uint32_t u, std::uint32_t cell) {
       if (seen.insert(u).second) frontier.push({u, cell});
     });
   }

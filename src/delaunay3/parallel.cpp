@@ -117,11 +117,11 @@ void run_workers(unsigned threads, Body body) {
 // Cells up to `limit` in the arrays (free), so that the workers take them without resizing;
 // all threads fault in the new pages.
 void Delaunay3Builder::grow_to(std::size_t limit, unsigned threads) {
-  if (4 * limit <= dt.tet_.size()) return;
-  populate_in_parallel(dt.tet_, 4 * limit, threads);
-  populate_in_parallel(dt.adj_, 4 * limit, threads);
-  dt.tet_.resize(4 * limit, kFree);
-  dt.adj_.resize(4 * limit, kNone);
+  if (4 * limit <= dt.tds_.tet.size()) return;
+  populate_in_parallel(dt.tds_.tet, 4 * limit, threads);
+  populate_in_parallel(dt.tds_.adj, 4 * limit, threads);
+  dt.tds_.tet.resize(4 * limit, kFree);
+  dt.tds_.adj.resize(4 * limit, kNone);
 }
 
 // Workers beside this builder, which share its free cells out in runs (each stays its
@@ -136,12 +136,12 @@ Delaunay3Builder::Workers Delaunay3Builder::make_workers(unsigned threads, std::
     b.next_cell_ = &next;
     b.stable_cells_ = used_cells_;
   }
-  for (std::size_t k = 0; k < dt.free_slots_.size(); ++k) {
-    Delaunay3Builder& b = *workers[k * threads / dt.free_slots_.size()];
-    if (owners) b.owner(dt.free_slots_[k]).store(b.tag_, std::memory_order_relaxed);
-    b.own_free_.push_back(dt.free_slots_[k]);
+  for (std::size_t k = 0; k < dt.tds_.free_slots.size(); ++k) {
+    Delaunay3Builder& b = *workers[k * threads / dt.tds_.free_slots.size()];
+    if (owners) b.owner(dt.tds_.free_slots[k]).store(b.tag_, std::memory_order_relaxed);
+    b.own_free_.push_back(dt.tds_.free_slots[k]);
   }
-  dt.free_slots_.clear();
+  dt.tds_.free_slots.clear();
   return workers;
 }
 
@@ -150,10 +150,10 @@ Delaunay3Builder::Workers Delaunay3Builder::make_workers(unsigned threads, std::
 void Delaunay3Builder::join_workers(const Workers& workers, std::size_t next, std::size_t limit) {
   used_cells_ = std::min(next, limit);
   for (const auto& b : workers) {
-    dt.free_slots_.insert(dt.free_slots_.end(), b->own_free_.begin(), b->own_free_.end());
+    dt.tds_.free_slots.insert(dt.tds_.free_slots.end(), b->own_free_.begin(), b->own_free_.end());
     for (std::size_t t = b->chunk_next_; t < b->chunk_end_; ++t) {
-      dt.tet_[4 * t] = kFree;
-      dt.free_slots_.push_back(static_cast<std::uint32_t>(t));
+      dt.tds_.tet[4 * t] = kFree;
+      dt.tds_.free_slots.push_back(static_cast<std::uint32_t>(t));
     }
     finite_delta_ += b->finite_delta_;
     merged_ += b->merged_;
@@ -164,9 +164,9 @@ void Delaunay3Builder::join_workers(const Workers& workers, std::size_t next, st
 // A live cell to go on from: a worker's last, unless another worker freed it since.
 std::uint32_t Delaunay3Builder::live_cell(std::span<const std::uint32_t> last) const {
   for (const std::uint32_t h : last)
-    if (h != kNone && dt.tet_[4 * std::size_t{h}] != kFree) return h;
+    if (h != kNone && dt.tds_.tet[4 * std::size_t{h}] != kFree) return h;
   for (std::size_t t = 0;; ++t)
-    if (dt.tet_[4 * t] != kFree) return static_cast<std::uint32_t>(t);
+    if (dt.tds_.tet[4 * t] != kFree) return static_cast<std::uint32_t>(t);
 }
 
 std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads,
@@ -197,7 +197,7 @@ std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32
     rest = insert_in_slabs<Sharing::kSlab>({0, 0, rest}, threads, hint, {.axis = axis});
   if (!rest.empty()) rest = insert_in_slabs<Sharing::kSlab>({0, 0, rest}, 1, hint, {});
   if (!rest.empty()) {  // (only if its reserve ran short eight times)
-    dt.cell_marks_.resize((dt.tet_.size() / 4 + 31) / 32, 0);
+    dt.cell_marks_.resize((dt.tds_.tet.size() / 4 + 31) / 32, 0);
     for (const std::uint32_t r : rest) hint = insert(r, hint);
   }
   return hint;

@@ -27,9 +27,6 @@
 namespace tessera {
 namespace {
 
-constexpr std::uint32_t kInf = Delaunay3::kInfinite;
-constexpr std::uint32_t kApex = Delaunay3::kApex;
-constexpr std::uint32_t kFree = Delaunay3::kFree;
 
 int index_of(const std::uint32_t* c, std::uint32_t v) {
   return c[0] == v ? 0 : c[1] == v ? 1 : c[2] == v ? 2 : 3;
@@ -43,7 +40,7 @@ struct OrientedFacet {
 };
 
 OrientedFacet oriented_facet(const std::uint32_t* c, std::uint32_t i, std::uint32_t cell) {
-  const std::uint8_t* f = Delaunay3::kFacetVertex[i];
+  const std::uint8_t* f = Tds3::kFacetVertex[i];
   std::uint32_t a = c[f[0]], b = c[f[1]], d = c[f[2]];
   if (b < a && b < d) std::tie(a, b, d) = std::make_tuple(b, d, a);
   else if (d < a && d < b) std::tie(a, b, d) = std::make_tuple(d, a, b);
@@ -66,31 +63,11 @@ void Delaunay3::remove(std::uint32_t id) {
 }
 
 std::vector<std::uint32_t> Delaunay3::star_of(std::uint32_t v) {
-  const std::size_t cells = tet_.size() / 4;
-  if (vertex_cell_.empty()) {
-    // Removals and renames start from a vertex: the map pays from the first.
-    vertex_cell_.assign(input_size(), kNone);
-    for (std::uint32_t t = 0; t < cells; ++t)
-      if (tet_[4 * std::size_t{t}] != kFree) note_cell(t);
-  }
-  // Across the facets that contain v, with the insertion's cavity marks (left clear).
-  cell_marks_.resize((cells + 31) / 32, 0);
-  auto marked = [&](std::uint32_t t) { return (cell_marks_[t >> 5] >> (2 * (t & 31)) & 1) != 0; };
-  auto set_mark = [&](std::uint32_t t) { cell_marks_[t >> 5] |= std::uint64_t{1} << (2 * (t & 31)); };
-  std::vector<std::uint32_t> star{cell_with_vertex(v)};
-  set_mark(star[0]);
-  for (std::size_t q = 0; q < star.size(); ++q) {
-    const std::uint32_t t = star[q];
-    for (std::uint32_t i = 0; i < 4; ++i) {
-      if (tet_[4 * std::size_t{t} + i] == v) continue;
-      const std::uint32_t n = adj_[4 * std::size_t{t} + i] >> 2;
-      if (!marked(n)) {
-        set_mark(n);
-        star.push_back(n);
-      }
-    }
-  }
-  for (const std::uint32_t t : star) cell_marks_[t >> 5] &= ~(std::uint64_t{3} << (2 * (t & 31)));
+  // Removals and renames start from a vertex: the map pays from the first.
+  if (vertex_cell_.empty()) vertex_cell_ = tds_.cell_per_vertex(input_size());
+  std::vector<std::uint32_t> star;
+  IdSet seen;
+  tds_.star(v, find_cell(v), seen, star);
   return star;
 }
 
@@ -102,8 +79,8 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   std::size_t finite_star = 0;
   bool infinite_in_star = false;
   for (const std::uint32_t t : star) {
-    const std::uint32_t* c = &tet_[4 * std::size_t{t}];
-    const bool infinite = std::find(c, c + 4, kInf) != c + 4;
+    const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+    const bool infinite = std::find(c, c + 4, kInfinite) != c + 4;
     for (std::uint32_t i = 0; i < 4; ++i)
       if (c[i] != v) link.push_back(c[i]);
     finite_star += !infinite;
@@ -111,7 +88,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   }
   std::sort(link.begin(), link.end());
   link.erase(std::unique(link.begin(), link.end()), link.end());
-  if (link.back() == kInf) link.pop_back();  // (kInf is the largest id)
+  if (link.back() == kInfinite) link.pop_back();  // (kInfinite is the largest id)
 
   // Coplanar finite link vertices: v is a hull vertex over a flat link.
   bool flat = link.size() < 4;
@@ -131,32 +108,32 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
     // beyond it, so the infinite vertex takes v's place with the orientation kept); the
     // infinite star cells go, their neighbours beyond the link meet the converted cells.
     for (const std::uint32_t t : star) {
-      std::uint32_t* c = &tet_[4 * std::size_t{t}];
-      if (std::find(c, c + 4, kInf) != c + 4) continue;
-      c[index_of(c, v)] = kInf;
+      std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+      if (std::find(c, c + 4, kInfinite) != c + 4) continue;
+      c[index_of(c, v)] = kInfinite;
     }
     for (const std::uint32_t t : star) {
-      const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+      const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
       if (std::find(c, c + 4, v) != c + 4) continue;  // an infinite star cell, to go
       for (std::uint32_t i = 0; i < 4; ++i) {
-        const std::uint32_t h = adj_[4 * std::size_t{t} + i];
-        const std::uint32_t* d = &tet_[4 * std::size_t{h >> 2}];
+        const std::uint32_t h = tds_.adj[4 * std::size_t{t} + i];
+        const std::uint32_t* d = &tds_.tet[4 * std::size_t{h >> 2}];
         if (std::find(d, d + 4, v) == d + 4) continue;  // a converted cell or beyond the link
         // d is an infinite star cell (v, x, y, inf): what lies beyond its link facet.
-        const std::uint32_t beyond = adj_[4 * std::size_t{h >> 2} + static_cast<std::uint32_t>(index_of(d, v))];
-        adj_[4 * std::size_t{t} + i] = beyond;
-        adj_[4 * std::size_t{beyond >> 2} + (beyond & 3)] = t << 2 | i;
+        const std::uint32_t beyond = tds_.adj[4 * std::size_t{h >> 2} + static_cast<std::uint32_t>(index_of(d, v))];
+        tds_.adj[4 * std::size_t{t} + i] = beyond;
+        tds_.adj[4 * std::size_t{beyond >> 2} + (beyond & 3)] = t << 2 | i;
       }
     }
     for (const std::uint32_t t : star) {
-      std::uint32_t* c = &tet_[4 * std::size_t{t}];
+      std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
       if (std::find(c, c + 4, v) == c + 4) {
         walk_start_ = t;
         note_cell(t);
         continue;
       }
       std::fill(c, c + 4, kFree);
-      free_slots_.push_back(t);
+      tds_.free_slots.push_back(t);
     }
     finite_cells_ -= finite_star;
     last_query_.cell.store(kNone, std::memory_order_relaxed);
@@ -172,7 +149,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   const Delaunay3 sub(xyz, options);
   if (sub.dimension_ != 3) return false;  // (cannot happen: the link is not flat)
   auto global = [&](std::uint32_t u) { return u < kApex ? link[u] : u; };
-  const std::size_t sub_cells = sub.tet_.size() / 4;
+  const std::size_t sub_cells = sub.tds_.tet.size() / 4;
 
   // Match the link facets, as their star cells see them (from v's side), with the facets
   // of the small triangulation's cells seen the same way: those cells are on v's side. The
@@ -180,7 +157,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   std::vector<OrientedFacet> link_facets;
   link_facets.reserve(star.size());
   for (const std::uint32_t t : star) {
-    const std::uint32_t* c = &tet_[4 * std::size_t{t}];
+    const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
     link_facets.push_back(oriented_facet(c, static_cast<std::uint32_t>(index_of(c, v)), t));
   }
   std::size_t mask = 15;
@@ -200,7 +177,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   std::vector<std::uint8_t> is_inside(sub_cells, 0);
   std::size_t matched = 0;
   for (std::uint32_t s = 0; s < sub_cells; ++s) {
-    const std::uint32_t* sc = &sub.tet_[4 * std::size_t{s}];
+    const std::uint32_t* sc = &sub.tds_.tet[4 * std::size_t{s}];
     if (sc[0] == kFree) continue;
     const std::uint32_t c[4] = {global(sc[0]), global(sc[1]), global(sc[2]), global(sc[3])};
     for (std::uint32_t j = 0; j < 4; ++j) {
@@ -225,7 +202,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
     const std::uint32_t s = inside[q];
     for (std::uint32_t j = 0; j < 4; ++j) {
       if (on_link[4 * std::size_t{s} + j] != kNone) continue;
-      const std::uint32_t n = sub.adj_[4 * std::size_t{s} + j] >> 2;
+      const std::uint32_t n = sub.tds_.adj[4 * std::size_t{s} + j] >> 2;
       if (!is_inside[n]) {
         is_inside[n] = 1;
         inside.push_back(n);
@@ -236,7 +213,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   // The beyond-link neighbours, read before the star's slots are reused.
   std::vector<std::uint32_t> beyond(link_facets.size());
   for (std::size_t a = 0; a < link_facets.size(); ++a)
-    beyond[a] = adj_[4 * std::size_t{link_facets[a].cell} + link_facets[a].facet];
+    beyond[a] = tds_.adj[4 * std::size_t{link_facets[a].cell} + link_facets[a].facet];
   // Slots for the new cells: the star's, then free ones, then new ones.
   std::vector<std::uint32_t> slot_of(sub_cells, kNone);
   std::size_t reused = 0;
@@ -244,36 +221,36 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
     std::uint32_t g;
     if (reused < star.size()) {
       g = star[reused++];
-    } else if (!free_slots_.empty()) {
-      g = free_slots_.back();
-      free_slots_.pop_back();
+    } else if (!tds_.free_slots.empty()) {
+      g = tds_.free_slots.back();
+      tds_.free_slots.pop_back();
     } else {
-      g = static_cast<std::uint32_t>(tet_.size() / 4);
+      g = static_cast<std::uint32_t>(tds_.tet.size() / 4);
       if (g >= (std::size_t{1} << 30)) throw Error("Delaunay3: more than 2^30 cells");
-      tet_.resize(tet_.size() + 4);
-      adj_.resize(adj_.size() + 4, kNone);
+      tds_.tet.resize(tds_.tet.size() + 4);
+      tds_.adj.resize(tds_.adj.size() + 4, kNone);
     }
     slot_of[s] = g;
   }
   for (std::size_t k = reused; k < star.size(); ++k) {
-    std::fill(&tet_[4 * std::size_t{star[k]}], &tet_[4 * std::size_t{star[k]}] + 4, kFree);
-    free_slots_.push_back(star[k]);
+    std::fill(&tds_.tet[4 * std::size_t{star[k]}], &tds_.tet[4 * std::size_t{star[k]}] + 4, kFree);
+    tds_.free_slots.push_back(star[k]);
   }
   std::size_t finite_new = 0;
   for (const std::uint32_t s : inside) {
     const std::uint32_t g = slot_of[s];
-    std::uint32_t* c = &tet_[4 * std::size_t{g}];
-    for (std::uint32_t j = 0; j < 4; ++j) c[j] = global(sub.tet_[4 * std::size_t{s} + j]);
-    finite_new += std::find(c, c + 4, kInf) == c + 4;
+    std::uint32_t* c = &tds_.tet[4 * std::size_t{g}];
+    for (std::uint32_t j = 0; j < 4; ++j) c[j] = global(sub.tds_.tet[4 * std::size_t{s} + j]);
+    finite_new += std::find(c, c + 4, kInfinite) == c + 4;
     note_cell(g);
     for (std::uint32_t j = 0; j < 4; ++j) {
       const std::uint32_t a = on_link[4 * std::size_t{s} + j];
       if (a != kNone) {
-        adj_[4 * std::size_t{g} + j] = beyond[a];
-        adj_[4 * std::size_t{beyond[a] >> 2} + (beyond[a] & 3)] = g << 2 | j;
+        tds_.adj[4 * std::size_t{g} + j] = beyond[a];
+        tds_.adj[4 * std::size_t{beyond[a] >> 2} + (beyond[a] & 3)] = g << 2 | j;
       } else {
-        const std::uint32_t h = sub.adj_[4 * std::size_t{s} + j];
-        adj_[4 * std::size_t{g} + j] = slot_of[h >> 2] << 2 | (h & 3);
+        const std::uint32_t h = sub.tds_.adj[4 * std::size_t{s} + j];
+        tds_.adj[4 * std::size_t{g} + j] = slot_of[h >> 2] << 2 | (h & 3);
       }
     }
   }
@@ -292,7 +269,7 @@ void Delaunay3::rename_vertex(std::uint32_t v, std::uint32_t id) {
   }
   const std::vector<std::uint32_t> star = star_of(v);
   for (const std::uint32_t t : star) {
-    std::uint32_t* c = &tet_[4 * std::size_t{t}];
+    std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
     c[index_of(c, v)] = id;
   }
   vertex_cell_[id] = star[0];
@@ -326,11 +303,11 @@ void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
     bool stays = false;
     if (dimension_ == 2) {
       std::size_t t = 0;
-      while (tet_[4 * t] >= kFree || std::find(&tet_[4 * t], &tet_[4 * t] + 4, kInf) != &tet_[4 * t] + 4) ++t;
+      while (tds_.tet[4 * t] >= kFree || std::find(&tds_.tet[4 * t], &tds_.tet[4 * t] + 4, kInfinite) != &tds_.tet[4 * t] + 4) ++t;
       const double* q[3];
       int m = 0;
       for (int i = 0; i < 4; ++i)
-        if (tet_[4 * t + i] != kApex) q[m++] = point(tet_[4 * t + i]);
+        if (tds_.tet[4 * t + i] != kApex) q[m++] = point(tds_.tet[4 * t + i]);
       stays = orient3d(q[0], q[1], q[2], xyz) == 0;
     }
     if (!stays) {

@@ -13,9 +13,6 @@ namespace {
 using detail::collinear;
 using detail::same_point;
 
-constexpr std::uint32_t kInf = Delaunay3::kInfinite;
-constexpr std::uint32_t kApex = Delaunay3::kApex;
-constexpr std::uint32_t kFree = Delaunay3::kFree;
 
 
 // p strictly inside the segment ab, for p on the line of ab (a != b).
@@ -82,10 +79,10 @@ Validation validate(const Delaunay3& dt) {
     }
     if (dt.dimension() == 0 && chain.size() != 1) problem("dimension 0 with other than one vertex");
     if (dt.dimension() == 1 && chain.size() < 2) problem("dimension 1 with fewer than two vertices");
-    if (!dt.raw_tetrahedra().empty()) problem("a degenerate triangulation has cells");
+    if (!dt.tds().raw_tetrahedra().empty()) problem("a degenerate triangulation has cells");
   } else {
-    const auto tet = dt.raw_tetrahedra();
-    const auto adj = dt.raw_adjacency();
+    const auto tet = dt.tds().raw_tetrahedra();
+    const auto adj = dt.tds().raw_adjacency();
     const std::size_t slots = tet.size() / 4;
     const bool planar = dt.dimension() == 2;
     std::size_t finite = 0, infinite = 0, live = 0, edges = 0;
@@ -100,7 +97,7 @@ Validation validate(const Delaunay3& dt) {
       bool bad = false;
       for (int i = 0; i < 4; ++i) {
         for (int j = i + 1; j < 4; ++j) bad |= c[i] == c[j];
-        if (c[i] == kInf) infinite_at = i;
+        if (c[i] == kInfinite) infinite_at = i;
         else if (c[i] == kApex) ++apexes;
         else if (c[i] >= n || vertex_of_input[c[i]] != c[i]) bad = true;
         else used[c[i]] = 1;
@@ -121,8 +118,8 @@ Validation validate(const Delaunay3& dt) {
           linked = false;
           continue;
         }
-        const std::uint8_t* f = Delaunay3::kFacetVertex[i];
-        const std::uint8_t* g = Delaunay3::kFacetVertex[j];
+        const std::uint8_t* f = Tds3::kFacetVertex[i];
+        const std::uint8_t* g = Tds3::kFacetVertex[j];
         const std::uint32_t mine[3] = {c[f[0]], c[f[1]], c[f[2]]};
         const std::uint32_t theirs[3] = {tet[4 * u + g[2]], tet[4 * u + g[1]], tet[4 * u + g[0]]};
         bool same = false;
@@ -169,8 +166,8 @@ Validation validate(const Delaunay3& dt) {
         ++infinite;
         const std::uint32_t i = static_cast<std::uint32_t>(infinite_at);
         const std::uint32_t h = adj[4 * t + i];
-        if (tet[4 * (h >> 2)] == kInf || tet[4 * (h >> 2) + 1] == kInf ||
-            tet[4 * (h >> 2) + 2] == kInf || tet[4 * (h >> 2) + 3] == kInf)
+        if (tet[4 * (h >> 2)] == kInfinite || tet[4 * (h >> 2) + 1] == kInfinite ||
+            tet[4 * (h >> 2) + 2] == kInfinite || tet[4 * (h >> 2) + 3] == kInfinite)
           problem(name + ": the cell across its hull triangle is infinite");
         const std::uint32_t* d = &tet[4 * std::size_t{h >> 2}];
         // Convexity of the hull at each edge of this hull triangle: the third vertex x of
@@ -180,7 +177,7 @@ Validation validate(const Delaunay3& dt) {
           if (k == i) continue;
           const std::uint32_t g = adj[4 * t + k];
           const std::uint32_t x = tet[4 * std::size_t{g >> 2} + (g & 3)];
-          if (x == kInf) {
+          if (x == kInfinite) {
             problem(name + ": two infinite cells share a finite triangle");
             continue;
           }
@@ -210,7 +207,7 @@ Validation validate(const Delaunay3& dt) {
       for (std::uint32_t i = 0; i < 4; ++i) {
         const std::uint32_t h = adj[4 * t + i];
         const std::uint32_t q = tet[4 * std::size_t{h >> 2} + (h & 3)];
-        if (q == kInf || (h >> 2) < t) continue;  // each interior facet once
+        if (q == kInfinite || (h >> 2) < t) continue;  // each interior facet once
         if (insphere_sos(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(q)) >= 0)
           problem(name + ": vertex " + std::to_string(q) + " across facet " + std::to_string(i) +
                   " is not outside its circumsphere");

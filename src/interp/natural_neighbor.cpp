@@ -20,7 +20,6 @@
 namespace tessera::detail {
 namespace {
 
-constexpr std::uint32_t kInf = Delaunay2::kInfinite;
 
 // Circumcentre of the triangle (0, a, b), counter-clockwise.
 void centre_from_origin(const double* a, const double* b, double* out) {
@@ -38,12 +37,12 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   const double q[2] = {x, y};
   slot_ = dt_.locate_slot(x, y, slot_);
   if (slot_ == kNone) return Where::outside;  // dimension < 2: no area anywhere
-  const auto tri = dt_.raw_triangles();
-  const auto adj = dt_.raw_adjacency();
+  const auto tri = dt_.tds().raw_triangles();
+  const auto adj = dt_.tds().raw_adjacency();
   const auto xy = dt_.points();
   auto point = [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; };
   const std::uint32_t* c = &tri[3 * std::size_t{slot_}];
-  if (c[0] == kInf || c[1] == kInf || c[2] == kInf) return Where::outside;
+  if (c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite) return Where::outside;
 
   // On a vertex, or on a hull edge (the limit of the weights there is linear along it).
   for (std::uint32_t i = 0; i < 3; ++i)
@@ -56,7 +55,7 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
     if (orient2d(point(a), point(b), q) != 0) continue;
     const std::uint32_t n = adj[3 * std::size_t{slot_} + i] >> 2;
     const std::uint32_t* nc = &tri[3 * std::size_t{n}];
-    if (nc[0] != kInf && nc[1] != kInf && nc[2] != kInf) continue;  // an interior edge
+    if (nc[0] != kInfinite && nc[1] != kInfinite && nc[2] != kInfinite) continue;  // an interior edge
     const int axis = std::abs(point(b)[0] - point(a)[0]) >= std::abs(point(b)[1] - point(a)[1]) ? 0 : 1;
     const double t = (q[axis] - point(a)[axis]) / (point(b)[axis] - point(a)[axis]);
     neighbors_.push_back({a, 1.0 - t});
@@ -69,7 +68,7 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   // infinite triangle is in conflict.
   auto in_conflict = [&](std::uint32_t t) {
     const std::uint32_t* d = &tri[3 * std::size_t{t}];
-    if (d[0] == kInf || d[1] == kInf || d[2] == kInf) return false;
+    if (d[0] == kInfinite || d[1] == kInfinite || d[2] == kInfinite) return false;
     return incircle(point(d[0]), point(d[1]), point(d[2]), q) > 0;
   };
   auto in_cavity = [&](std::uint32_t t) { return std::find(cavity_.begin(), cavity_.end(), t) != cavity_.end(); };

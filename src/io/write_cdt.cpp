@@ -23,8 +23,8 @@ struct Edge {
 // marker (1 on the boundary when it has none, which constrained_edge_markers decides), an
 // unconstrained edge on the domain's boundary (the hull, --hull) with 1, the others 0.
 std::vector<Edge> domain_edges(const Cdt2& cdt) {
-  const auto tri = cdt.raw_triangles();
-  const auto adj = cdt.raw_adjacency();
+  const auto tri = cdt.tds().raw_triangles();
+  const auto adj = cdt.tds().raw_adjacency();
   const auto constraint = cdt.raw_constraints();
   const auto region = cdt.raw_regions();
   const std::vector<std::uint32_t> ce = cdt.constrained_edges();
@@ -154,7 +154,7 @@ void write_medit(const std::string& path, const Cdt2& cdt, const CdtWriteOptions
   out.text("Edges\n").integer(static_cast<std::int64_t>(cm.size())).ch('\n');
   for (std::size_t e = 0; e < cm.size(); ++e)
     out.integer(std::int64_t{ce[2 * e]} + 1).ch(' ').integer(std::int64_t{ce[2 * e + 1]} + 1).ch(' ').integer(cm[e]).ch('\n');
-  const auto tri = cdt.raw_triangles();
+  const auto tri = cdt.tds().raw_triangles();
   const auto region = cdt.raw_regions();
   out.text("Triangles\n").integer(static_cast<std::int64_t>(cdt.triangle_count())).ch('\n');
   for (std::size_t t = 0; t < region.size(); ++t) {

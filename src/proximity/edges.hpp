@@ -22,9 +22,8 @@ void for_each_delaunay_edge(const Delaunay2& dt, F&& f) {
     return;
   }
   if (dt.dimension() < 2) return;
-  const auto tri = dt.raw_triangles();
-  const auto adj = dt.raw_adjacency();
-  constexpr std::uint32_t kInfinite = Delaunay2::kInfinite, kFree = Delaunay2::kFree;
+  const auto tri = dt.tds().raw_triangles();
+  const auto adj = dt.tds().raw_adjacency();
   for (std::size_t t = 0; t < tri.size() / 3; ++t) {
     const std::uint32_t* c = &tri[3 * t];
     if (c[0] == kFree || c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite) continue;

@@ -41,7 +41,7 @@ void circumcentre_exact(const double* a, const double* b, const double* c, int e
 // How many triangles ahead the loop over triangles fetches their points.
 constexpr std::uint32_t kLookAhead = 16;
 // A vertex id to prefetch: the sentinels of infinite and free slots become vertex 0.
-constexpr std::uint32_t prefetchable(std::uint32_t v) noexcept { return v < Delaunay2::kFree ? v : 0; }
+constexpr std::uint32_t prefetchable(std::uint32_t v) noexcept { return v < kFree ? v : 0; }
 
 std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t t) {
   while (parent[t] != t) {
@@ -94,8 +94,8 @@ void circumcentre(const double* a, const double* b, const double* c, double* cen
 
 std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
   const auto points = dt.points();
-  const auto tri = dt.raw_triangles();
-  const auto adj = dt.raw_adjacency();
+  const auto tri = dt.tds().raw_triangles();
+  const auto adj = dt.tds().raw_adjacency();
   const std::size_t slots = tri.size() / 3;
   auto centres = std::make_unique_for_overwrite<double[]>(2 * slots);
   advise_huge_pages(centres.get(), 2 * slots * sizeof(double));
@@ -109,13 +109,13 @@ std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
     // The vertices of a triangle are input ids, random in memory: fetch those of the
     // triangles a few steps ahead (and the neighbours' fourth points a little later), or
     // every point is a cache miss waited for in turn.
-    if (t + kLookAhead < slots && tri[3 * (std::size_t{t} + kLookAhead)] != Delaunay2::kFree) {
+    if (t + kLookAhead < slots && tri[3 * (std::size_t{t} + kLookAhead)] != kFree) {
       for (std::size_t i = 0; i < 3; ++i) {
         prefetch(point(prefetchable(tri[3 * (std::size_t{t} + kLookAhead) + i])));
         prefetch(&tri[3 * std::size_t{adj[3 * (std::size_t{t} + kLookAhead) + i] >> 2}]);
       }
     }
-    if (t + kLookAhead / 2 < slots && tri[3 * (std::size_t{t} + kLookAhead / 2)] != Delaunay2::kFree) {
+    if (t + kLookAhead / 2 < slots && tri[3 * (std::size_t{t} + kLookAhead / 2)] != kFree) {
       for (std::size_t i = 0; i < 3; ++i) {
         const std::uint32_t h = adj[3 * (std::size_t{t} + kLookAhead / 2) + i];
         prefetch(point(prefetchable(tri[3 * std::size_t{h >> 2} + (h & 3)])));

@@ -277,7 +277,7 @@ void far_apex(const double* p, const double* v, const double* q, const Region& r
 class CellBuilder {
 public:
   CellBuilder(const Delaunay2& dt, const double* centres, const Region& region)
-      : points_(dt.points()), tri_(dt.raw_triangles()), centres_(centres), region_(region),
+      : points_(dt.points()), tri_(dt.tds().raw_triangles()), centres_(centres), region_(region),
         stars_(dt) {}
 
   // Called a few vertices ahead of build(v): their loads go to random places.

@@ -17,7 +17,6 @@
 namespace tessera {
 namespace {
 
-constexpr std::uint32_t kInf = Delaunay2::kInfinite;
 
 }  // namespace
 
@@ -42,14 +41,14 @@ EmptyCircle largest_empty_circle(const Delaunay2& dt) {
     }
     return best;
   }
-  const auto tri = dt.raw_triangles();
-  const auto adj = dt.raw_adjacency();
+  const auto tri = dt.tds().raw_triangles();
+  const auto adj = dt.tds().raw_adjacency();
   const std::size_t slots = tri.size() / 3;
-  auto infinite = [&](std::size_t t) { return tri[3 * t] == kInf || tri[3 * t + 1] == kInf || tri[3 * t + 2] == kInf; };
+  auto infinite = [&](std::size_t t) { return tri[3 * t] == kInfinite || tri[3 * t + 1] == kInfinite || tri[3 * t + 2] == kInfinite; };
 
   // Voronoi vertices inside the hull.
   for (std::size_t t = 0; t < slots; ++t) {
-    if (tri[3 * t] == Delaunay2::kFree || infinite(t)) continue;
+    if (tri[3 * t] == kFree || infinite(t)) continue;
     const double* a = point(tri[3 * t]);
     const double* b = point(tri[3 * t + 1]);
     const double* c = point(tri[3 * t + 2]);
@@ -75,16 +74,16 @@ EmptyCircle largest_empty_circle(const Delaunay2& dt) {
   // A triangle slot per vertex, for turning around it.
   std::vector<std::uint32_t> slot_of(dt.input_size(), kNone);
   for (std::uint32_t t = 0; t < slots; ++t)
-    if (tri[3 * std::size_t{t}] != Delaunay2::kFree)
+    if (tri[3 * std::size_t{t}] != kFree)
       for (int i = 0; i < 3; ++i)
-        if (tri[3 * std::size_t{t} + i] < Delaunay2::kFree) slot_of[tri[3 * std::size_t{t} + i]] = t;
+        if (tri[3 * std::size_t{t} + i] < kFree) slot_of[tri[3 * std::size_t{t} + i]] = t;
   auto for_each_neighbour = [&](std::uint32_t v, auto&& f) {
     const std::uint32_t start = slot_of[v];
     std::uint32_t t = start;
     do {
       const std::uint32_t* d = &tri[3 * std::size_t{t}];
       const std::uint32_t i = d[0] == v ? 0 : d[1] == v ? 1 : 2;
-      if (d[next3(i)] != kInf) f(d[next3(i)]);
+      if (d[next3(i)] != kInfinite) f(d[next3(i)]);
       t = adj[3 * std::size_t{t} + next3(i)] >> 2;
     } while (t != start);
   };
@@ -92,9 +91,9 @@ EmptyCircle largest_empty_circle(const Delaunay2& dt) {
   // Crossings of Voronoi edges with the hull edges: the infinite triangle (u, v, inf) holds
   // the hull edge v -> u.
   for (std::size_t t = 0; t < slots; ++t) {
-    if (tri[3 * t] == Delaunay2::kFree || !infinite(t)) continue;
+    if (tri[3 * t] == kFree || !infinite(t)) continue;
     const std::uint32_t* d = &tri[3 * t];
-    const std::uint32_t j = d[0] == kInf ? 0 : d[1] == kInf ? 1 : 2;
+    const std::uint32_t j = d[0] == kInfinite ? 0 : d[1] == kInfinite ? 1 : 2;
     const std::uint32_t p = d[prev3(j)], q = d[next3(j)];
     const double* pp = point(p);
     const double* pq = point(q);

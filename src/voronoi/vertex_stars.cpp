@@ -9,8 +9,8 @@
 
 namespace tessera::detail {
 
-VertexStars::VertexStars(const Delaunay2& dt) : adj_(dt.raw_adjacency()) {
-  const auto tri = dt.raw_triangles();
+VertexStars::VertexStars(const Delaunay2& dt) : adj_(dt.tds().raw_adjacency()) {
+  const auto tri = dt.tds().raw_triangles();
   const std::size_t slots = tri.size() / 3;
   const std::size_t n = dt.input_size();
   first_.assign(n + 1, 0);

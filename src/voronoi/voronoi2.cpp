@@ -21,8 +21,8 @@ Voronoi2::Voronoi2(const Delaunay2& dt) {
   }
   if (dt.dimension() < 2) return;
 
-  const auto tri = dt.raw_triangles();
-  const auto adj = dt.raw_adjacency();
+  const auto tri = dt.tds().raw_triangles();
+  const auto adj = dt.tds().raw_adjacency();
   const std::size_t slots = tri.size() / 3;
   const std::unique_ptr<double[]> centres = detail::slot_circumcentres(dt);
   // Raw slots -> indices of dt.triangles(), which lists the finite slots in order.

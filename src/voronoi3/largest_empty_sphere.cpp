@@ -20,7 +20,6 @@
 namespace tessera {
 namespace {
 
-constexpr std::uint32_t kInf = Delaunay3::kInfinite;
 
 struct Vec {
   double x, y, z;
@@ -43,12 +42,7 @@ public:
     if (dt.dimension() == 2) {
       graph_ = detail::delaunay_graph(dt);
     } else {
-      const auto tet = dt.raw_tetrahedra();
-      cell_of_.assign(dt.input_size(), kNone);
-      for (std::size_t t = 0; 4 * t < tet.size(); ++t)
-        if (tet[4 * t] != Delaunay3::kFree)
-          for (int i = 0; i < 4; ++i)
-            if (tet[4 * t + i] < Delaunay3::kApex) cell_of_[tet[4 * t + i]] = static_cast<std::uint32_t>(t);
+      cell_of_ = dt.tds().cell_per_vertex(dt.input_size());
     }
     // Work in coordinates relative to one point and scaled by a power of two to about unit
     // size, so that squares neither overflow nor underflow at 1e+-200.
@@ -116,22 +110,9 @@ private:
   // The Delaunay neighbours of v.
   std::span<const std::uint32_t> neighbors(std::uint32_t v) {
     if (cell_of_.empty()) return graph_.neighbors_of(v);
-    // Around v through the facets that contain it (a star has a few dozen cells).
-    const auto tet = dt_.raw_tetrahedra();
-    const auto adj = dt_.raw_adjacency();
-    star_.assign(1, cell_of_[v]);
     neighbors_.clear();
-    for (std::size_t k = 0; k < star_.size(); ++k) {
-      const std::uint32_t* c = &tet[4 * std::size_t{star_[k]}];
-      for (int i = 0; i < 4; ++i) {
-        if (c[i] == v) continue;
-        if (c[i] != kInf && std::find(neighbors_.begin(), neighbors_.end(), c[i]) == neighbors_.end())
-          neighbors_.push_back(c[i]);
-        // The facet opposite c[i] contains v.
-        const std::uint32_t next = adj[4 * std::size_t{star_[k]} + i] >> 2;
-        if (std::find(star_.begin(), star_.end(), next) == star_.end()) star_.push_back(next);
-      }
-    }
+    dt_.tds().for_each_vertex_around(v, cell_of_[v], seen_cells_, star_, seen_vertices_,
+                                     [&](std::uint32_t u, std::uint32_t) { neighbors_.push_back(u); });
     return neighbors_;
   }
 
@@ -167,6 +148,7 @@ private:
   EmptySphere& best_;
   detail::DelaunayGraph graph_;
   std::vector<std::uint32_t> cell_of_, star_, neighbors_;
+  IdSet seen_cells_, seen_vertices_;
   Vec origin_{};
   int exponent_ = 0;
   std::vector<Vec> scaled_;
@@ -204,18 +186,18 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
     for (std::size_t t = 0; t < tri.size(); t += 3) search.restricted_cells(tri[t], tri[t + 1], tri[t + 2]);
     return best;
   }
-  const auto tet = dt.raw_tetrahedra();
-  const auto adj = dt.raw_adjacency();
+  const auto tet = dt.tds().raw_tetrahedra();
+  const auto adj = dt.tds().raw_adjacency();
   const std::size_t slots = tet.size() / 4;
   auto infinite = [&](std::size_t t) {
-    return tet[4 * t] == kInf || tet[4 * t + 1] == kInf || tet[4 * t + 2] == kInf || tet[4 * t + 3] == kInf;
+    return tet[4 * t] == kInfinite || tet[4 * t + 1] == kInfinite || tet[4 * t + 2] == kInfinite || tet[4 * t + 3] == kInfinite;
   };
   // The hull triangles: an infinite cell's facet opposite its infinite vertex.
   for (std::size_t t = 0; t < slots; ++t) {
-    if (tet[4 * t] == Delaunay3::kFree || !infinite(t)) continue;
+    if (tet[4 * t] == kFree || !infinite(t)) continue;
     const std::uint32_t* v = &tet[4 * t];
-    const int i = v[0] == kInf ? 0 : v[1] == kInf ? 1 : v[2] == kInf ? 2 : 3;
-    const auto& f = Delaunay3::kFacetVertex[i];
+    const int i = v[0] == kInfinite ? 0 : v[1] == kInfinite ? 1 : v[2] == kInfinite ? 2 : 3;
+    const auto& f = Tds3::kFacetVertex[i];
     search.restricted_cells(v[f[0]], v[f[1]], v[f[2]]);
   }
   // The circumcentres that would beat the boundary's best, largest first (radii in double,
@@ -227,7 +209,7 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
   };
   std::vector<Candidate> candidates;
   for (std::size_t t = 0; t < slots; ++t) {
-    if (tet[4 * t] == Delaunay3::kFree || infinite(t)) continue;
+    if (tet[4 * t] == kFree || infinite(t)) continue;
     const std::uint32_t* v = &tet[4 * t];
     // The circumcentre, relative to v[0] and scaled like the search's coordinates.
     const Vec sp = search.scaled(v[0]);
@@ -256,7 +238,7 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
       for (int i = 0; i < 4; ++i) {
         if (i == entered) continue;
         const std::uint32_t* c = &tet[4 * at];
-        const auto& f = Delaunay3::kFacetVertex[i];
+        const auto& f = Tds3::kFacetVertex[i];
         // Strictly beyond facet i (listed counter-clockwise from outside).
         if (side(point(c[f[0]]), point(c[f[1]]), point(c[f[2]])) >= 0) continue;
         entered = static_cast<int>(adj[4 * at + i] & 3);

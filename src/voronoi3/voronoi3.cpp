@@ -26,9 +26,6 @@ namespace tessera {
 
 namespace {
 
-constexpr std::uint32_t kInfinite = Delaunay3::kInfinite;
-constexpr std::uint32_t kFree = Delaunay3::kFree;
-constexpr std::uint32_t kApex = Delaunay3::kApex;
 
 // A cut whose plane passes within this fraction of the cell's size of one of its vertices
 // may be an artefact of rounding (the plane of a zero-area face touching the cell):
@@ -87,42 +84,6 @@ struct CellSink {
   std::vector<std::int32_t> face_neighbor;
 };
 
-// A set of ids for one star, in a small open-addressing table (it stays in L1), emptied slot
-// by slot. The sequential code marked cells and vertices in arrays of one stamp per slot and
-// per vertex; every thread would need its own, 4 bytes per cell slot and per vertex.
-class IdSet {
-public:
-  // Whether id was new.
-  bool insert(std::uint32_t id) {
-    if (2 * (used_.size() + 1) > table_.size()) grow();
-    const std::uint32_t mask = static_cast<std::uint32_t>(table_.size() - 1);
-    for (std::uint32_t h = hash(id) & mask;; h = (h + 1) & mask) {
-      if (table_[h] == id) return false;
-      if (table_[h] == kNone) {
-        table_[h] = id;
-        used_.push_back(h);
-        return true;
-      }
-    }
-  }
-  void clear() noexcept {
-    for (const std::uint32_t h : used_) table_[h] = kNone;
-    used_.clear();
-  }
-
-private:
-  static std::uint32_t hash(std::uint32_t id) noexcept { return (id * 0x9E3779B1u) >> 7; }
-  void grow() {
-    std::vector<std::uint32_t> old;
-    old.reserve(used_.size());
-    for (const std::uint32_t h : used_) old.push_back(table_[h]);
-    table_.assign(std::max<std::size_t>(64, 2 * table_.size()), kNone);
-    used_.clear();
-    for (const std::uint32_t id : old) insert(id);
-  }
-  std::vector<std::uint32_t> table_, used_;
-};
-
 }  // namespace
 
 // What every cell reads: the region, the triangulation's arrays, the stars' first cells, the
@@ -130,7 +91,7 @@ private:
 // then made by CellMakers, one per thread.
 struct Voronoi3Builder {
   Voronoi3Builder(const Delaunay3& dt, const ClipRegion3& region, Voronoi3& out)
-      : dt_(dt), region_(region), out_(out), tet_(dt.raw_tetrahedra()), adj_(dt.raw_adjacency()) {
+      : dt_(dt), region_(region), out_(out), tet_(dt.tds().raw_tetrahedra()), adj_(dt.tds().raw_adjacency()) {
     // Local coordinates are in units of 2^e near the region's size: no underflow of the
     // squared distances at 1e-200, no overflow at 1e200.
     double size = 0.0;
@@ -198,20 +159,9 @@ struct Voronoi3Builder {
   // (in input order every star is a round of cache misses; measured: the cell loop ran
   // about twice as long in the order of the cells' slots).
   void index_stars() {
-    const std::size_t n = dt_.input_size();
-    const std::size_t slots = tet_.size() / 4;
-    first_cell_.assign(n, kNone);
+    first_cell_ = dt_.tds().cell_per_vertex(dt_.input_size());
     order_.clear();
     order_.reserve(dt_.vertex_count());
-    for (std::uint32_t t = 0; t < slots; ++t) {
-      const std::uint32_t* c = cell(t);
-      if (c[0] == kFree) continue;
-      for (int i = 0; i < 4; ++i) {
-        const std::uint32_t v = c[i];
-        if (v >= kApex || first_cell_[v] != kNone) continue;
-        first_cell_[v] = t;
-      }
-    }
     for (const std::uint32_t v : hilbert_order_3d(dt_.points()))
       if (first_cell_[v] != kNone) order_.push_back(v);
   }
@@ -328,24 +278,9 @@ private:
   const double* point(std::uint32_t v) const noexcept { return dt_.point(v); }
   const std::uint32_t* cell(std::uint32_t t) const noexcept { return &tet_[4 * std::size_t{t}]; }
 
-  // The star of v: every cell having it, through the facets around it.
-  void collect_star(std::uint32_t v) {
-    star_.clear();
-    seen_.clear();
-    const std::uint32_t start = b_.first_cell_[v];
-    star_.push_back(start);
-    seen_.insert(start);
-    for (std::size_t k = 0; k < star_.size(); ++k) {
-      const std::uint32_t t = star_[k];
-      const std::uint32_t* c = cell(t);
-      for (int i = 0; i < 4; ++i) {
-        if (c[i] == v) continue;
-        // The facet opposite c[i] contains v.
-        const std::uint32_t next = adj_[4 * std::size_t{t} + i] >> 2;
-        if (seen_.insert(next)) star_.push_back(next);
-      }
-    }
-  }
+  // The star of v: every cell having it.
+  void collect_star(std::uint32_t v) { dt_.tds().star(v, b_.first_cell_[v], seen_, star_); }
+
 
   // The finite vertices of the star: v's Delaunay neighbours (in dimension 2, of the plane).
   void collect_neighbours(std::uint32_t v) {

@@ -277,12 +277,12 @@ TEST(Refine, SmallFeaturesFirstKeepTheMeshSmall) {
 // The constrained edges of the domain's boundary, and all of them, as sorted vertex pairs.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> constrained_pairs(const Cdt2& cdt, bool boundary_only) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-  const auto tri = cdt.raw_triangles();
+  const auto tri = cdt.tds().raw_triangles();
   const auto con = cdt.raw_constraints();
-  const auto adj = cdt.raw_adjacency();
+  const auto adj = cdt.tds().raw_adjacency();
   const auto reg = cdt.raw_regions();
   for (std::size_t s = 0; s < con.size(); ++s) {
-    if (con[s] == kNone || tri[s - s % 3] == Cdt2::kFree) continue;
+    if (con[s] == kNone || tri[s - s % 3] == kFree) continue;
     const std::size_t t = s / 3, i = s % 3;
     const std::uint32_t a = tri[3 * t + (i + 1) % 3], b = tri[3 * t + (i + 2) % 3];
     if (a > b) continue;
@@ -512,15 +512,15 @@ TEST(Refine, ConformingDelaunayMakesEveryEdgeGabriel) {
   EXPECT_EQ(r.unsplit_subsegments, 0u);
   // Conforming: the triangulation is Delaunay outright, every subsegment has an empty
   // diametral circle (both sides' apexes outside it).
-  const auto tri = cdt.raw_triangles();
+  const auto tri = cdt.tds().raw_triangles();
   const auto con = cdt.raw_constraints();
-  const auto adj = cdt.raw_adjacency();
+  const auto adj = cdt.tds().raw_adjacency();
   const auto p = cdt.points();
   for (std::size_t s = 0; s < con.size(); ++s) {
-    if (con[s] == kNone || tri[s - s % 3] == Cdt2::kFree) continue;
+    if (con[s] == kNone || tri[s - s % 3] == kFree) continue;
     const std::size_t t = s / 3, i = s % 3;
     const std::uint32_t a = tri[3 * t + (i + 1) % 3], b = tri[3 * t + (i + 2) % 3], apex = tri[3 * t + i];
-    if (apex == Cdt2::kInfinite) continue;
+    if (apex == kInfinite) continue;
     EXPECT_GE(dot_sign2d(&p[2 * a], &p[2 * b], &p[2 * apex]), 0);
     (void)adj;
   }

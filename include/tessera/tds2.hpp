@@ -1,0 +1,161 @@
+// The triangle store every 2D triangulation is made of (Delaunay2, Cdt2): flat arrays of
+// 32-bit ids, a free list, one infinite vertex closing the hull, and the half-edge handle
+// that reads the packed adjacency.
+//
+// Index conventions (one picture, used by every 2D algorithm):
+//
+//              v2                 triangle t has vertices tri[3t], tri[3t+1], tri[3t+2],
+//             /  \                counter-clockwise; edge i of t is the edge opposite
+//     edge 1 /    \ edge 0        vertex i, from v(i+1) to v(i+2) (mod 3): its origin and
+//           /  t   \              destination. Its twin is the same edge seen from the
+//         v0 ------ v1            triangle on the other side, running the other way.
+//            edge 2
+//
+// adj[3t+i] holds the twin of half-edge (t, i) packed as (t' << 2) | j, a shift rather than
+// 3t'+j so that walking needs no division; HalfEdge is that code. Every hull edge (u, v),
+// counter-clockwise on the hull, has the infinite triangle (v, u, kInfinite) beyond it.
+// A free slot has tri[3t] == kFree and is on free_slots.
+//
+// The arrays are public for the engines that write them (insertion, removal, flips); every
+// other user reads through a const Tds2 and the traversal below.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tessera/core.hpp"
+
+namespace tessera {
+
+inline constexpr std::uint32_t next3(std::uint32_t i) noexcept { return i == 2 ? 0 : i + 1; }
+inline constexpr std::uint32_t prev3(std::uint32_t i) noexcept { return i == 0 ? 2 : i - 1; }
+
+// Edge `index` of triangle `triangle`, directed from v(index+1) to v(index+2).
+class HalfEdge {
+public:
+  constexpr HalfEdge() noexcept = default;  // none
+  constexpr HalfEdge(std::uint32_t triangle, std::uint32_t index) noexcept : code_(triangle << 2 | index) {}
+  // The handle of a packed adjacency entry (kNone gives none).
+  static constexpr HalfEdge from_code(std::uint32_t code) noexcept {
+    HalfEdge h;
+    h.code_ = code;
+    return h;
+  }
+  constexpr std::uint32_t code() const noexcept { return code_; }
+  constexpr std::uint32_t cell() const noexcept { return code_ >> 2; }
+  constexpr std::uint32_t index() const noexcept { return code_ & 3; }
+  // Where its twin is stored: adj[slot()].
+  constexpr std::size_t slot() const noexcept { return 3 * std::size_t{cell()} + index(); }
+  // The next and previous half-edges of the same triangle, counter-clockwise: next() starts
+  // where this one ends.
+  constexpr HalfEdge next() const noexcept { return {cell(), next3(index())}; }
+  constexpr HalfEdge prev() const noexcept { return {cell(), prev3(index())}; }
+  constexpr bool valid() const noexcept { return code_ != kNone; }
+  friend constexpr bool operator==(HalfEdge, HalfEdge) noexcept = default;
+
+private:
+  std::uint32_t code_ = kNone;
+};
+
+struct Tds2 {
+  std::vector<std::uint32_t> tri;         // 3 vertex ids per slot
+  std::vector<std::uint32_t> adj;         // 3 HalfEdge codes per slot (the twins)
+  std::vector<std::uint32_t> free_slots;  // recycled slots
+
+  // Slots, live and free, infinite and finite.
+  std::size_t slot_count() const noexcept { return tri.size() / 3; }
+  std::span<const std::uint32_t> raw_triangles() const noexcept { return tri; }
+  std::span<const std::uint32_t> raw_adjacency() const noexcept { return adj; }
+
+  std::uint32_t vertex(std::uint32_t t, std::uint32_t i) const noexcept { return tri[3 * std::size_t{t} + i]; }
+  const std::uint32_t* vertices(std::uint32_t t) const noexcept { return &tri[3 * std::size_t{t}]; }
+  // The triangle across edge i of t.
+  std::uint32_t neighbor(std::uint32_t t, std::uint32_t i) const noexcept { return adj[3 * std::size_t{t} + i] >> 2; }
+  HalfEdge twin(HalfEdge h) const noexcept { return HalfEdge::from_code(adj[h.slot()]); }
+  std::uint32_t origin(HalfEdge h) const noexcept { return vertex(h.cell(), next3(h.index())); }
+  std::uint32_t destination(HalfEdge h) const noexcept { return vertex(h.cell(), prev3(h.index())); }
+
+  bool is_free(std::uint32_t t) const noexcept { return tri[3 * std::size_t{t}] == kFree; }
+  // The index of the infinite vertex in t, or -1.
+  int infinite_index(std::uint32_t t) const noexcept {
+    const std::uint32_t* c = vertices(t);
+    return c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : -1;
+  }
+  bool is_infinite(std::uint32_t t) const noexcept {
+    const std::uint32_t* c = vertices(t);
+    return c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite;
+  }
+  bool is_finite(std::uint32_t t) const noexcept { return !is_free(t) && !is_infinite(t); }
+  // The index of vertex v in t, or -1.
+  int index_of(std::uint32_t t, std::uint32_t v) const noexcept {
+    const std::uint32_t* c = vertices(t);
+    return c[0] == v ? 0 : c[1] == v ? 1 : c[2] == v ? 2 : -1;
+  }
+
+  // ---- Traversal (dimension 2: every vertex has a closed ring of triangles, the infinite
+  // ones included).
+
+  // The half-edge of t leaving vertex v (a vertex of t).
+  HalfEdge edge_from(std::uint32_t t, std::uint32_t v) const noexcept {
+    return {t, prev3(static_cast<std::uint32_t>(index_of(t, v)))};
+  }
+  // The next half-edge leaving the origin of h, counter-clockwise around it.
+  HalfEdge rotate_ccw(HalfEdge h) const noexcept { return twin(h.prev()); }
+  // f(h) for every half-edge h leaving v, counter-clockwise from the one in triangle t
+  // (which has v): the edges around v, to the infinite vertex too; h.cell() runs through
+  // the star of v.
+  template <class F>
+  void for_each_edge_from(std::uint32_t v, std::uint32_t t, F&& f) const {
+    const HalfEdge first = edge_from(t, v);
+    HalfEdge h = first;
+    do {
+      f(h);
+      h = rotate_ccw(h);
+    } while (h != first);
+  }
+  // f(t) for every finite triangle slot, in slot order.
+  template <class F>
+  void for_each_finite_triangle(F&& f) const {
+    for (std::uint32_t t = 0; t < slot_count(); ++t)
+      if (is_finite(t)) f(t);
+  }
+  std::size_t finite_triangle_count() const noexcept;
+  // The finite triangles' vertex ids, three each, in slot order.
+  std::vector<std::uint32_t> finite_triangles() const;
+  // Per finite triangle (finite_triangles() order), the finite triangle across edge i, as
+  // its rank in that order, or kNone across a hull edge.
+  std::vector<std::uint32_t> finite_neighbors() const;
+  // f(h) for every hull edge, as the half-edge of the finite triangle inside it (its origin
+  // to its destination is counter-clockwise on the hull), in slot order.
+  template <class F>
+  void for_each_hull_edge(F&& f) const {
+    for (std::uint32_t t = 0; t < slot_count(); ++t) {
+      if (is_free(t)) continue;
+      if (const int i = infinite_index(t); i >= 0) f(twin({t, static_cast<std::uint32_t>(i)}));
+    }
+  }
+
+  // ---- Writing (the engines).
+
+  // Makes h and g twins.
+  void link(HalfEdge h, HalfEdge g) noexcept {
+    adj[h.slot()] = g.code();
+    adj[g.slot()] = h.code();
+  }
+  // A slot for the triangle (a, b, c): a free one, else a new one at the end (the arrays
+  // grow by one slot; callers with side arrays compare slot_count()).
+  std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+  void free_triangle(std::uint32_t t) {
+    tri[3 * std::size_t{t}] = kFree;
+    free_slots.push_back(t);
+  }
+  void clear() noexcept {
+    tri.clear();
+    adj.clear();
+    free_slots.clear();
+  }
+};
+
+}  // namespace tessera

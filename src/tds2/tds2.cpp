@@ -1,0 +1,46 @@
+// Tds2: the parts that are not inline (see tds2.hpp).
+#include "tessera/tds2.hpp"
+
+namespace tessera {
+
+std::size_t Tds2::finite_triangle_count() const noexcept {
+  std::size_t n = 0;
+  for (std::uint32_t t = 0; t < slot_count(); ++t) n += is_finite(t);
+  return n;
+}
+
+std::vector<std::uint32_t> Tds2::finite_triangles() const {
+  std::vector<std::uint32_t> out;
+  for_each_finite_triangle([&](std::uint32_t t) { out.insert(out.end(), vertices(t), vertices(t) + 3); });
+  return out;
+}
+
+std::vector<std::uint32_t> Tds2::finite_neighbors() const {
+  std::vector<std::uint32_t> index(slot_count(), kNone);  // slot -> rank among finite ones
+  std::uint32_t count = 0;
+  for_each_finite_triangle([&](std::uint32_t t) { index[t] = count++; });
+  std::vector<std::uint32_t> out;
+  out.reserve(3 * std::size_t{count});
+  for_each_finite_triangle([&](std::uint32_t t) {
+    for (std::uint32_t i = 0; i < 3; ++i) out.push_back(index[neighbor(t, i)]);
+  });
+  return out;
+}
+
+std::uint32_t Tds2::new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  std::uint32_t t;
+  if (!free_slots.empty()) {
+    t = free_slots.back();
+    free_slots.pop_back();
+  } else {
+    t = static_cast<std::uint32_t>(slot_count());
+    tri.resize(tri.size() + 3);
+    adj.resize(adj.size() + 3, kNone);
+  }
+  tri[3 * std::size_t{t}] = a;
+  tri[3 * std::size_t{t} + 1] = b;
+  tri[3 * std::size_t{t} + 2] = c;
+  return t;
+}
+
+}  // namespace tessera
