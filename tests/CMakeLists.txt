@@ -31,6 +31,8 @@ target_link_libraries(long_predicates PRIVATE tessera_test_support)
 add_test(NAME long_predicates COMMAND long_predicates 1000000)
 set_tests_properties(long_predicates PROPERTIES LABELS long TIMEOUT 3000)
 
+tessera_test(test_tds2 tds2/test_tds2.cpp)
+tessera_test(test_tds3 tds3/test_tds3.cpp)
 tessera_test(test_delaunay2 delaunay2/test_delaunay2.cpp)
 tessera_test(test_delaunay2_algorithms delaunay2/test_algorithms.cpp)
 tessera_test(test_voronoi2 voronoi/test_voronoi2.cpp)

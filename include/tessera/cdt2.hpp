@@ -139,7 +139,9 @@ public:
   const Tds2& tds() const noexcept { return tds_; }
   // Dimension 2: a triangle slot having vertex v, kNone if v is no vertex (a merged
   // duplicate); where the traversal around v starts (Tds2::for_each_edge_from).
-  std::uint32_t cell_of(std::uint32_t v) const noexcept { return v < vertex_tri_.size() ? vertex_tri_[v] : kNone; }
+  std::uint32_t cell_of(std::uint32_t v) const noexcept {
+    return dimension_ == 2 && v < vertex_tri_.size() && vertex_of_input_[v] == v ? vertex_tri_[v] : kNone;
+  }
   // Constraint id of the hull edges that refinement turns into boundaries.
   static constexpr std::uint32_t kHullSegment = 0xFFFFFFFEu;
   // Per half-edge slot 3t+i: the input segment the edge belongs to, kHullSegment, or kNone.

@@ -129,7 +129,7 @@ public:
   // Dimension 2: a triangle slot having vertex v (v a vertex), kNone otherwise; where the
   // traversal around v starts (Tds2::for_each_edge_from).
   std::uint32_t cell_of(std::uint32_t v) const noexcept {
-    return v < vertex_cell_.size() ? vertex_cell_[v] : kNone;
+    return dimension_ == 2 && !removed(v) && vertex_of_input_[v] == v ? vertex_cell_[v] : kNone;
   }
   // The raw slot where a walk from slot `start` (kNone: near the last change) ends: a
   // triangle containing (x, y), closed, or an infinite one whose hull edge (x, y) is strictly
