@@ -174,34 +174,19 @@ using Buffer = std::vector<Index, NoInit<Index>>;
 // Delaunay2::triangles() and neighbors() in two passes over the raw storage instead of
 // three, into huge pages: the same arrays, in the same order (finite slots in order).
 std::pair<Buffer, Buffer> finite_triangles(const Delaunay2& dt) {
-  const auto raw = dt.tds().raw_triangles();
-  const auto adj = dt.tds().raw_adjacency();
-  const std::size_t slots = raw.size() / 3;
-  Buffer finite;
-  finite.reserve(slots);
-  advise_huge_pages(finite);
-  finite.resize(slots);
-  Index count = 0;
-  for (std::size_t t = 0; t < slots; ++t) {
-    const bool is_finite = raw[3 * t] < kFree && raw[3 * t + 1] < kFree &&
-                           raw[3 * t + 2] < kFree;
-    finite[t] = is_finite ? count++ : kNone;
-  }
+  Buffer rank;
+  rank.reserve(dt.tds().slot_count());
+  advise_huge_pages(rank);
+  rank.resize(dt.tds().slot_count());
+  const std::size_t count = dt.tds().rank_finite(rank);
   Buffer tri, nbr;
-  tri.reserve(3 * std::size_t{count});
-  nbr.reserve(3 * std::size_t{count});
+  tri.reserve(3 * count);
+  nbr.reserve(3 * count);
   advise_huge_pages(tri);
   advise_huge_pages(nbr);
-  tri.resize(3 * std::size_t{count});
-  nbr.resize(3 * std::size_t{count});
-  for (std::size_t t = 0; t < slots; ++t) {
-    const Index f = finite[t];
-    if (f == kNone) continue;
-    for (std::size_t i = 0; i < 3; ++i) {
-      tri[3 * std::size_t{f} + i] = raw[3 * t + i];
-      nbr[3 * std::size_t{f} + i] = finite[adj[3 * t + i] >> 2];
-    }
-  }
+  tri.resize(3 * count);
+  nbr.resize(3 * count);
+  dt.tds().write_finite(rank, tri, nbr);
   return {std::move(tri), std::move(nbr)};
 }
 
@@ -658,19 +643,6 @@ private:
 
 // ---- 3D
 
-bool finite_cell3(const Index* c) {
-  return c[0] < kFree && c[1] < kFree && c[2] < kFree &&
-         c[3] < kFree;
-}
-
-// The orientation of a, b, c projected onto the coordinate plane normal to `axis`, its other
-// two axes in cyclic order (Delaunay3::triangles()' convention for coplanar input).
-int orient_projected(const double* a, const double* b, const double* c, int axis) {
-  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-  const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
-  return orient2d(pa, pb, pc);
-}
-
 // A Delaunay3's finite cells as simplices with their neighbours (across the facet opposite
 // each vertex, kNone on the hull), in two passes over the raw storage, into huge pages:
 // dimension 3, the tetrahedra as Delaunay3::tetrahedra() lists them (positively oriented);
@@ -683,59 +655,33 @@ struct Simplices3 {
 Simplices3 finite_simplices(const Delaunay3& dt) {
   Simplices3 out;
   if (dt.dimension() < 2) return out;
+  const Tds3& tds = dt.tds();
   const std::size_t w = dt.dimension() == 3 ? 4 : 3;
   out.width = w;
-  const auto raw = dt.tds().raw_tetrahedra();
-  const auto adj = dt.tds().raw_adjacency();
-  const std::size_t slots = raw.size() / 4;
-  Buffer finite;
-  finite.reserve(slots);
-  advise_huge_pages(finite);
-  finite.resize(slots);
-  Index count = 0;
-  for (std::size_t t = 0; t < slots; ++t) finite[t] = finite_cell3(&raw[4 * t]) ? count++ : kNone;
+  Buffer rank;
+  rank.reserve(tds.slot_count());
+  advise_huge_pages(rank);
+  rank.resize(tds.slot_count());
+  const std::size_t count = tds.rank_finite(rank);
   out.cells.reserve(w * count);
   out.nbr.reserve(w * count);
   advise_huge_pages(out.cells);
   advise_huge_pages(out.nbr);
   out.cells.resize(w * count);
   out.nbr.resize(w * count);
-  // Dimension 2: which cell vertex is triangle vertex j, per position of the apex. Every
-  // cone cell has the apex on the same side of the plane, so one orientation test decides
-  // for all whether the facet opposite the apex must be reversed.
-  bool reverse = false;
-  if (w == 3)
-    for (std::size_t t = 0; t < slots; ++t)
-      if (finite[t] != kNone) {
-        const Index* c = &raw[4 * t];
-        std::size_t a = 0;
-        while (c[a] != kApex) ++a;
-        const std::uint8_t* f = Tds3::kFacetVertex[a];
-        reverse = orient_projected(dt.point(c[f[0]]), dt.point(c[f[1]]), dt.point(c[f[2]]), dt.plane_axis()) < 0;
-        break;
-      }
-  for (std::size_t t = 0; t < slots; ++t) {
-    const Index f = finite[t];
-    if (f == kNone) continue;
-    const Index* c = &raw[4 * t];
-    if (w == 4) {
-      for (std::size_t i = 0; i < 4; ++i) {
-        out.cells[4 * std::size_t{f} + i] = c[i];
-        out.nbr[4 * std::size_t{f} + i] = finite[adj[4 * t + i] >> 2];
-      }
-      continue;
-    }
-    std::size_t a = 0;
-    while (c[a] != kApex) ++a;
-    const std::uint8_t* facet = Tds3::kFacetVertex[a];
-    const std::size_t k[3] = {facet[0], std::size_t{reverse ? facet[2] : facet[1]},
-                              std::size_t{reverse ? facet[1] : facet[2]}};
-    for (std::size_t j = 0; j < 3; ++j) {
-      out.cells[3 * std::size_t{f} + j] = c[k[j]];
-      // The cell across facet k[j] shares the apex and the planar edge opposite c[k[j]].
-      out.nbr[3 * std::size_t{f} + j] = finite[adj[4 * t + k[j]] >> 2];
-    }
+  if (w == 4) {
+    tds.write_finite(rank, out.cells, out.nbr);
+    return out;
   }
+  tds.for_each_finite_cell([&](std::uint32_t t) {
+    const std::size_t f = rank[t];
+    const auto corners = dt.planar_corners(t);
+    for (std::size_t j = 0; j < 3; ++j) {
+      out.cells[3 * f + j] = tds.vertex(t, corners[j]);
+      // The cone across facet corners[j] shares the apex and the planar edge opposite.
+      out.nbr[3 * f + j] = rank[tds.neighbor(t, corners[j])];
+    }
+  });
   return out;
 }
 
@@ -825,7 +771,7 @@ public:
         });
         for (std::size_t v = 0; v < n; ++v)
           if (next[v] != kNone &&
-              (!extreme_only || orient_projected(dt_.point(prev[v]), dt_.point(static_cast<Index>(v)),
+              (!extreme_only || orient2d_projected(dt_.point(prev[v]), dt_.point(static_cast<Index>(v)),
                                                  dt_.point(next[v]), dt_.plane_axis()) != 0))
             out.push_back(static_cast<Index>(v));
         return out;

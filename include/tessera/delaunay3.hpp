@@ -19,6 +19,7 @@
 // along it (dimension 1; chain()), all equal one vertex (dimension 0).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <span>
@@ -79,6 +80,15 @@ public:
   // order: (y, z) for axis 0, (z, x) for axis 1, (x, y) for axis 2.
   std::vector<std::uint32_t> triangles() const;
   int plane_axis() const noexcept { return plane_axis_; }
+  // Dimension 2, finite cell t of tds() (a cone on a planar triangle): the positions in t of
+  // that triangle's vertices, in the order triangles() lists them. The triangle across its
+  // edge opposite the k-th is the cone across facet corners[k].
+  std::array<std::uint32_t, 3> planar_corners(std::uint32_t t) const noexcept {
+    std::uint32_t a = 0;
+    while (tds_.vertex(t, a) != kApex) ++a;
+    const std::uint8_t* f = Tds3::kFacetVertex[a];
+    return apex_below_ ? std::array<std::uint32_t, 3>{f[0], f[1], f[2]} : std::array<std::uint32_t, 3>{f[0], f[2], f[1]};
+  }
   // Dimension <= 1: the vertices in order along their line (dimension 0: the one vertex).
   std::span<const std::uint32_t> chain() const noexcept { return chain_; }
   // Finite tetrahedra (dimension 3) or triangles (dimension 2).

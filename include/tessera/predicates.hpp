@@ -120,6 +120,15 @@ inline int orient3d(const double* a, const double* b, const double* c, const dou
   return detail::orient3d_exact(a, b, c, d);
 }
 
+// orient2d of a, b, c projected onto the coordinate plane normal to `axis` (0, 1, 2), its
+// other two axes in cyclic order: (y, z), (z, x), (x, y). Then orient3d with a point below
+// (along `axis`) has the same sign. Exact.
+inline int orient2d_projected(const double* a, const double* b, const double* c, int axis) noexcept {
+  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+  const double pa[2] = {a[u], a[w]}, pb[2] = {b[u], b[w]}, pc[2] = {c[u], c[w]};
+  return orient2d(pa, pb, pc);
+}
+
 inline int incircle(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double adx = a[0] - d[0], ady = a[1] - d[1];
   const double bdx = b[0] - d[0], bdy = b[1] - d[1];

@@ -127,6 +127,13 @@ struct Tds2 {
   // Per finite triangle (finite_triangles() order), the finite triangle across edge i, as
   // its rank in that order, or kNone across a hull edge.
   std::vector<std::uint32_t> finite_neighbors() const;
+  // The same two lists into buffers of the caller's (Python's arrays), in two passes:
+  // rank[t] (slot_count() entries) becomes the rank of finite slot t, kNone for the others,
+  // and the count is returned; then `triangles` and `neighbors` (3 * count entries each)
+  // are written.
+  std::uint32_t rank_finite(std::span<std::uint32_t> rank) const;
+  void write_finite(std::span<const std::uint32_t> rank, std::span<std::uint32_t> triangles,
+                    std::span<std::uint32_t> neighbors) const;
   // f(h) for every hull edge, as the half-edge of the finite triangle inside it (its origin
   // to its destination is counter-clockwise on the hull), in slot order.
   template <class F>

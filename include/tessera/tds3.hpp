@@ -203,6 +203,13 @@ struct Tds3 {
   // Per finite cell (finite_cells() order), the finite cell across facet i, as its rank in
   // that order, or kNone across a hull triangle.
   std::vector<std::uint32_t> finite_neighbors() const;
+  // The same two lists into buffers of the caller's (Python's arrays), in two passes:
+  // rank[t] (slot_count() entries) becomes the rank of finite slot t, kNone for the others,
+  // and the count is returned; then `cells` and `neighbors` (4 * count entries each) are
+  // written (either may be empty).
+  std::uint32_t rank_finite(std::span<std::uint32_t> rank) const;
+  void write_finite(std::span<const std::uint32_t> rank, std::span<std::uint32_t> cells,
+                    std::span<std::uint32_t> neighbors) const;
   // The hull triangles (dimension 3), three vertex ids each, counter-clockwise seen from
   // outside.
   std::vector<std::uint32_t> hull_triangles() const;

@@ -34,7 +34,6 @@ namespace tessera {
 namespace {
 
 using detail::collinear;
-using detail::orient_projected;
 using detail::same_point;
 
 }  // namespace
@@ -108,7 +107,7 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
     // projected orientation would do).
     double best = -1.0;
     for (int axis = 0; axis < 3; ++axis) {
-      if (orient_projected(a, at(ib), at(ic), axis) == 0) continue;
+      if (orient2d_projected(a, at(ib), at(ic), axis) == 0) continue;
       const int u = (axis + 1) % 3, w = (axis + 2) % 3;
       const double area = std::abs((at(ib)[u] - a[u]) * (at(ic)[w] - a[w]) -
                                    (at(ib)[w] - a[w]) * (at(ic)[u] - a[u]));
@@ -163,16 +162,9 @@ std::vector<std::uint32_t> Delaunay3::triangles() const {
   out.reserve(3 * finite_cells_);
   // Facet i opposite the apex is counter-clockwise seen from the apex's other side: from
   // above the plane (projected: counter-clockwise) when the apex is below it on the axis.
-  for (std::size_t t = 0; t < tds_.tet.size() / 4; ++t) {
-    const std::uint32_t* c = &tds_.tet[4 * t];
-    if (!Tds3::is_finite(c)) continue;
-    int i = 0;
-    while (c[i] != kApex) ++i;
-    const std::uint8_t* f = Tds3::kFacetVertex[i];
-    const std::uint32_t a = c[f[0]], b = c[f[1]], d = c[f[2]];
-    if (apex_below_) out.insert(out.end(), {a, b, d});
-    else out.insert(out.end(), {a, d, b});
-  }
+  tds_.for_each_finite_cell([&](std::uint32_t t) {
+    for (const std::uint32_t k : planar_corners(t)) out.push_back(tds_.vertex(t, k));
+  });
   return out;
 }
 

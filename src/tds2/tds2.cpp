@@ -16,15 +16,28 @@ std::vector<std::uint32_t> Tds2::finite_triangles() const {
 }
 
 std::vector<std::uint32_t> Tds2::finite_neighbors() const {
-  std::vector<std::uint32_t> index(slot_count(), kNone);  // slot -> rank among finite ones
-  std::uint32_t count = 0;
-  for_each_finite_triangle([&](std::uint32_t t) { index[t] = count++; });
-  std::vector<std::uint32_t> out;
-  out.reserve(3 * std::size_t{count});
-  for_each_finite_triangle([&](std::uint32_t t) {
-    for (std::uint32_t i = 0; i < 3; ++i) out.push_back(index[neighbor(t, i)]);
-  });
+  std::vector<std::uint32_t> rank(slot_count());
+  std::vector<std::uint32_t> out(3 * std::size_t{rank_finite(rank)});
+  write_finite(rank, {}, out);
   return out;
+}
+
+std::uint32_t Tds2::rank_finite(std::span<std::uint32_t> rank) const {
+  std::uint32_t count = 0;
+  for (std::uint32_t t = 0; t < slot_count(); ++t) rank[t] = is_finite(t) ? count++ : kNone;
+  return count;
+}
+
+void Tds2::write_finite(std::span<const std::uint32_t> rank, std::span<std::uint32_t> triangles,
+                        std::span<std::uint32_t> neighbors) const {
+  for (std::uint32_t t = 0; t < slot_count(); ++t) {
+    const std::size_t f = rank[t];
+    if (f == kNone) continue;
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      if (!triangles.empty()) triangles[3 * f + i] = vertex(t, i);
+      if (!neighbors.empty()) neighbors[3 * f + i] = rank[neighbor(t, i)];
+    }
+  }
 }
 
 std::uint32_t Tds2::new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
