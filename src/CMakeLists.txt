@@ -6,6 +6,7 @@ add_library(tessera
   kernel/range.cpp
   kernel/spatial_sort.cpp
   tds2/tds2.cpp
+  tds2/vertex_stars.cpp
   tds3/tds3.cpp
   delaunay2/assemble.cpp
   delaunay2/delaunay2.cpp
@@ -39,7 +40,6 @@ add_library(tessera
   voronoi/circumcentre.cpp
   voronoi/clip_cells.cpp
   voronoi/largest_empty_circle.cpp
-  voronoi/vertex_stars.cpp
   voronoi/voronoi2.cpp
   voronoi3/largest_empty_sphere.cpp
   voronoi3/voronoi3.cpp

@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -163,6 +164,41 @@ struct Tds2 {
     adj.clear();
     free_slots.clear();
   }
+};
+
+// The finite triangles around every vertex at once, as a CSR built by a counting sort over
+// the triangle array: for loops over all vertices (Voronoi cells) at 10^6 points.
+//
+// Why not walk each vertex's star through the adjacency (Tds2::for_each_edge_from): a walk
+// is a chain of dependent loads, and the triangles around a vertex lie far apart in memory
+// (the randomised insertion rounds create them at different times), so every step waits for
+// a cache and TLB miss. The counting sort reads the triangles in order and scatters
+// independent stores; afterwards the corners of one vertex are adjacent, and the loads that
+// order them are independent of each other, so the processor overlaps their misses.
+class VertexStars {
+public:
+  // Vertex ids below vertex_count; the Tds2 must outlive this and stay unchanged.
+  VertexStars(const Tds2& tds, std::size_t vertex_count);
+
+  // A finite triangle around a vertex: its slot, the vertex's corner in it, and the slot of
+  // the next triangle counter-clockwise around the vertex (possibly an infinite one).
+  struct Corner {
+    std::uint32_t slot, corner, next;
+  };
+
+  // The finite triangles around v, counter-clockwise. For a hull vertex the first has the
+  // hull edge leaving v and the last the hull edge entering it; returns whether v is on the
+  // hull. `star` is overwritten (a reused buffer).
+  bool around(std::uint32_t v, std::vector<Corner>& star, std::vector<Corner>& scratch) const;
+
+  // Hints the cache to fetch what around(v) and a reader of the triangles' vertices and of
+  // `centres` (two per slot) will load: called a few vertices ahead.
+  void prefetch(std::uint32_t v, const double* centres) const noexcept;
+
+private:
+  const Tds2& tds_;
+  std::vector<std::uint32_t> first_;                 // vertex_count + 1 offsets into corners_
+  std::unique_ptr<std::uint32_t[]> corners_;        // HalfEdge(slot, corner) codes, by vertex
 };
 
 }  // namespace tessera

@@ -20,9 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // edge, the line through its ends), at q. NaN outside the hull.
 Interpolated linear_at(const Delaunay2& dt, std::span<const double> values, std::uint32_t slot, const double* q) {
   if (slot == kNone) return {kNaN, {kNaN, kNaN}};
-  const auto tri = dt.tds().raw_triangles();
-  const std::uint32_t* c = &tri[3 * std::size_t{slot}];
-  if (c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite) return {kNaN, {kNaN, kNaN}};
+  if (dt.tds().is_infinite(slot)) return {kNaN, {kNaN, kNaN}};
+  const std::uint32_t* c = dt.tds().vertices(slot);
   const auto xy = dt.points();
   auto point = [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; };
   auto value = [&](std::uint32_t v) { return values[v]; };  // a vertex: its own input

@@ -37,12 +37,11 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   const double q[2] = {x, y};
   slot_ = dt_.locate_slot(x, y, slot_);
   if (slot_ == kNone) return Where::outside;  // dimension < 2: no area anywhere
-  const auto tri = dt_.tds().raw_triangles();
-  const auto adj = dt_.tds().raw_adjacency();
+  const Tds2& tds = dt_.tds();
   const auto xy = dt_.points();
   auto point = [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; };
-  const std::uint32_t* c = &tri[3 * std::size_t{slot_}];
-  if (c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite) return Where::outside;
+  const std::uint32_t* c = tds.vertices(slot_);
+  if (tds.is_infinite(slot_)) return Where::outside;
 
   // On a vertex, or on a hull edge (the limit of the weights there is linear along it).
   for (std::uint32_t i = 0; i < 3; ++i)
@@ -53,9 +52,7 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   for (std::uint32_t i = 0; i < 3; ++i) {
     const std::uint32_t a = c[next3(i)], b = c[prev3(i)];
     if (orient2d(point(a), point(b), q) != 0) continue;
-    const std::uint32_t n = adj[3 * std::size_t{slot_} + i] >> 2;
-    const std::uint32_t* nc = &tri[3 * std::size_t{n}];
-    if (nc[0] != kInfinite && nc[1] != kInfinite && nc[2] != kInfinite) continue;  // an interior edge
+    if (!tds.is_infinite(tds.neighbor(slot_, i))) continue;  // an interior edge
     const int axis = std::abs(point(b)[0] - point(a)[0]) >= std::abs(point(b)[1] - point(a)[1]) ? 0 : 1;
     const double t = (q[axis] - point(a)[axis]) / (point(b)[axis] - point(a)[axis]);
     neighbors_.push_back({a, 1.0 - t});
@@ -67,8 +64,8 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   // Bowyer-Watson insertion does, builder.hpp). q is strictly inside the hull, so no
   // infinite triangle is in conflict.
   auto in_conflict = [&](std::uint32_t t) {
-    const std::uint32_t* d = &tri[3 * std::size_t{t}];
-    if (d[0] == kInfinite || d[1] == kInfinite || d[2] == kInfinite) return false;
+    if (tds.is_infinite(t)) return false;
+    const std::uint32_t* d = tds.vertices(t);
     return incircle(point(d[0]), point(d[1]), point(d[2]), q) > 0;
   };
   auto in_cavity = [&](std::uint32_t t) { return std::find(cavity_.begin(), cavity_.end(), t) != cavity_.end(); };
@@ -84,15 +81,14 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
     const std::uint32_t t = f.triangle, i = f.next_edge;
     f.next_edge = next3(i);
     --f.remaining;
-    const std::uint32_t h = adj[3 * std::size_t{t} + i];
-    const std::uint32_t n = h >> 2;
+    const HalfEdge h = tds.twin({t, i});
+    const std::uint32_t n = h.cell();
     if (in_cavity(n)) continue;
     if (in_conflict(n)) {
       cavity_.push_back(n);
-      stack_.push_back({n, next3(h & 3), 2});
+      stack_.push_back({n, next3(h.index()), 2});
     } else {
-      const std::uint32_t* d = &tri[3 * std::size_t{t}];
-      boundary_.push_back({d[next3(i)], d[prev3(i)], t});
+      boundary_.push_back({tds.origin({t, i}), tds.destination({t, i}), t});
     }
   }
 
@@ -110,7 +106,7 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
   // Old circumcentres (of the cavity triangles) and new ones (of (from, to, q)).
   centres_.resize(2 * cavity_.size());
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
-    const std::uint32_t* d = &tri[3 * std::size_t{cavity_[k]}];
+    const std::uint32_t* d = tds.vertices(cavity_[k]);
     double a[2], b[2], e[2];
     rel(d[0], a);
     rel(d[1], b);
@@ -156,9 +152,7 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
     for (std::size_t guard = 0; guard <= cavity_.size(); ++guard) {
       add(old_centre(t));
       if (t == boundary_[k].inside) break;
-      const std::uint32_t* d = &tri[3 * std::size_t{t}];
-      const std::uint32_t i = d[0] == v ? 0 : d[1] == v ? 1 : 2;
-      t = adj[3 * std::size_t{t} + next3(i)] >> 2;
+      t = tds.rotate_ccw(tds.edge_from(t, v)).cell();
     }
     const double first[2] = {g0[0], g0[1]};
     add(first);

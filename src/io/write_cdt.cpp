@@ -36,7 +36,7 @@ std::vector<Edge> domain_edges(const Cdt2& cdt) {
   for (std::size_t t = 0; t < region.size(); ++t) {
     if (region[t] < 0) continue;
     for (std::size_t i = 0; i < 3; ++i) {
-      const std::size_t u = adj[3 * t + i] >> 2;
+      const std::size_t u = cdt.tds().neighbor(static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i));
       const bool inside = region[u] >= 0;
       if (inside && u < t) continue;
       const std::uint32_t a = tri[3 * t + (i + 1) % 3], b = tri[3 * t + (i + 2) % 3];

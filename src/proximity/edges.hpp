@@ -22,19 +22,17 @@ void for_each_delaunay_edge(const Delaunay2& dt, F&& f) {
     return;
   }
   if (dt.dimension() < 2) return;
-  const auto tri = dt.tds().raw_triangles();
-  const auto adj = dt.tds().raw_adjacency();
-  for (std::size_t t = 0; t < tri.size() / 3; ++t) {
-    const std::uint32_t* c = &tri[3 * t];
-    if (c[0] == kFree || c[0] == kInfinite || c[1] == kInfinite || c[2] == kInfinite) continue;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const std::uint32_t h = adj[3 * t + i], n = h >> 2;
-      const std::uint32_t across = tri[3 * std::size_t{n} + (h & 3)];
+  const Tds2& tds = dt.tds();
+  tds.for_each_finite_triangle([&](std::uint32_t t) {
+    const std::uint32_t* c = tds.vertices(t);
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      const HalfEdge twin = tds.twin({t, i});
+      const std::uint32_t across = tds.vertex(twin.cell(), twin.index());
       // Each edge once: from the finite triangle of lower index, or from the finite side.
-      if (across != kInfinite && n < t) continue;
-      f(c[(i + 1) % 3], c[(i + 2) % 3], c[i], across == kInfinite ? kNone : across);
+      if (across != kInfinite && twin.cell() < t) continue;
+      f(c[next3(i)], c[prev3(i)], c[i], across == kInfinite ? kNone : across);
     }
-  }
+  });
 }
 
 // Sorts keys (and values alongside, if given) by their lowest `bits` bits, 16 at a time.

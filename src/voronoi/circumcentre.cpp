@@ -94,9 +94,9 @@ void circumcentre(const double* a, const double* b, const double* c, double* cen
 
 std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
   const auto points = dt.points();
-  const auto tri = dt.tds().raw_triangles();
-  const auto adj = dt.tds().raw_adjacency();
-  const std::size_t slots = tri.size() / 3;
+  const Tds2& tds = dt.tds();
+  const auto tri = tds.raw_triangles();
+  const std::size_t slots = tds.slot_count();
   auto centres = std::make_unique_for_overwrite<double[]>(2 * slots);
   advise_huge_pages(centres.get(), 2 * slots * sizeof(double));
   auto point = [&](std::uint32_t v) { return points.data() + 2 * std::size_t{v}; };
@@ -112,26 +112,26 @@ std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
     if (t + kLookAhead < slots && tri[3 * (std::size_t{t} + kLookAhead)] != kFree) {
       for (std::size_t i = 0; i < 3; ++i) {
         prefetch(point(prefetchable(tri[3 * (std::size_t{t} + kLookAhead) + i])));
-        prefetch(&tri[3 * std::size_t{adj[3 * (std::size_t{t} + kLookAhead) + i] >> 2}]);
+        prefetch(tds.vertices(tds.neighbor(t + kLookAhead, static_cast<std::uint32_t>(i))));
       }
     }
     if (t + kLookAhead / 2 < slots && tri[3 * (std::size_t{t} + kLookAhead / 2)] != kFree) {
       for (std::size_t i = 0; i < 3; ++i) {
-        const std::uint32_t h = adj[3 * (std::size_t{t} + kLookAhead / 2) + i];
-        prefetch(point(prefetchable(tri[3 * std::size_t{h >> 2} + (h & 3)])));
+        const HalfEdge h = tds.twin({t + kLookAhead / 2, static_cast<std::uint32_t>(i)});
+        prefetch(point(prefetchable(tds.vertex(h.cell(), h.index()))));
       }
     }
-    if (!is_finite_slot(tri, t)) continue;
+    if (!tds.is_finite(t)) continue;
     const double* a = point(tri[3 * std::size_t{t}]);
     const double* b = point(tri[3 * std::size_t{t} + 1]);
     const double* c = point(tri[3 * std::size_t{t} + 2]);
     circumcentre(a, b, c, &centres[2 * std::size_t{t}]);
     for (std::uint32_t i = 0; i < 3; ++i) {
-      const std::uint32_t h = adj[3 * std::size_t{t} + i];
-      const std::uint32_t u = h >> 2;
-      if (u < t || !is_finite_slot(tri, u)) continue;
-      // Edge (h & 3) of u is the same edge: u's vertex opposite it is the fourth point.
-      if (incircle(a, b, c, point(tri[3 * std::size_t{u} + (h & 3)])) != 0) continue;
+      const HalfEdge h = tds.twin({t, i});
+      const std::uint32_t u = h.cell();
+      if (u < t || !tds.is_finite(u)) continue;
+      // The twin is the same edge: u's vertex opposite it is the fourth point.
+      if (incircle(a, b, c, point(tds.vertex(u, h.index()))) != 0) continue;
       if (parent.empty()) {
         parent.resize(slots);
         for (std::uint32_t k = 0; k < slots; ++k) parent[k] = k;
@@ -142,7 +142,7 @@ std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
   }
   if (!parent.empty()) {
     for (std::uint32_t t = 0; t < slots; ++t) {
-      if (!is_finite_slot(tri, t)) continue;
+      if (!tds.is_finite(t)) continue;
       const std::uint32_t r = find_root(parent, t);
       if (r == t) continue;
       centres[2 * std::size_t{t}] = centres[2 * std::size_t{r}];

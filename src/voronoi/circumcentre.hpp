@@ -16,12 +16,6 @@ namespace tessera::detail {
 // Circumcentre of the counter-clockwise, non-collinear triangle a, b, c.
 void circumcentre(const double* a, const double* b, const double* c, double* centre) noexcept;
 
-// Whether raw triangle slot t of dt (dt.tds().raw_triangles()) is a live finite triangle.
-inline bool is_finite_slot(std::span<const std::uint32_t> tri, std::size_t t) noexcept {
-  return tri[3 * t] < kFree && tri[3 * t + 1] < kFree &&
-         tri[3 * t + 2] < kFree;
-}
-
 // Two coordinates per raw triangle slot of dt (dimension 2): the circumcentres of the finite
 // triangles (other slots are left uninitialised). Triangles with one circumcircle (joined
 // across edges whose four points are exactly cocircular) all take the value of the first.

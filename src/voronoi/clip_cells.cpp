@@ -11,7 +11,7 @@
 #include "circumcentre.hpp"
 #include "kernel/huge_pages.hpp"
 #include "polygon_clip.hpp"
-#include "vertex_stars.hpp"
+#include "tessera/tds2.hpp"
 #include "tessera/error.hpp"
 #include "tessera/voronoi2.hpp"
 
@@ -278,10 +278,10 @@ class CellBuilder {
 public:
   CellBuilder(const Delaunay2& dt, const double* centres, const Region& region)
       : points_(dt.points()), tri_(dt.tds().raw_triangles()), centres_(centres), region_(region),
-        stars_(dt) {}
+        stars_(dt.tds(), dt.input_size()) {}
 
   // Called a few vertices ahead of build(v): their loads go to random places.
-  void prefetch(std::uint32_t v) const noexcept { stars_.prefetch(v, tri_.data(), centres_); }
+  void prefetch(std::uint32_t v) const noexcept { stars_.prefetch(v, centres_); }
 
   // The cell of vertex v; returns whether every vertex of the polygon is in the region
   // (then clipping would leave it unchanged).
@@ -325,8 +325,8 @@ private:
   std::span<const std::uint32_t> tri_;
   const double* centres_;
   const Region& region_;
-  detail::VertexStars stars_;
-  std::vector<detail::VertexStars::Corner> star_, scratch_;
+  VertexStars stars_;
+  std::vector<VertexStars::Corner> star_, scratch_;
 };
 
 void clip_dimension2(const Delaunay2& dt, const Region& region, CellWriter& writer) {

@@ -41,26 +41,25 @@ EmptyCircle largest_empty_circle(const Delaunay2& dt) {
     }
     return best;
   }
-  const auto tri = dt.tds().raw_triangles();
-  const auto adj = dt.tds().raw_adjacency();
-  const std::size_t slots = tri.size() / 3;
-  auto infinite = [&](std::size_t t) { return tri[3 * t] == kInfinite || tri[3 * t + 1] == kInfinite || tri[3 * t + 2] == kInfinite; };
+  const Tds2& tds = dt.tds();
+  const auto tri = tds.raw_triangles();
+  const std::uint32_t slots = static_cast<std::uint32_t>(tds.slot_count());
 
   // Voronoi vertices inside the hull.
-  for (std::size_t t = 0; t < slots; ++t) {
-    if (tri[3 * t] == kFree || infinite(t)) continue;
-    const double* a = point(tri[3 * t]);
-    const double* b = point(tri[3 * t + 1]);
-    const double* c = point(tri[3 * t + 2]);
-    std::size_t s = t;
+  for (std::uint32_t t = 0; t < slots; ++t) {
+    if (!tds.is_finite(t)) continue;
+    const double* a = point(tri[3 * std::size_t{t}]);
+    const double* b = point(tri[3 * std::size_t{t} + 1]);
+    const double* c = point(tri[3 * std::size_t{t} + 2]);
+    std::uint32_t s = t;
     bool inside = true;
     for (bool moved = true; moved && inside;) {
       moved = false;
       for (std::uint32_t i = 0; i < 3; ++i) {
-        const std::uint32_t* d = &tri[3 * s];
+        const std::uint32_t* d = tds.vertices(s);
         if (orient2d_circumcentre(point(d[next3(i)]), point(d[prev3(i)]), a, b, c) >= 0) continue;
-        s = adj[3 * s + i] >> 2;  // the circumcentre is strictly beyond this edge
-        inside = !infinite(s);
+        s = tds.neighbor(s, i);  // the circumcentre is strictly beyond this edge
+        inside = !tds.is_infinite(s);
         moved = true;
         break;
       }
@@ -68,32 +67,21 @@ EmptyCircle largest_empty_circle(const Delaunay2& dt) {
     if (!inside) continue;
     double centre[2];
     detail::circumcentre(a, b, c, centre);
-    offer(centre[0], centre[1], std::hypot(centre[0] - a[0], centre[1] - a[1]), tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]);
+    offer(centre[0], centre[1], std::hypot(centre[0] - a[0], centre[1] - a[1]), tri[3 * std::size_t{t}], tri[3 * std::size_t{t} + 1], tri[3 * std::size_t{t} + 2]);
   }
 
-  // A triangle slot per vertex, for turning around it.
-  std::vector<std::uint32_t> slot_of(dt.input_size(), kNone);
-  for (std::uint32_t t = 0; t < slots; ++t)
-    if (tri[3 * std::size_t{t}] != kFree)
-      for (int i = 0; i < 3; ++i)
-        if (tri[3 * std::size_t{t} + i] < kFree) slot_of[tri[3 * std::size_t{t} + i]] = t;
   auto for_each_neighbour = [&](std::uint32_t v, auto&& f) {
-    const std::uint32_t start = slot_of[v];
-    std::uint32_t t = start;
-    do {
-      const std::uint32_t* d = &tri[3 * std::size_t{t}];
-      const std::uint32_t i = d[0] == v ? 0 : d[1] == v ? 1 : 2;
-      if (d[next3(i)] != kInfinite) f(d[next3(i)]);
-      t = adj[3 * std::size_t{t} + next3(i)] >> 2;
-    } while (t != start);
+    tds.for_each_edge_from(v, dt.cell_of(v), [&](HalfEdge h) {
+      if (const std::uint32_t u = tds.destination(h); u != kInfinite) f(u);
+    });
   };
 
   // Crossings of Voronoi edges with the hull edges: the infinite triangle (u, v, inf) holds
   // the hull edge v -> u.
-  for (std::size_t t = 0; t < slots; ++t) {
-    if (tri[3 * t] == kFree || !infinite(t)) continue;
-    const std::uint32_t* d = &tri[3 * t];
-    const std::uint32_t j = d[0] == kInfinite ? 0 : d[1] == kInfinite ? 1 : 2;
+  for (std::uint32_t t = 0; t < slots; ++t) {
+    if (tds.is_free(t) || !tds.is_infinite(t)) continue;
+    const std::uint32_t* d = tds.vertices(t);
+    const std::uint32_t j = static_cast<std::uint32_t>(tds.infinite_index(t));
     const std::uint32_t p = d[prev3(j)], q = d[next3(j)];
     const double* pp = point(p);
     const double* pq = point(q);

@@ -21,34 +21,32 @@ Voronoi2::Voronoi2(const Delaunay2& dt) {
   }
   if (dt.dimension() < 2) return;
 
-  const auto tri = dt.tds().raw_triangles();
-  const auto adj = dt.tds().raw_adjacency();
-  const std::size_t slots = tri.size() / 3;
+  const Tds2& tds = dt.tds();
+  const std::size_t slots = tds.slot_count();
   const std::unique_ptr<double[]> centres = detail::slot_circumcentres(dt);
   // Raw slots -> indices of dt.triangles(), which lists the finite slots in order.
   std::vector<std::uint32_t> finite_index;
   finite_index.reserve(slots);
   detail::advise_huge_pages(finite_index);
-  finite_index.resize(slots, kNone);
-  std::uint32_t count = 0;
-  for (std::size_t t = 0; t < slots; ++t)
-    if (detail::is_finite_slot(tri, t)) finite_index[t] = count++;
+  finite_index.resize(slots);
+  const std::uint32_t count = tds.rank_finite(finite_index);
   vertices_.reserve(2 * std::size_t{count});
   detail::advise_huge_pages(vertices_);
   vertices_.resize(2 * std::size_t{count});
   // Euler: e = 3n - 3 - k edges for f = 2n - 2 - k triangles, about 3f/2.
   edges_.reserve(3 * std::size_t{count} / 2 + 8);
   detail::advise_huge_pages(edges_);
-  for (std::size_t t = 0; t < slots; ++t) {
+  for (std::uint32_t t = 0; t < slots; ++t) {
     const std::uint32_t ft = finite_index[t];
     if (ft == kNone) continue;
-    vertices_[2 * std::size_t{ft}] = centres[2 * t];
-    vertices_[2 * std::size_t{ft} + 1] = centres[2 * t + 1];
+    vertices_[2 * std::size_t{ft}] = centres[2 * std::size_t{t}];
+    vertices_[2 * std::size_t{ft} + 1] = centres[2 * std::size_t{t} + 1];
     for (std::uint32_t i = 0; i < 3; ++i) {
-      const std::uint32_t u = finite_index[adj[3 * t + i] >> 2];
+      const std::uint32_t u = finite_index[tds.neighbor(t, i)];
       if (u != kNone && u < ft) continue;
-      // Edge i of t runs from its vertex i+1 to i+2 with t on its left.
-      VoronoiEdge2 e{{tri[3 * t + (i + 1) % 3], tri[3 * t + (i + 2) % 3]}, {ft, u}, {0.0, 0.0}};
+      // Half-edge (t, i) runs from its origin to its destination with t on its left.
+      const HalfEdge h(t, i);
+      VoronoiEdge2 e{{tds.origin(h), tds.destination(h)}, {ft, u}, {0.0, 0.0}};
       // A hull edge: the bisector leaves the circumcentre of t away from t's third vertex.
       if (u == kNone) detail::right_normal(point(e.site[0]), point(e.site[1]), e.direction);
       edges_.push_back(e);

@@ -1,39 +1,34 @@
 // VertexStars: counting sort of the triangle corners by vertex, then per vertex an ordering
 // by following the counter-clockwise successor among its own few corners.
-#include "vertex_stars.hpp"
-
-#include "tessera/error.hpp"
-
-#include "circumcentre.hpp"
 #include "kernel/huge_pages.hpp"
+#include "tessera/error.hpp"
+#include "tessera/tds2.hpp"
 
-namespace tessera::detail {
+namespace tessera {
 
-VertexStars::VertexStars(const Delaunay2& dt) : adj_(dt.tds().raw_adjacency()) {
-  const auto tri = dt.tds().raw_triangles();
-  const std::size_t slots = tri.size() / 3;
-  const std::size_t n = dt.input_size();
+VertexStars::VertexStars(const Tds2& tds, std::size_t vertex_count) : tds_(tds) {
+  const std::size_t n = vertex_count;
   first_.assign(n + 1, 0);
-  for (std::size_t t = 0; t < slots; ++t)
-    if (is_finite_slot(tri, t))
-      for (std::size_t i = 0; i < 3; ++i) ++first_[tri[3 * t + i] + 1];
+  tds.for_each_finite_triangle([&](std::uint32_t t) {
+    for (std::uint32_t i = 0; i < 3; ++i) ++first_[tds.vertex(t, i) + 1];
+  });
   for (std::size_t v = 0; v < n; ++v) first_[v + 1] += first_[v];
   corners_ = std::make_unique_for_overwrite<std::uint32_t[]>(first_[n]);
-  advise_huge_pages(corners_.get(), first_[n] * sizeof(std::uint32_t));
+  detail::advise_huge_pages(corners_.get(), first_[n] * sizeof(std::uint32_t));
   // first_[v] serves as v's cursor, then is shifted back into place.
-  for (std::uint32_t t = 0; t < slots; ++t)
-    if (is_finite_slot(tri, t))
-      for (std::uint32_t i = 0; i < 3; ++i) corners_[first_[tri[3 * std::size_t{t} + i]]++] = t << 2 | i;
+  tds.for_each_finite_triangle([&](std::uint32_t t) {
+    for (std::uint32_t i = 0; i < 3; ++i) corners_[first_[tds.vertex(t, i)]++] = HalfEdge(t, i).code();
+  });
   for (std::size_t v = n; v > 0; --v) first_[v] = first_[v - 1];
   first_[0] = 0;
 }
 
-void VertexStars::prefetch(std::uint32_t v, const std::uint32_t* tri, const double* centres) const noexcept {
+void VertexStars::prefetch(std::uint32_t v, const double* centres) const noexcept {
   for (std::uint32_t k = first_[v]; k < first_[v + 1]; ++k) {
-    const std::size_t t = corners_[k] >> 2;
-    detail::prefetch(&adj_[3 * t]);
-    detail::prefetch(tri + 3 * t);
-    detail::prefetch(centres + 2 * t);
+    const std::size_t t = HalfEdge::from_code(corners_[k]).cell();
+    __builtin_prefetch(&tds_.adj[3 * t]);
+    __builtin_prefetch(&tds_.tri[3 * t]);
+    __builtin_prefetch(centres + 2 * t);
   }
 }
 
@@ -41,9 +36,9 @@ bool VertexStars::around(std::uint32_t v, std::vector<Corner>& star,
                          std::vector<Corner>& scratch) const {
   scratch.clear();
   for (std::uint32_t k = first_[v]; k < first_[v + 1]; ++k) {
-    const std::uint32_t t = corners_[k] >> 2, c = corners_[k] & 3;
+    const HalfEdge h = HalfEdge::from_code(corners_[k]);
     // Counter-clockwise around v: across the edge from corner c+2 back to v.
-    scratch.push_back({t, c, adj_[3 * std::size_t{t} + (c + 1) % 3] >> 2});
+    scratch.push_back({h.cell(), h.index(), tds_.neighbor(h.cell(), next3(h.index()))});
   }
   const std::size_t d = scratch.size();
   star.clear();
@@ -71,4 +66,4 @@ bool VertexStars::around(std::uint32_t v, std::vector<Corner>& star,
   return on_hull;
 }
 
-}  // namespace tessera::detail
+}  // namespace tessera
