@@ -1,11 +1,13 @@
 // Exact fallbacks of the 2D and 3D predicates, their symbolic perturbations, and the 2D/3D
-// power tests. All go through the determinant engine of determinant.hpp.
+// power tests. All go through the determinant engine of determinant.hpp; the lifted ones try
+// the adaptive stages of adaptive.hpp first.
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 
+#include "adaptive.hpp"
 #include "determinant.hpp"
 #include "tessera/predicates.hpp"
 
@@ -166,30 +168,30 @@ int incircle_exact(const double* a, const double* b, const double* c, const doub
   const std::array<double, 6> q = {a[0] - d[0], a[1] - d[1], b[0] - d[0],
                                    b[1] - d[1], c[0] - d[0], c[1] - d[1]};
   const double* minuend[] = {a, b, c};
-  if (exact_differences<6>(minuend, d, 2)) {
+  const bool exact = exact_differences<6>(minuend, d, 2);
+  std::array<double, 6> z;
+  if (exact && scaled_small_integers(q, 12, z)) {
     // Differences below 2^12: lifts and 2x2 minors below 2^25 each, three products below
     // 2^50 each: exact.
-    std::array<double, 6> z;
-    if (scaled_small_integers(q, 12, z)) {
-      const double alift = z[0] * z[0] + z[1] * z[1], blift = z[2] * z[2] + z[3] * z[3];
-      const double clift = z[4] * z[4] + z[5] * z[5];
-      return sign_of(alift * (z[2] * z[5] - z[4] * z[3]) + blift * (z[4] * z[1] - z[0] * z[5]) +
-                     clift * (z[0] * z[3] - z[2] * z[1]));
-    }
-    if (moderate(q)) {
-      // alift (bdx cdy - cdx bdy) + blift (cdx ady - adx cdy) + clift (adx bdy - bdx ady)
-      double bc[4], ca[4], ab[4], ta[32], tb[32], tc[32], tab[64], det[96];
-      const int nbc = cross(q[2], q[5], q[4], q[3], bc);
-      const int nca = cross(q[4], q[1], q[0], q[5], ca);
-      const int nab = cross(q[0], q[3], q[2], q[1], ab);
-      const int na = times_lift(bc, nbc, &q[0], 2, ta);
-      const int nb = times_lift(ca, nca, &q[2], 2, tb);
-      const int nc = times_lift(ab, nab, &q[4], 2, tc);
-      const int nab2 = expansion_sum(ta, na, tb, nb, tab);
-      return last_sign(det, expansion_sum(tab, nab2, tc, nc, det));
-    }
+    const double alift = z[0] * z[0] + z[1] * z[1], blift = z[2] * z[2] + z[3] * z[3];
+    const double clift = z[4] * z[4] + z[5] * z[5];
+    return sign_of(alift * (z[2] * z[5] - z[4] * z[3]) + blift * (z[4] * z[1] - z[0] * z[5]) +
+                   clift * (z[0] * z[3] - z[2] * z[1]));
   }
   const double* p[] = {a, b, c, d};
+  if (const AdaptiveResult r = adaptive_lifted_sign<2, false>(p, nullptr); r.sign != 2) return r.sign;
+  if (exact && moderate(q)) {
+    // alift (bdx cdy - cdx bdy) + blift (cdx ady - adx cdy) + clift (adx bdy - bdx ady)
+    double bc[4], ca[4], ab[4], ta[32], tb[32], tc[32], tab[64], det[96];
+    const int nbc = cross(q[2], q[5], q[4], q[3], bc);
+    const int nca = cross(q[4], q[1], q[0], q[5], ca);
+    const int nab = cross(q[0], q[3], q[2], q[1], ab);
+    const int na = times_lift(bc, nbc, &q[0], 2, ta);
+    const int nb = times_lift(ca, nca, &q[2], 2, tb);
+    const int nc = times_lift(ab, nab, &q[4], 2, tc);
+    const int nab2 = expansion_sum(ta, na, tb, nb, tab);
+    return last_sign(det, expansion_sum(tab, nab2, tc, nc, det));
+  }
   return exact_sign<2, true, false>(p, nullptr);
 }
 
@@ -219,6 +221,8 @@ int insphere_exact(const double* a, const double* b, const double* c, const doub
     const double dlift = pd[0] * pd[0] + pd[1] * pd[1] + pd[2] * pd[2];
     return sign_of((dlift * abc - clift * dab) + (blift * cda - alift * bcd));
   }
+  const double* p[] = {a, b, c, d, e};
+  if (const AdaptiveResult r = adaptive_lifted_sign<3, false>(p, nullptr); r.sign != 2) return r.sign;
   if (exact && moderate(q)) {
     const double *pa = &q[0], *pb = &q[3], *pc = &q[6], *pd = &q[9];
     // 2x2 minors of the x, y columns, then the 3x3 minors with z (as in insphere's filter).
@@ -256,7 +260,6 @@ int insphere_exact(const double* a, const double* b, const double* c, const doub
     const int m2 = expansion_sum(t[2], l2, t[3], l3, s2);
     return last_sign(det, expansion_sum(s1, m1, s2, m2, det));
   }
-  const double* p[] = {a, b, c, d, e};
   return exact_sign<3, true, false>(p, nullptr);
 }
 
@@ -294,14 +297,18 @@ int power_test2d(const double* a, double wa, const double* b, double wb, const d
                  double wc, const double* d, double wd) noexcept {
   const double* p[] = {a, b, c, d};
   const double w[] = {wa, wb, wc, wd};
-  return detail::predicate_sign<2, true, true>(p, w);
+  if (const int s = detail::filtered_sign<2, true, true>(p, w); s != 2) return s;
+  if (const detail::AdaptiveResult r = detail::adaptive_lifted_sign<2, true>(p, w); r.sign != 2) return r.sign;
+  return detail::exact_sign<2, true, true>(p, w);
 }
 
 int power_test3d(const double* a, double wa, const double* b, double wb, const double* c,
                  double wc, const double* d, double wd, const double* e, double we) noexcept {
   const double* p[] = {a, b, c, d, e};
   const double w[] = {wa, wb, wc, wd, we};
-  return detail::predicate_sign<3, true, true>(p, w);
+  if (const int s = detail::filtered_sign<3, true, true>(p, w); s != 2) return s;
+  if (const detail::AdaptiveResult r = detail::adaptive_lifted_sign<3, true>(p, w); r.sign != 2) return r.sign;
+  return detail::exact_sign<3, true, true>(p, w);
 }
 
 int power_test2d_sos(const double* a, double wa, const double* b, double wb, const double* c,
