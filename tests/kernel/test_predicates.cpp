@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "kernel/adaptive.hpp"
 #include "predicate_cases.hpp"
 
 namespace tessera::test {
@@ -615,6 +616,269 @@ TEST(Predicates, SphereCentreSideIsExact) {
   }
   EXPECT_GT(checked, 5000);
   EXPECT_GT(zeros, 100);
+}
+
+// ---------------------------------------------------------------------------------------
+// The adaptive stages (src/kernel/adaptive.hpp), called directly and through the predicates,
+// on families aimed at each stage. Whenever a stage decides, its sign is GMP's; the
+// predicate always is; and each family reaches the stage it is meant for.
+
+// Integer points on the circle x^2 + y^2 = 5525^2 (180 of them) or the sphere
+// x^2 + y^2 + z^2 = 325^2: differences up to 2^14 (2^10), past the predicates' integer
+// stages (12 and 9 bits), so the adaptive stage is what sees them.
+const std::vector<std::array<long, 3>>& big_lattice(int d) {
+  static std::vector<std::array<long, 3>> cache[4];
+  auto& out = cache[d];
+  if (out.empty()) {
+    const long r = d == 2 ? 5525 : 325;
+    auto isqrt = [](long m) -> long {
+      if (m < 0) return -1;
+      const long s = std::lround(std::sqrt(static_cast<double>(m)));
+      for (long c = std::max(0l, s - 1); c <= s + 1; ++c)
+        if (c * c == m) return c;
+      return -1;
+    };
+    for (long x = -r; x <= r; ++x)
+      for (long y = d == 2 ? 0 : -r; y <= (d == 2 ? 0 : r); ++y) {
+        const long rest = r * r - x * x - (d == 2 ? 0 : y * y);
+        const long z = isqrt(rest);
+        if (z < 0) continue;
+        for (const long sz : {z, -z}) {
+          out.push_back(d == 2 ? std::array<long, 3>{x, sz, 0} : std::array<long, 3>{x, y, sz});
+          if (z == 0) break;
+        }
+      }
+  }
+  return out;
+}
+
+enum class Target { b_zero, b_exact, b_inexact, c, d };
+const char* target_name(Target t) {
+  switch (t) {
+    case Target::b_zero: return "b_zero";
+    case Target::b_exact: return "b_exact";
+    case Target::b_inexact: return "b_inexact";
+    case Target::c: return "c";
+    case Target::d: return "d";
+  }
+  return "?";
+}
+
+struct StageCounts {
+  int cases = 0, zeros = 0, by_stage[5] = {};
+};
+
+// One case of D + 2 points (weights when weighted, else all zero): the adaptive stage and the
+// predicate against GMP. Returns false (with a failure recorded) on a disagreement.
+template <int D>
+bool check_adaptive_case(double (*q)[3], const double* w, bool weighted, StageCounts& counts, const std::string& what) {
+  const double* p[D + 2];
+  for (int i = 0; i < D + 2; ++i) p[i] = q[i];
+  const int expected = weighted ? oracle_lifted(std::span<const double* const>(p, D + 2), D, std::span(w, D + 2))
+                                : oracle_lifted(std::span<const double* const>(p, D + 2), D);
+  const detail::AdaptiveResult r = weighted ? detail::adaptive_lifted_sign<D, true>(p, w)
+                                            : detail::adaptive_lifted_sign<D, false>(p, nullptr);
+  int full;
+  if constexpr (D == 2)
+    full = weighted ? power_test2d(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3]) : incircle(p[0], p[1], p[2], p[3]);
+  else
+    full = weighted ? power_test3d(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3], p[4], w[4])
+                    : insphere(p[0], p[1], p[2], p[3], p[4]);
+  ++counts.cases;
+  counts.zeros += expected == 0;
+  int stage = 4;
+  switch (r.stage) {
+    case detail::AdaptiveStage::b_zero: stage = 0; break;
+    case detail::AdaptiveStage::b_exact: stage = 1; break;
+    case detail::AdaptiveStage::b_inexact: stage = 2; break;
+    case detail::AdaptiveStage::c: stage = 3; break;
+    case detail::AdaptiveStage::undecided: stage = 4; break;
+  }
+  ++counts.by_stage[stage];
+  EXPECT_EQ(r.sign == 2, r.stage == detail::AdaptiveStage::undecided) << what;
+  if (r.sign != 2) {
+    EXPECT_EQ(r.sign, expected) << what << " stage " << stage;
+  }
+  EXPECT_EQ(full, expected) << what;
+  return (r.sign == 2 || r.sign == expected) && full == expected;
+}
+
+// Families, for incircle / insphere (weighted = false) and the power tests (true):
+//   0 cospherical: lattice points (or, weighted, any integer points with the weights that make
+//     them orthogonal to one circle: w = |p|^2 - (alpha . p + beta)), scaled by 2^-12 about a
+//     dyadic centre: exact differences, an exact zero: B certifies it (b_zero).
+//   1 the same with one coordinate or weight moved by 1 to 3 ulps: a tiny nonzero determinant;
+//     B decides where the differences stay exact (b_exact), C most of the others.
+//   2 the same moved about the origin by a non-dyadic vector and scaled by 1/sqrt(2) (rounded,
+//     so that differences across binades have tails),
+//     then one coordinate moved by 2^j ulps, j = 0..16: B with rounded differences decides
+//     the larger moves (b_inexact), C the small ones (c).
+//   3 relative to the last point at the origin, whose coordinates (or weight) are then set to
+//     +-2^-k, k = 60..140: tails far below the differences, a determinant at or below
+//     u^2 P: C decides some, the rest goes on to the exact evaluation (d).
+// Each case is also checked scaled by 2^+-300 (differences past the adaptive range: d), by
+// 1e+-30 (rounded: tails everywhere) and by 0.75.
+template <int D>
+StageCounts run_adaptive_family(int family, bool weighted, int count, Random& rng) {
+  StageCounts counts;
+  const auto& lattice = big_lattice(D);
+  for (int t = 0; t < count; ++t) {
+    double q[D + 2][3] = {}, w[D + 2] = {};
+    const double centre[3] = {rng.integer(-64, 64) * 0x1p-6, rng.integer(-64, 64) * 0x1p-6, rng.integer(-64, 64) * 0x1p-6};
+    const int alpha[3] = {rng.integer(-3, 3), rng.integer(-3, 3), rng.integer(-3, 3)};
+    const int beta = rng.integer(-9, 9);
+    long v[D + 2][3];
+    for (int i = 0; i < D + 2; ++i) {
+      bool fresh = false;
+      while (!fresh) {
+        if (weighted) {
+          for (int k = 0; k < D; ++k) v[i][k] = rng.integer(-4000, 4000);
+        } else {
+          const auto& l = lattice[rng.next() % lattice.size()];
+          for (int k = 0; k < D; ++k) v[i][k] = l[k];
+        }
+        fresh = true;
+        for (int j = 0; j < i; ++j) fresh &= !std::equal(v[i], v[i] + D, v[j]);
+      }
+    }
+    if (family == 3)  // the last point at the origin
+      for (int i = 0; i < D + 2; ++i)
+        for (int k = 0; k < D; ++k)
+          if (i != D + 1) v[i][k] -= v[D + 1][k];
+    if (family == 3)
+      for (int k = 0; k < D; ++k) v[D + 1][k] = 0;
+    for (int i = 0; i < D + 2; ++i) {
+      long lift = 0, affine = beta;
+      for (int k = 0; k < D; ++k) {
+        q[i][k] = family == 3 ? std::ldexp(static_cast<double>(v[i][k]), -12)
+                              : centre[k] + std::ldexp(static_cast<double>(v[i][k]), -12);
+        lift += v[i][k] * v[i][k];
+        affine += alpha[k] * v[i][k] * 4096;
+      }
+      // |p|^2 - w = alpha . p + beta about the centre, in units of 2^-24 (exact).
+      if (weighted) w[i] = std::ldexp(static_cast<double>(lift - affine), -24);
+    }
+    if (family == 1) {
+      const int i = rng.integer(0, D + 1), k = rng.integer(0, weighted ? D : D - 1);
+      const int ulps = rng.integer(1, 3) * (rng.integer(0, 1) ? 1 : -1);
+      double& x = k == D ? w[i] : q[i][k];
+      if (x != 0) x = move_ulps(x, ulps);
+    } else if (family == 2) {
+      // About the origin, so that the points span several binades and their differences
+      // round.
+      const double shift[3] = {rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
+      for (int i = 0; i < D + 2; ++i)
+        for (int k = 0; k < D; ++k) q[i][k] = (q[i][k] + shift[k] - centre[k]) * 0.7071067811865476;
+      // Weights orthogonal to one circle again, rounded: |p|^2 - alpha . p - beta.
+      if (weighted)
+        for (int i = 0; i < D + 2; ++i) {
+          double lift = 0.0;
+          for (int k = 0; k < D; ++k) lift += q[i][k] * (q[i][k] - alpha[k]);
+          w[i] = lift - beta * 0x1p-24;
+        }
+      const int i = rng.integer(0, D + 1), k = rng.integer(0, D - 1);
+      const double ulp = std::nextafter(std::abs(q[i][k]), INFINITY) - std::abs(q[i][k]);
+      q[i][k] += (rng.integer(0, 1) ? 1 : -1) * std::ldexp(ulp, rng.integer(0, 16));
+    } else if (family == 3) {
+      const int k = rng.integer(0, weighted ? D : D - 1);
+      const double tiny = (rng.integer(0, 1) ? 1 : -1) * std::ldexp(1.0, -rng.integer(60, 140));
+      if (k == D) w[D + 1] += tiny;
+      else q[D + 1][k] = tiny;
+    }
+    const std::string what = "family " + std::to_string(family) + " case " + std::to_string(t);
+    if (!check_adaptive_case<D>(q, w, weighted, counts, what)) break;
+    // Rescaled copies (not counted: they test agreement, not stage coverage).
+    StageCounts ignored;
+    for (const double scale : {0x1p300, 0x1p-300, 1e30, 1e-30, 0.75}) {
+      double sq[D + 2][3] = {}, sw[D + 2] = {};
+      for (int i = 0; i < D + 2; ++i) {
+        for (int k = 0; k < D; ++k) sq[i][k] = q[i][k] * scale;
+        sw[i] = w[i] * scale * scale;
+      }
+      std::vector<double> flat, weights(sw, sw + D + 2);
+      for (const auto& point : sq) flat.insert(flat.end(), point, point + D);
+      if (find_range_issue(flat, D, weighted ? std::span<const double>(weights) : std::span<const double>()))
+        continue;
+      if (!check_adaptive_case<D>(sq, sw, weighted, ignored, what + " scaled")) return counts;
+    }
+  }
+  return counts;
+}
+
+class AdaptiveStages : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(AdaptiveStages, AgreeWithGmpAndReachTheirStage) {
+  const auto [dimension, weighted] = GetParam();
+  Random rng(static_cast<std::uint64_t>(31 + 2 * dimension + weighted));
+  for (int family = 0; family < 4; ++family) {
+    const int count = 1500;
+    const StageCounts c = dimension == 2 ? run_adaptive_family<2>(family, weighted, count, rng)
+                                         : run_adaptive_family<3>(family, weighted, count, rng);
+    ASSERT_EQ(c.cases, count) << "family " << family;
+    const int* s = c.by_stage;
+    std::ostringstream stages;
+    for (int i = 0; i < 5; ++i) stages << target_name(static_cast<Target>(i)) << "=" << s[i] << " ";
+    const std::string summary = stages.str() + "zeros=" + std::to_string(c.zeros);
+    RecordProperty("family" + std::to_string(family), summary);
+    SCOPED_TRACE("family " + std::to_string(family) + ": " + summary);
+    switch (family) {
+      case 0:  // every case an exact zero, certified by B
+        EXPECT_EQ(c.zeros, count);
+        EXPECT_EQ(s[0], count);
+        break;
+      case 1:  // nonzero; B decides those whose differences stayed exact, C nearly all others
+        EXPECT_LT(c.zeros, count / 20);
+        EXPECT_GT(s[1], count / 2);
+        EXPECT_GT(s[1] + s[3], count * 95 / 100);
+        break;
+      case 2:  // tails: B decides the larger moves, C the smaller
+        EXPECT_GT(s[2], count / 10);
+        EXPECT_GT(s[3], count / 10);
+        break;
+      case 3:  // tiny tails: C for some, the exact evaluation for others
+        EXPECT_GT(s[3], count / 20);
+        EXPECT_GT(s[4], count / 5);
+        break;
+    }
+  }
+}
+
+std::string adaptive_case_name(const ::testing::TestParamInfo<std::tuple<int, bool>>& info) {
+  static const char* const kNames[2][2] = {{"incircle", "power_test2d"}, {"insphere", "power_test3d"}};
+  return kNames[std::get<0>(info.param) - 2][std::get<1>(info.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernel, AdaptiveStages, ::testing::Combine(::testing::Values(2, 3), ::testing::Bool()),
+                         adaptive_case_name);
+
+// The zero certificate needs the granularity of the differences: exactly cocircular lattice
+// points whose differences have low bits far below the largest (coordinates near 2^20 on the
+// grid 2^-30): B must not call a nonzero determinant zero, and certifies the zeros.
+TEST(Predicates, AdaptiveZeroCertificateAtFineGranularity) {
+  Random rng(37);
+  const auto& lattice = big_lattice(2);
+  int zeros = 0, certified = 0;
+  for (int t = 0; t < 4000; ++t) {
+    double q[4][3] = {};
+    const double centre[2] = {0x1p20 + rng.integer(0, 1 << 20) * 0x1p-30, rng.integer(0, 1 << 20) * 0x1p-30};
+    for (int i = 0; i < 4; ++i) {
+      const auto& l = lattice[(static_cast<std::size_t>(t) * 7 + 13 * i) % lattice.size()];
+      for (int k = 0; k < 2; ++k) q[i][k] = centre[k] + std::ldexp(static_cast<double>(l[k]), -30 + (t % 4 == 0));
+    }
+    // One coordinate moved by its lowest bit (2^-30) or not: zero or the smallest nonzero.
+    if (t % 2) q[t % 4][t % 3 == 0] += 0x1p-30;
+    const double* p[] = {q[0], q[1], q[2], q[3]};
+    const int expected = oracle_lifted(std::span<const double* const>(p, 4), 2);
+    const detail::AdaptiveResult r = detail::adaptive_lifted_sign<2, false>(p, nullptr);
+    if (r.sign != 2) {
+      ASSERT_EQ(r.sign, expected) << t;
+    }
+    ASSERT_EQ(incircle(q[0], q[1], q[2], q[3]), expected) << t;
+    zeros += expected == 0;
+    certified += r.stage == detail::AdaptiveStage::b_zero;
+  }
+  EXPECT_GT(zeros, 1000);
+  EXPECT_EQ(certified, zeros);
 }
 
 }  // namespace
