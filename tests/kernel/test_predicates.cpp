@@ -881,5 +881,41 @@ TEST(Predicates, AdaptiveZeroCertificateAtFineGranularity) {
   EXPECT_EQ(certified, zeros);
 }
 
+// The zero certificate at its boundary: power_test2d cases whose determinant is k 2^E for
+// k = 0, +-1, +-2, +-3 (2^E the granularity) while the permanent is about 2^(100 + E), so
+// that B's own error bound is near 2^E and a nonzero determinant reaches the certificate.
+// Rows relative to the origin: r0 = (2^s, 2^s + 1), r1 = (2^s - 1, 2^s) (their minor is 1),
+// weights making the lifts of r0, r1 zero and that of r2 equal to k.
+TEST(Predicates, AdaptiveZeroCertificateAtItsBoundary) {
+  Random rng(38);
+  int reached = 0, checked = 0;
+  for (int t = 0; t < 20000; ++t) {
+    const int s = rng.integer(22, 26);
+    const double big = std::ldexp(1.0, s);
+    const double scale = std::ldexp(1.0, rng.integer(-60, 60));
+    double q[4][2] = {{big, big + 1}, {big - 1, big}, {static_cast<double>(rng.integer(-(1 << 20), 1 << 20)) * 64,
+                                                       static_cast<double>(rng.integer(-(1 << 20), 1 << 20)) * 64},
+                      {0, 0}};
+    const int k = rng.integer(-3, 3);
+    double w[4] = {q[0][0] * q[0][0] + q[0][1] * q[0][1], q[1][0] * q[1][0] + q[1][1] * q[1][1],
+                   q[2][0] * q[2][0] + q[2][1] * q[2][1] - k, 0.0};
+    for (int i = 0; i < 4; ++i) {
+      for (double& x : q[i]) x *= scale;
+      w[i] *= scale * scale;
+    }
+    const double* p[] = {q[0], q[1], q[2], q[3]};
+    const int expected = oracle_lifted(std::span<const double* const>(p, 4), 2, std::span<const double>(w, 4));
+    const detail::AdaptiveResult r = detail::adaptive_lifted_sign<2, true>(p, w);
+    if (r.sign != 2) {
+      ASSERT_EQ(r.sign, expected) << t;
+    }
+    ASSERT_EQ(power_test2d(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3]), expected) << t;
+    reached += r.stage == detail::AdaptiveStage::undecided || r.stage == detail::AdaptiveStage::b_zero;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 20000);
+  EXPECT_GT(reached, 1000);  // cases where B's bound is not below the determinant
+}
+
 }  // namespace
 }  // namespace tessera::test
