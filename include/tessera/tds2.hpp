@@ -145,6 +145,16 @@ struct Tds2 {
     }
   }
 
+  // What a validator finds wrong with the link of half-edge h of a live triangle: its twin
+  // is out of range, free or not mutual ("not mutual"), or does not hold the same edge
+  // reversed ("not shared"); nullptr if the link is right.
+  const char* check_link(HalfEdge h) const noexcept {
+    const HalfEdge g = twin(h);
+    if (g.cell() >= slot_count() || g.index() == 3 || is_free(g.cell()) || twin(g) != h) return "is not mutual";
+    if (origin(g) != destination(h) || destination(g) != origin(h)) return "does not share it";
+    return nullptr;
+  }
+
   // ---- Writing (the engines).
 
   // Makes h and g twins.

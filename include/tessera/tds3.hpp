@@ -223,6 +223,19 @@ struct Tds3 {
     }
   }
 
+  // What a validator finds wrong with the link of facet f of a live cell: its mirror is out
+  // of range, free or not mutual ("is not mutual"), or does not hold the same triangle with
+  // the opposite orientation ("does not share it reversed"); nullptr if the link is right.
+  const char* check_link(Facet f) const noexcept {
+    const Facet g = mirror(f);
+    if (g.cell() >= slot_count() || is_free(g.cell()) || mirror(g) != f) return "is not mutual";
+    const std::uint32_t mine[3] = {facet_vertex(f, 0), facet_vertex(f, 1), facet_vertex(f, 2)};
+    const std::uint32_t theirs[3] = {facet_vertex(g, 2), facet_vertex(g, 1), facet_vertex(g, 0)};
+    for (int r = 0; r < 3; ++r)
+      if (mine[0] == theirs[r] && mine[1] == theirs[(r + 1) % 3] && mine[2] == theirs[(r + 2) % 3]) return nullptr;
+    return "does not share it reversed";
+  }
+
   // ---- Writing (the engines).
 
   // Makes f and g mirrors.

@@ -30,8 +30,8 @@ Validation validate(const Cdt2& cdt) {
     if (cdt.triangle_count() != 0) problem("a degenerate CDT has triangles");
     return result;
   }
-  const auto tri = cdt.tds().raw_triangles();
-  const auto adj = cdt.tds().raw_adjacency();
+  const Tds2& tds = cdt.tds();
+  const auto tri = tds.raw_triangles();
   const auto con = cdt.raw_constraints();
   const auto reg = cdt.raw_regions();
   const std::size_t slots = tri.size() / 3;
@@ -63,18 +63,15 @@ Validation validate(const Cdt2& cdt) {
       if (reg[t] >= 0) problem(name + " is infinite but in the domain");
     }
     for (std::uint32_t i = 0; i < 3; ++i) {
-      const std::uint32_t h = adj[3 * t + i];
-      const std::uint32_t u = h >> 2, j = h & 3;
-      if (u >= slots || j == 3 || adj[3 * std::size_t{u} + j] != (static_cast<std::uint32_t>(t) << 2 | i)) {
-        problem(name + ": neighbour across edge " + std::to_string(i) + " is not mutual");
+      const HalfEdge here(static_cast<std::uint32_t>(t), i);
+      if (const char* wrong = tds.check_link(here)) {
+        problem(name + ": neighbour across edge " + std::to_string(i) + " " + wrong);
         continue;
       }
-      const std::uint32_t* d = &tri[3 * std::size_t{u}];
+      const HalfEdge h = tds.twin(here);
+      const std::uint32_t u = h.cell(), j = h.index();
+      const std::uint32_t* d = tds.vertices(u);
       const std::uint32_t a = c[next3(i)], b = c[prev3(i)];
-      if (a != d[prev3(j)] || b != d[next3(j)]) {
-        problem(name + ": neighbour across edge " + std::to_string(i) + " does not share it");
-        continue;
-      }
       if (con[3 * t + i] != con[3 * std::size_t{u} + j]) problem(name + ": constraint mark differs across edge " + std::to_string(i));
       const std::uint32_t q = d[j];
       if (con[3 * t + i] != kNone) {
@@ -151,7 +148,7 @@ Validation validate(const Cdt2& cdt) {
             stack.push_back(x);
           }
         }
-        t = adj[3 * std::size_t{t} + next3(k)] >> 2;
+        t = tds.neighbor(static_cast<std::uint32_t>(t), next3(k));
       } while (t != first && t < slots);
     }
     if (!found) problem("input segment " + std::to_string(s) + " (" + std::to_string(a) + "-" + std::to_string(b) +

@@ -47,9 +47,9 @@ Validation validate(const Delaunay2& dt) {
     }
     if (dt.triangle_count() != 0) problem("a degenerate triangulation has triangles");
   } else {
-    const auto tri = dt.tds().raw_triangles();
-    const auto adj = dt.tds().raw_adjacency();
-    const std::size_t slots = tri.size() / 3;
+    const Tds2& tds = dt.tds();
+    const auto tri = tds.raw_triangles();
+    const std::size_t slots = tds.slot_count();
     std::size_t finite = 0, infinite = 0;
     for (std::size_t t = 0; t < slots; ++t) {
       const std::uint32_t* c = &tri[3 * t];
@@ -66,16 +66,8 @@ Validation validate(const Delaunay2& dt) {
           else used[c[i]] = 1;
         }
         // Neighbour symmetry: the same edge, reversed.
-        const std::uint32_t h = adj[3 * t + i];
-        if ((h >> 2) >= slots || (h & 3) == 3 ||
-            adj[3 * (h >> 2) + (h & 3)] != (static_cast<std::uint32_t>(t) << 2 | static_cast<std::uint32_t>(i))) {
-          problem(name + ": neighbour across edge " + std::to_string(i) + " is not mutual");
-          continue;
-        }
-        const std::uint32_t* d = &tri[3 * (h >> 2)];
-        const std::uint32_t j = h & 3;
-        if (c[(i + 1) % 3] != d[(j + 2) % 3] || c[(i + 2) % 3] != d[(j + 1) % 3])
-          problem(name + ": neighbour across edge " + std::to_string(i) + " does not share it");
+        if (const char* wrong = tds.check_link({static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i)}))
+          problem(name + ": neighbour across edge " + std::to_string(i) + " " + wrong);
       }
       if (infinite_count == 1) {
         ++infinite;
@@ -83,9 +75,9 @@ Validation validate(const Delaunay2& dt) {
         // turns right (seen from outside) or goes straight on.
         const int i = c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : 2;
         const std::uint32_t u = c[(i + 1) % 3], v = c[(i + 2) % 3];
-        const std::uint32_t h = adj[3 * t + (i + 1) % 3];  // edge v -> infinite
-        // That neighbour is (v, x, infinite) up to rotation: x is its third vertex.
-        const std::uint32_t* d = &tri[3 * (h >> 2)];
+        // The neighbour across edge v -> infinite is (v, x, infinite) up to rotation: x is
+        // its third vertex.
+        const std::uint32_t* d = tds.vertices(tds.neighbor(static_cast<std::uint32_t>(t), next3(static_cast<std::uint32_t>(i))));
         std::uint32_t x = kInfinite;
         for (int k = 0; k < 3; ++k)
           if (d[k] != kInfinite && d[k] != v) x = d[k];
@@ -103,9 +95,9 @@ Validation validate(const Delaunay2& dt) {
       // Empty circle: the vertex across each edge is outside (perturbed), so every edge is
       // locally Delaunay; by Delaunay's lemma the triangulation is Delaunay.
       for (int i = 0; i < 3; ++i) {
-        const std::uint32_t h = adj[3 * t + i];
-        const std::uint32_t q = tri[3 * (h >> 2) + (h & 3)];  // opposite the shared edge
-        if (q == kInfinite || (h >> 2) < t) continue;  // each finite edge once
+        const HalfEdge h = tds.twin({static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i)});
+        const std::uint32_t q = tds.vertex(h.cell(), h.index());  // opposite the shared edge
+        if (q == kInfinite || h.cell() < t) continue;  // each finite edge once
         if (incircle_sos(P(c[0]), P(c[1]), P(c[2]), P(q)) >= 0)
           problem(name + ": vertex " + std::to_string(q) + " across edge " + std::to_string(i) +
                   " is not outside its circumcircle");

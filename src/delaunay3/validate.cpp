@@ -81,9 +81,9 @@ Validation validate(const Delaunay3& dt) {
     if (dt.dimension() == 1 && chain.size() < 2) problem("dimension 1 with fewer than two vertices");
     if (!dt.tds().raw_tetrahedra().empty()) problem("a degenerate triangulation has cells");
   } else {
-    const auto tet = dt.tds().raw_tetrahedra();
-    const auto adj = dt.tds().raw_adjacency();
-    const std::size_t slots = tet.size() / 4;
+    const Tds3& tds = dt.tds();
+    const auto tet = tds.raw_tetrahedra();
+    const std::size_t slots = tds.slot_count();
     const bool planar = dt.dimension() == 2;
     std::size_t finite = 0, infinite = 0, live = 0, edges = 0;
     std::vector<std::uint8_t> edge_seen(slots, 0);  // per cell, its 6 edges
@@ -109,24 +109,8 @@ Validation validate(const Delaunay3& dt) {
       bool linked = true;
       for (std::uint32_t i = 0; i < 4; ++i) {
         // Neighbour symmetry: the same triangle, with the opposite orientation.
-        const std::uint32_t h = adj[4 * t + i];
-        const std::size_t u = h >> 2;
-        const std::uint32_t j = h & 3;
-        if (u >= slots || tet[4 * u] == kFree ||
-            adj[4 * u + j] != (static_cast<std::uint32_t>(t) << 2 | i)) {
-          problem(name + ": neighbour across facet " + std::to_string(i) + " is not mutual");
-          linked = false;
-          continue;
-        }
-        const std::uint8_t* f = Tds3::kFacetVertex[i];
-        const std::uint8_t* g = Tds3::kFacetVertex[j];
-        const std::uint32_t mine[3] = {c[f[0]], c[f[1]], c[f[2]]};
-        const std::uint32_t theirs[3] = {tet[4 * u + g[2]], tet[4 * u + g[1]], tet[4 * u + g[0]]};
-        bool same = false;
-        for (int r = 0; r < 3 && !same; ++r)
-          same = mine[0] == theirs[r] && mine[1] == theirs[(r + 1) % 3] && mine[2] == theirs[(r + 2) % 3];
-        if (!same) {
-          problem(name + ": neighbour across facet " + std::to_string(i) + " does not share it reversed");
+        if (const char* wrong = tds.check_link({static_cast<std::uint32_t>(t), i})) {
+          problem(name + ": neighbour across facet " + std::to_string(i) + " " + wrong);
           linked = false;
         }
       }
@@ -144,10 +128,10 @@ Validation validate(const Delaunay3& dt) {
           while (across == i || across == j) ++across;
           edge_seen[t] |= static_cast<std::uint8_t>(1u << kEdgeIndex[i][j]);
           do {
-            const std::uint32_t h = adj[4 * s + across];
-            if ((h >> 2) >= slots || tet[4 * std::size_t{h >> 2}] == kFree) break;
-            s = h >> 2;
-            const std::uint32_t came = h & 3;
+            const Facet h = tds.mirror({static_cast<std::uint32_t>(s), across});
+            if (h.cell() >= slots || tds.is_free(h.cell())) break;
+            s = h.cell();
+            const std::uint32_t came = h.index();
             // The other facet of s containing a and b: opposite the vertex that is neither.
             std::uint32_t next = 0, pa = 4, pb = 4;
             for (std::uint32_t q = 0; q < 4; ++q) {
@@ -165,18 +149,16 @@ Validation validate(const Delaunay3& dt) {
       if (infinite_at >= 0) {
         ++infinite;
         const std::uint32_t i = static_cast<std::uint32_t>(infinite_at);
-        const std::uint32_t h = adj[4 * t + i];
-        if (tet[4 * (h >> 2)] == kInfinite || tet[4 * (h >> 2) + 1] == kInfinite ||
-            tet[4 * (h >> 2) + 2] == kInfinite || tet[4 * (h >> 2) + 3] == kInfinite)
-          problem(name + ": the cell across its hull triangle is infinite");
-        const std::uint32_t* d = &tet[4 * std::size_t{h >> 2}];
+        const std::uint32_t across = tds.neighbor(static_cast<std::uint32_t>(t), i);
+        if (tds.is_infinite(across)) problem(name + ": the cell across its hull triangle is infinite");
+        const std::uint32_t* d = tds.vertices(across);
         // Convexity of the hull at each edge of this hull triangle: the third vertex x of
         // the next hull triangle is not strictly beyond this one's plane; in the plane it
         // is outside the circumcircle (perturbed), as the insertion's conflict test says.
         for (std::uint32_t k = 0; k < 4; ++k) {
           if (k == i) continue;
-          const std::uint32_t g = adj[4 * t + k];
-          const std::uint32_t x = tet[4 * std::size_t{g >> 2} + (g & 3)];
+          const Facet g = tds.mirror({static_cast<std::uint32_t>(t), k});
+          const std::uint32_t x = tds.vertex(g.cell(), g.index());
           if (x == kInfinite) {
             problem(name + ": two infinite cells share a finite triangle");
             continue;
@@ -205,9 +187,9 @@ Validation validate(const Delaunay3& dt) {
       // Empty sphere: the vertex across each facet is outside (perturbed), so every facet
       // is locally Delaunay; by Delaunay's lemma the triangulation is Delaunay.
       for (std::uint32_t i = 0; i < 4; ++i) {
-        const std::uint32_t h = adj[4 * t + i];
-        const std::uint32_t q = tet[4 * std::size_t{h >> 2} + (h & 3)];
-        if (q == kInfinite || (h >> 2) < t) continue;  // each interior facet once
+        const Facet h = tds.mirror({static_cast<std::uint32_t>(t), i});
+        const std::uint32_t q = tds.vertex(h.cell(), h.index());
+        if (q == kInfinite || h.cell() < t) continue;  // each interior facet once
         if (insphere_sos(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(q)) >= 0)
           problem(name + ": vertex " + std::to_string(q) + " across facet " + std::to_string(i) +
                   " is not outside its circumsphere");
