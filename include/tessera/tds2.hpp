@@ -116,6 +116,14 @@ struct Tds2 {
       h = rotate_ccw(h);
     } while (h != first);
   }
+  // f(u, t) for every finite vertex u joined to v by an edge, counter-clockwise from
+  // triangle t (which has v), with a triangle t having both.
+  template <class F>
+  void for_each_vertex_around(std::uint32_t v, std::uint32_t t, F&& f) const {
+    for_each_edge_from(v, t, [&](HalfEdge h) {
+      if (const std::uint32_t u = destination(h); u != kInfinite) f(u, h.cell());
+    });
+  }
   // f(t) for every finite triangle slot, in slot order.
   template <class F>
   void for_each_finite_triangle(F&& f) const {

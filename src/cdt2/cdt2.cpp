@@ -166,7 +166,7 @@ std::vector<std::uint32_t> Cdt2::neighbors() const {
   out.reserve(3 * std::size_t{count});
   for (std::size_t t = 0; t < region_.size(); ++t)
     if (region_[t] >= 0)
-      for (int i = 0; i < 3; ++i) out.push_back(index[tds_.adj[3 * t + i] >> 2]);
+      for (std::uint32_t i = 0; i < 3; ++i) out.push_back(index[tds_.neighbor(static_cast<std::uint32_t>(t), i)]);
   return out;
 }
 
@@ -209,7 +209,7 @@ std::vector<int> Cdt2::constrained_edge_markers() const {
     const std::uint32_t a = tds_.tri[3 * t + (i + 1) % 3], b = tds_.tri[3 * t + (i + 2) % 3];
     if (a >= b) continue;
     int marker = marker_of(constraint_[s], segment_markers_);
-    const std::size_t u = tds_.adj[s] >> 2;
+    const std::size_t u = HalfEdge::from_code(tds_.adj[s]).cell();
     if (marker == 0 && (region_[t] >= 0) != (region_[u] >= 0)) marker = 1;  // on the domain's boundary
     out.push_back(marker);
   }
@@ -224,7 +224,7 @@ std::vector<int> Cdt2::vertex_markers() const {
     if (tds_.tri[3 * t] == kFree) continue;
     const std::uint32_t a = tds_.tri[3 * t + (i + 1) % 3], b = tds_.tri[3 * t + (i + 2) % 3];
     if (a == kInfinite || b == kInfinite) continue;
-    const std::size_t u = tds_.adj[s] >> 2;
+    const std::size_t u = HalfEdge::from_code(tds_.adj[s]).cell();
     if (region_[t] >= 0 && region_[u] < 0) boundary[a] = boundary[b] = 1;
     if (constraint_[s] != kNone) {
       const int marker = marker_of(constraint_[s], segment_markers_);

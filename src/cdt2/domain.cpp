@@ -45,7 +45,7 @@ void Cdt2::set_domain(const Domain2& domain) {
       for (std::uint32_t i = 0; i < 3; ++i) {
         const std::size_t s = 3 * std::size_t{t} + i;
         if (constraint_[s] != kNone) continue;
-        const std::uint32_t u = tds_.adj[s] >> 2;
+        const std::uint32_t u = tds_.neighbor(t, i);
         if (region_[u] == value || !finite(u) || !enter(u)) continue;
         region_[u] = value;
         stack.push_back(u);
@@ -56,9 +56,9 @@ void Cdt2::set_domain(const Domain2& domain) {
   if (domain.rule == DomainRule::enclosed) {
     for (std::size_t t = 0; t < slots; ++t) {
       if (tds_.tri[3 * t] == kFree || finite(t)) continue;
-      const std::uint32_t k = tds_.tri[3 * t] == kInfinite ? 0 : tds_.tri[3 * t + 1] == kInfinite ? 1 : 2;
+      const std::uint32_t k = static_cast<std::uint32_t>(tds_.infinite_index(static_cast<std::uint32_t>(t)));
       const std::size_t s = 3 * t + k;  // the hull edge
-      const std::uint32_t u = tds_.adj[s] >> 2;
+      const std::uint32_t u = tds_.neighbor(static_cast<std::uint32_t>(t), k);
       if (constraint_[s] == kNone && region_[u] == 0) flood(u, -1, [](std::uint32_t) { return true; });
     }
   } else if (domain.rule == DomainRule::even_odd) {
@@ -75,7 +75,7 @@ void Cdt2::set_domain(const Domain2& domain) {
       queue.pop_front();
       for (std::uint32_t i = 0; i < 3; ++i) {
         const std::size_t s = 3 * std::size_t{t} + i;
-        const std::uint32_t u = tds_.adj[s] >> 2;
+        const std::uint32_t u = tds_.neighbor(t, i);
         if (!finite(u)) continue;
         const std::uint32_t w = constraint_[s] != kNone ? 1 : 0;
         if (depth[t] + w >= depth[u]) continue;
@@ -112,7 +112,7 @@ void Cdt2::set_domain(const Domain2& domain) {
       for (std::uint32_t i = 0; i < 3; ++i) {
         const std::size_t s = 3 * std::size_t{s0} + i;
         if (constraint_[s] != kNone) continue;
-        const std::uint32_t u = tds_.adj[s] >> 2;
+        const std::uint32_t u = tds_.neighbor(s0, i);
         if (stamp[u] == k || region_[u] < 0) continue;
         stamp[u] = static_cast<std::uint32_t>(k);
         region_[u] = value;

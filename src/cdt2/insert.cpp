@@ -100,7 +100,7 @@ std::uint32_t Cdt2Kernel::locate(const double* p, std::uint32_t start) {
   }
   // The stochastic visibility walk terminates in any triangulation, not only Delaunay ones
   // (Devillers, Pion and Teillaud), so it serves the CDT as it is.
-  return visibility_walk(c.tds_.tri.data(), c.tds_.adj.data(), c.points_.data(), p, start, walk_random_);
+  return visibility_walk(c.tds_, c.points_.data(), p, start, walk_random_);
 }
 
 std::uint32_t Cdt2Kernel::insert_point(const double* p, std::uint32_t start) {

@@ -26,8 +26,7 @@ namespace tessera {
 // The triangle containing p (closed), or an infinite triangle whose hull edge p is strictly
 // beyond: walks from t across edges that separate it from p. `coords` holds the points of
 // the vertex numbers used in tri.
-std::uint32_t visibility_walk(const std::uint32_t* tri, const std::uint32_t* adj,
-                              const double* coords, const double* p, std::uint32_t t,
+std::uint32_t visibility_walk(const Tds2& tds, const double* coords, const double* p, std::uint32_t t,
                               std::uint64_t& random);
 
 struct Delaunay2Builder {

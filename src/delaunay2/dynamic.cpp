@@ -164,18 +164,14 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
   star.clear();
   link.clear();
   outside.clear();
-  const std::uint32_t start = vertex_cell_[v];
-  std::uint32_t t = start;
   std::size_t finite_star = 0;
-  do {
-    const std::uint32_t* c = &tds_.tri[3 * std::size_t{t}];
-    const std::uint32_t i = c[0] == v ? 0 : c[1] == v ? 1 : 2;
+  tds_.for_each_edge_from(v, vertex_cell_[v], [&](HalfEdge h) {
+    const std::uint32_t t = h.cell();
     star.push_back(t);
-    link.push_back(c[next3(i)]);
-    outside.push_back(tds_.adj[3 * t + i]);
-    finite_star += c[0] != kInfinite && c[1] != kInfinite && c[2] != kInfinite;
-    t = tds_.adj[3 * t + next3(i)] >> 2;
-  } while (t != start);
+    link.push_back(tds_.destination(h));
+    outside.push_back(tds_.twin(h.next()).code());  // beyond the edge opposite v
+    finite_star += !tds_.is_infinite(t);
+  });
   const std::size_t m = star.size();
   for (const std::uint32_t s : star) {
     tds_.tri[3 * std::size_t{s}] = kFree;
@@ -236,12 +232,11 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
   } else {
     // Flood the hole's triangles from the inner side of every link edge.
     const auto& htri = hole.tds_.tri;
-    const auto& hadj = hole.tds_.adj;
     const std::size_t slots = htri.size() / 3;
     std::vector<std::uint32_t> made(slots, kNone);
     std::vector<std::uint32_t> queue;
     for (std::uint32_t s = 0; s < slots; ++s) {
-      if (htri[3 * s] == kFree) continue;
+      if (hole.tds_.is_free(s)) continue;
       for (std::uint32_t i = 0; i < 3; ++i)
         if (link_edge(htri[3 * s + next3(i)], htri[3 * s + prev3(i)]) < m && made[s] == kNone) {
           made[s] = 0;
@@ -252,7 +247,7 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
       const std::uint32_t s = queue[q];
       for (std::uint32_t i = 0; i < 3; ++i) {
         if (link_edge(htri[3 * s + next3(i)], htri[3 * s + prev3(i)]) < m) continue;
-        const std::uint32_t n = hadj[3 * s + i] >> 2;
+        const std::uint32_t n = hole.tds_.neighbor(s, i);
         if (made[n] == kNone) {
           made[n] = 0;
           queue.push_back(n);
@@ -269,8 +264,8 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
         if (j < m) {
           builder.link(here, outside[j]);
         } else {
-          const std::uint32_t h = hadj[3 * s + i];
-          builder.link(here, HalfEdge(made[HalfEdge::from_code(h).cell()], HalfEdge::from_code(h).index()).code());
+          const HalfEdge h = hole.tds_.twin({s, i});
+          builder.link(here, HalfEdge(made[h.cell()], h.index()).code());
         }
       }
   }

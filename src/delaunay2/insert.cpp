@@ -112,19 +112,14 @@ bool Delaunay2Builder::in_conflict(std::uint32_t t, const double* p) const {
   return incircle_sos(point(c[0]), point(c[1]), point(c[2]), p) > 0;
 }
 
-std::uint32_t visibility_walk(const std::uint32_t* tri, const std::uint32_t* adj,
-                              const double* coords, const double* p, std::uint32_t t,
+std::uint32_t visibility_walk(const Tds2& tds, const double* coords, const double* p, std::uint32_t t,
                               std::uint64_t& random) {
-  auto infinite_index = [&](std::uint32_t s) -> int {
-    const std::uint32_t* c = &tri[3 * std::size_t{s}];
-    return c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : -1;
-  };
   auto point = [&](std::uint32_t v) { return coords + 2 * std::size_t{v}; };
-  if (const int i = infinite_index(t); i >= 0) t = adj[3 * t + static_cast<std::uint32_t>(i)] >> 2;
+  if (const int i = tds.infinite_index(t); i >= 0) t = tds.neighbor(t, static_cast<std::uint32_t>(i));
   std::uint32_t previous = kNone;
   for (;;) {
-    if (infinite_index(t) >= 0) return t;
-    const std::uint32_t* c = &tri[3 * std::size_t{t}];
+    if (tds.is_infinite(t)) return t;
+    const std::uint32_t* c = tds.vertices(t);
     // Random first edge (stochastic walk, Devillers, Pion and Teillaud): cheap insurance;
     // the straight visibility walk terminates in a Delaunay triangulation anyway.
     random ^= random << 13;
@@ -134,7 +129,7 @@ std::uint32_t visibility_walk(const std::uint32_t* tri, const std::uint32_t* adj
     bool moved = false;
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t i = (first + k) % 3;
-      const std::uint32_t n = adj[3 * t + i] >> 2;
+      const std::uint32_t n = tds.neighbor(t, i);
       if (n == previous) continue;  // p is on this side of the edge we came through
       if (orient2d(point(c[next3(i)]), point(c[prev3(i)]), p) < 0) {
         previous = t;
@@ -148,7 +143,7 @@ std::uint32_t visibility_walk(const std::uint32_t* tri, const std::uint32_t* adj
 }
 
 std::uint32_t Delaunay2Builder::locate(const double* p, std::uint32_t t) {
-  return visibility_walk(dt.tds_.tri.data(), dt.tds_.adj.data(), coords_, p, t, walk_random_);
+  return visibility_walk(dt.tds_, coords_, p, t, walk_random_);
 }
 
 std::uint32_t Delaunay2Builder::new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -201,14 +196,7 @@ void Delaunay2Builder::merge_duplicate(std::uint32_t v, std::uint32_t w, std::ui
   }
   // v comes first in the input: it becomes the vertex in w's place. The points are equal
   // and the perturbation is lexicographic, so no predicate changes.
-  const std::uint32_t start = t;
-  do {
-    std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
-    const std::uint32_t i = c[0] == w ? 0 : c[1] == w ? 1 : 2;
-    c[i] = v;
-    // Turn around w: across the edge from c[i+2] to w, w is the first vertex of that edge.
-    t = dt.tds_.adj[3 * t + next3(i)] >> 2;
-  } while (t != start);
+  dt.tds_.for_each_edge_from(w, t, [&](HalfEdge h) { dt.tds_.tri[3 * std::size_t{h.cell()} + next3(h.index())] = v; });
 }
 
 std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {

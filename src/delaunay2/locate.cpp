@@ -13,21 +13,6 @@ namespace tessera {
 namespace {
 
 
-// Vertices of p's triangle-fan neighbourhood: calls f(u, slot of a triangle with u) for the
-// finite neighbours u of the vertex w of slot s.
-template <class F>
-void for_each_neighbour(const std::vector<std::uint32_t>& tri, const std::vector<std::uint32_t>& adj,
-                        std::uint32_t w, std::uint32_t s, F&& f) {
-  const std::uint32_t start = s;
-  do {
-    const std::uint32_t* c = &tri[3 * std::size_t{s}];
-    const std::uint32_t i = c[0] == w ? 0 : c[1] == w ? 1 : 2;
-    const std::uint32_t u = c[next3(i)];
-    if (u != kInfinite) f(u, s);
-    s = adj[3 * std::size_t{s} + next3(i)] >> 2;
-  } while (s != start);
-}
-
 // Orders vertices by exact distance to p, ties by id: the order of every nearest query.
 struct CloserTo {
   const double* p;
@@ -69,7 +54,7 @@ std::uint32_t Delaunay2::walk(const double* p, std::uint32_t hint) const {
     while (tds_.tri[3 * std::size_t{start}] == kFree) ++start;
   }
   std::uint64_t random = 0x9e3779b97f4a7c15ull;
-  return visibility_walk(tds_.tri.data(), tds_.adj.data(), points_.data(), p, start, random);
+  return visibility_walk(tds_, points_.data(), p, start, random);
 }
 
 void Delaunay2::check_query(double x, double y) const {
@@ -89,7 +74,7 @@ std::uint32_t Delaunay2::locate_slot(double x, double y, std::uint32_t start) co
   if (start >= tds_.tri.size() / 3 || tds_.tri[3 * std::size_t{start}] == kFree) return walk(std::array{x, y}.data(), kNone);
   const double p[2] = {x, y};
   std::uint64_t random = 0x9e3779b97f4a7c15ull;
-  return visibility_walk(tds_.tri.data(), tds_.adj.data(), points_.data(), p, start, random);
+  return visibility_walk(tds_, points_.data(), p, start, random);
 }
 
 Location2 Delaunay2::locate(double x, double y, std::uint32_t hint) const {
@@ -178,7 +163,7 @@ std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) 
   for (bool moved = true; moved;) {
     moved = false;
     std::uint32_t next = best, next_slot = s;
-    for_each_neighbour(tds_.tri, tds_.adj, best, s, [&](std::uint32_t u, std::uint32_t slot) {
+    tds_.for_each_vertex_around(best, s, [&](std::uint32_t u, std::uint32_t slot) {
       if (better(u, next)) {
         next = u;
         next_slot = slot;
@@ -196,7 +181,7 @@ std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ties = {{best, s}};
   std::uint32_t smallest = best;
   for (std::size_t q = 0; q < ties.size(); ++q)
-    for_each_neighbour(tds_.tri, tds_.adj, ties[q].first, ties[q].second, [&](std::uint32_t u, std::uint32_t slot) {
+    tds_.for_each_vertex_around(ties[q].first, ties[q].second, [&](std::uint32_t u, std::uint32_t slot) {
       if (compare_distance2d(p, P(u), P(best)) != 0) return;
       for (const auto& known : ties)
         if (known.first == u) return;
@@ -250,7 +235,7 @@ std::vector<std::uint32_t> Delaunay2::nearest_vertices(double x, double y, std::
     const Entry e = frontier.top();
     frontier.pop();
     out.push_back(e.vertex);
-    for_each_neighbour(tds_.tri, tds_.adj, e.vertex, e.slot, [&](std::uint32_t u, std::uint32_t slot) {
+    tds_.for_each_vertex_around(e.vertex, e.slot, [&](std::uint32_t u, std::uint32_t slot) {
       if (seen.insert(u)) frontier.push(entry(u, slot));
     });
   }

@@ -71,9 +71,7 @@ EmptyCircle largest_empty_circle(const Delaunay2& dt) {
   }
 
   auto for_each_neighbour = [&](std::uint32_t v, auto&& f) {
-    tds.for_each_edge_from(v, dt.cell_of(v), [&](HalfEdge h) {
-      if (const std::uint32_t u = tds.destination(h); u != kInfinite) f(u);
-    });
+    tds.for_each_vertex_around(v, dt.cell_of(v), [&](std::uint32_t u, std::uint32_t) { f(u); });
   };
 
   // Crossings of Voronoi edges with the hull edges: the infinite triangle (u, v, inf) holds
