@@ -187,6 +187,28 @@ struct Tds3 {
     }
     return out;
   }
+  // f(t) for every cell t around the edge a-b, in ring order from cell t0, which has both
+  // (each cell is left through its other facet holding a and b).
+  template <class F>
+  void for_each_cell_around_edge(std::uint32_t a, std::uint32_t b, std::uint32_t t0, F&& f) const {
+    const std::uint32_t* c0 = vertices(t0);
+    std::uint32_t x = 0;
+    while (c0[x] == a || c0[x] == b) ++x;
+    std::uint32_t y = 0;
+    while (c0[y] == a || c0[y] == b || y == x) ++y;
+    std::uint32_t shared = c0[x];  // the third vertex of the facet left through
+    f(t0);
+    // Leave t0 through the facet opposite c0[y] (it holds a, b, c0[x]).
+    for (Facet h = mirror({t0, y}); h.cell() != t0;) {
+      const std::uint32_t t = h.cell();
+      f(t);
+      // Entered through the facet opposite vertex h.index(); leave through the one opposite
+      // `shared`, the other facet around the edge.
+      const std::uint32_t entered = vertex(t, h.index());
+      h = mirror({t, static_cast<std::uint32_t>(index_of(t, shared))});
+      shared = entered;
+    }
+  }
   // f(t) for every finite cell slot, in slot order.
   template <class F>
   void for_each_finite_cell(F&& f) const {

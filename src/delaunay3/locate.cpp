@@ -145,30 +145,22 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
   }
   const std::uint32_t t = walk(p, hint);
   const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
-  const int inf = c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : c[3] == kInfinite ? 3 : -1;
+  const int inf = Tds3::infinite_index(c);
   if (inf >= 0) {
     // The hull triangle as the finite cell across lists it: outward.
-    const std::uint32_t h = tds_.adj[4 * std::size_t{t} + static_cast<std::size_t>(inf)];
-    const std::uint32_t* d = &tds_.tet[4 * std::size_t{h >> 2}];
-    const std::uint8_t* f = Tds3::kFacetVertex[h & 3];
+    const Facet h = tds_.mirror({t, static_cast<std::uint32_t>(inf)});
     out.kind = Location3Kind::outside_hull;
     if (dimension_ == 3) {
-      for (int k = 0; k < 3; ++k) out.vertices[k] = d[f[k]];
+      for (int k = 0; k < 3; ++k) out.vertices[k] = tds_.facet_vertex(h, k);
       return out;
     }
     // Dimension 2: a side triangle (a, b, apex) of the cone. The planar hull edge is the
     // edge of the planar triangle inside opposite its third vertex, in that triangle's
     // counter-clockwise order (as triangles() lists it).
-    const std::uint32_t opposite = d[h & 3];
+    const std::uint32_t opposite = tds_.vertex(h.cell(), h.index());
     std::uint32_t inside[3];
-    {
-      int ap = 0;
-      while (d[ap] != kApex) ++ap;
-      const std::uint8_t* g = Tds3::kFacetVertex[ap];
-      inside[0] = d[g[0]];
-      inside[1] = apex_below_ ? d[g[1]] : d[g[2]];
-      inside[2] = apex_below_ ? d[g[2]] : d[g[1]];
-    }
+    const auto corners = planar_corners(h.cell());
+    for (int k = 0; k < 3; ++k) inside[k] = tds_.vertex(h.cell(), corners[k]);
     int m = 0;
     while (inside[m] != opposite) ++m;
     out.vertices[0] = inside[(m + 1) % 3];
@@ -176,11 +168,8 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
     return out;
   }
   if (dimension_ == 2) {
-    int a = 0;
-    while (c[a] != kApex) ++a;
-    const std::uint8_t* f = Tds3::kFacetVertex[a];
-    std::uint32_t tri[3] = {c[f[0]], c[f[1]], c[f[2]]};
-    if (!apex_below_) std::swap(tri[1], tri[2]);
+    const auto corners = planar_corners(t);
+    const std::uint32_t tri[3] = {c[corners[0]], c[corners[1]], c[corners[2]]};
     // Counter-clockwise in the projection normal to plane_axis_, which preserves planar
     // orientation exactly (the plane is a graph over that coordinate plane).
     const int u = (plane_axis_ + 1) % 3, w = (plane_axis_ + 2) % 3;

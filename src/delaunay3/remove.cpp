@@ -116,13 +116,11 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
       const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
       if (std::find(c, c + 4, v) != c + 4) continue;  // an infinite star cell, to go
       for (std::uint32_t i = 0; i < 4; ++i) {
-        const std::uint32_t h = tds_.adj[4 * std::size_t{t} + i];
-        const std::uint32_t* d = &tds_.tet[4 * std::size_t{h >> 2}];
-        if (std::find(d, d + 4, v) == d + 4) continue;  // a converted cell or beyond the link
-        // d is an infinite star cell (v, x, y, inf): what lies beyond its link facet.
-        const std::uint32_t beyond = tds_.adj[4 * std::size_t{h >> 2} + static_cast<std::uint32_t>(index_of(d, v))];
-        tds_.adj[4 * std::size_t{t} + i] = beyond;
-        tds_.adj[4 * std::size_t{beyond >> 2} + (beyond & 3)] = t << 2 | i;
+        const std::uint32_t n = tds_.neighbor(t, i);
+        const int at = tds_.index_of(n, v);
+        if (at < 0) continue;  // a converted cell or beyond the link
+        // n is an infinite star cell (v, x, y, inf): what lies beyond its link facet.
+        tds_.link({t, i}, tds_.mirror({n, static_cast<std::uint32_t>(at)}));
       }
     }
     for (const std::uint32_t t : star) {
@@ -202,7 +200,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
     const std::uint32_t s = inside[q];
     for (std::uint32_t j = 0; j < 4; ++j) {
       if (on_link[4 * std::size_t{s} + j] != kNone) continue;
-      const std::uint32_t n = sub.tds_.adj[4 * std::size_t{s} + j] >> 2;
+      const std::uint32_t n = sub.tds_.neighbor(s, j);
       if (!is_inside[n]) {
         is_inside[n] = 1;
         inside.push_back(n);
@@ -213,7 +211,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   // The beyond-link neighbours, read before the star's slots are reused.
   std::vector<std::uint32_t> beyond(link_facets.size());
   for (std::size_t a = 0; a < link_facets.size(); ++a)
-    beyond[a] = tds_.adj[4 * std::size_t{link_facets[a].cell} + link_facets[a].facet];
+    beyond[a] = tds_.mirror({link_facets[a].cell, link_facets[a].facet}).code();
   // Slots for the new cells: the star's, then free ones, then new ones.
   std::vector<std::uint32_t> slot_of(sub_cells, kNone);
   std::size_t reused = 0;
@@ -246,11 +244,10 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
     for (std::uint32_t j = 0; j < 4; ++j) {
       const std::uint32_t a = on_link[4 * std::size_t{s} + j];
       if (a != kNone) {
-        tds_.adj[4 * std::size_t{g} + j] = beyond[a];
-        tds_.adj[4 * std::size_t{beyond[a] >> 2} + (beyond[a] & 3)] = g << 2 | j;
+        tds_.link({g, j}, Facet::from_code(beyond[a]));
       } else {
-        const std::uint32_t h = sub.tds_.adj[4 * std::size_t{s} + j];
-        tds_.adj[4 * std::size_t{g} + j] = slot_of[h >> 2] << 2 | (h & 3);
+        const Facet h = sub.tds_.mirror({s, j});
+        tds_.adj[4 * std::size_t{g} + j] = Facet(slot_of[h.cell()], h.index()).code();
       }
     }
   }

@@ -187,7 +187,6 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
     return best;
   }
   const auto tet = dt.tds().raw_tetrahedra();
-  const auto adj = dt.tds().raw_adjacency();
   const std::size_t slots = tet.size() / 4;
   auto infinite = [&](std::size_t t) {
     return tet[4 * t] == kInfinite || tet[4 * t + 1] == kInfinite || tet[4 * t + 2] == kInfinite || tet[4 * t + 3] == kInfinite;
@@ -241,8 +240,9 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
         const auto& f = Tds3::kFacetVertex[i];
         // Strictly beyond facet i (listed counter-clockwise from outside).
         if (side(point(c[f[0]]), point(c[f[1]]), point(c[f[2]])) >= 0) continue;
-        entered = static_cast<int>(adj[4 * at + i] & 3);
-        at = adj[4 * at + i] >> 2;
+        const Facet h = dt.tds().mirror({static_cast<std::uint32_t>(at), static_cast<std::uint32_t>(i)});
+        entered = static_cast<int>(h.index());
+        at = h.cell();
         inside = !infinite(at);
         moved = true;
         break;

@@ -91,7 +91,7 @@ struct CellSink {
 // then made by CellMakers, one per thread.
 struct Voronoi3Builder {
   Voronoi3Builder(const Delaunay3& dt, const ClipRegion3& region, Voronoi3& out)
-      : dt_(dt), region_(region), out_(out), tet_(dt.tds().raw_tetrahedra()), adj_(dt.tds().raw_adjacency()) {
+      : dt_(dt), region_(region), out_(out), tet_(dt.tds().raw_tetrahedra()) {
     // Local coordinates are in units of 2^e near the region's size: no underflow of the
     // squared distances at 1e-200, no overflow at 1e200.
     double size = 0.0;
@@ -222,7 +222,7 @@ struct Voronoi3Builder {
   const Delaunay3& dt_;
   const ClipRegion3& region_;
   Voronoi3& out_;
-  std::span<const std::uint32_t> tet_, adj_;
+  std::span<const std::uint32_t> tet_;
   int exponent_ = 0;
   double unit_ = 1.0;
   detail::CellPolyhedron region_shape_;
@@ -239,7 +239,7 @@ struct Voronoi3Builder {
 class Voronoi3Builder::CellMaker {
 public:
   explicit CellMaker(const Voronoi3Builder& b)
-      : b_(b), dt_(b.dt_), out_(b.out_), tet_(b.tet_), adj_(b.adj_), exponent_(b.exponent_), unit_(b.unit_) {}
+      : b_(b), dt_(b.dt_), out_(b.out_), tet_(b.tet_), exponent_(b.exponent_), unit_(b.unit_) {}
 
   void make(std::span<const std::uint32_t> vertices, CellSink& sink) {
     sink_ = &sink;
@@ -320,32 +320,8 @@ private:
         const std::uint32_t w = c0[j];
         if (w == v || std::find(done_.begin(), done_.end(), w) != done_.end()) continue;
         done_.push_back(w);
-        // Around the edge: leave each cell through its other facet holding v and w.
-        int x = 0;
-        while (c0[x] == v || c0[x] == w) ++x;
         ring_.clear();
-        std::uint32_t t = t0;
-        std::uint32_t shared = c0[x];  // the vertex of the facet we leave through, besides v, w
-        {
-          int y = 0;
-          while (c0[y] == v || c0[y] == w || y == x) ++y;
-          // Leave t0 through the facet opposite c0[y] (it holds v, w, c0[x]).
-          ring_.push_back(t0);
-          std::uint32_t h = adj_[4 * std::size_t{t0} + y];
-          t = h >> 2;
-          while (t != t0) {
-            ring_.push_back(t);
-            const std::uint32_t* ct = cell(t);
-            // Entered through the facet opposite ct[h & 3]; leave through the one opposite
-            // `shared`, the other facet around the edge.
-            const std::uint32_t entered = ct[h & 3];
-            int k = 0;
-            while (ct[k] != shared) ++k;
-            shared = entered;
-            h = adj_[4 * std::size_t{t} + k];
-            t = h >> 2;
-          }
-        }
+        dt_.tds().for_each_cell_around_edge(v, w, t0, [&](std::uint32_t t) { ring_.push_back(t); });
         // The face polygon, relative to the site; fanned from its first vertex.
         const double* p0 = &b_.centre_[3 * std::size_t{ring_[0]}];
         const double a0[3] = {p0[0] - s[0], p0[1] - s[1], p0[2] - s[2]};
@@ -532,7 +508,7 @@ private:
   const Voronoi3Builder& b_;
   const Delaunay3& dt_;
   Voronoi3& out_;
-  std::span<const std::uint32_t> tet_, adj_;
+  std::span<const std::uint32_t> tet_;
   int exponent_;
   double unit_;
   CellSink* sink_ = nullptr;

@@ -89,6 +89,32 @@ void check_traversal(const Delaunay3& dt) {
     });
     EXPECT_EQ(vertices, around[v]) << v;
   }
+  // Around every edge of the finite cells (dimension 3): the ring is every cell having both
+  // ends, each once, consecutive ones sharing a facet that holds the edge.
+  if (dt.dimension() == 3) {
+    tds.for_each_finite_cell([&](std::uint32_t t0) {
+      const std::uint32_t* c = tds.vertices(t0);
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const std::uint32_t a = c[i], b = c[j];
+          std::vector<std::uint32_t> ring;
+          tds.for_each_cell_around_edge(a, b, t0, [&](std::uint32_t t) { ring.push_back(t); });
+          std::set<std::uint32_t> expected;
+          for (const std::uint32_t t : star[a])
+            if (tds.index_of(t, b) >= 0) expected.insert(t);
+          ASSERT_EQ(std::set<std::uint32_t>(ring.begin(), ring.end()), expected);
+          ASSERT_EQ(ring.size(), expected.size());
+          ASSERT_EQ(ring.front(), t0);
+          for (std::size_t k = 0; k < ring.size(); ++k) {
+            const std::uint32_t s = ring[k], u = ring[(k + 1) % ring.size()];
+            bool adjacent = false;
+            for (std::uint32_t f = 0; f < 4; ++f)
+              adjacent |= tds.neighbor(s, f) == u && tds.vertex(s, f) != a && tds.vertex(s, f) != b;
+            ASSERT_TRUE(adjacent) << "ring step " << k;
+          }
+        }
+    });
+  }
   // A walk that stops early visits a prefix.
   for (std::uint32_t v = 0; v < n; ++v) {
     if (dt.vertex_of_input()[v] != v) continue;
