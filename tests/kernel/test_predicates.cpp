@@ -917,5 +917,113 @@ TEST(Predicates, AdaptiveZeroCertificateAtItsBoundary) {
   EXPECT_GT(reached, 1000);  // cases where B's bound is not below the determinant
 }
 
+// Exact zeros whose differences round (tails), which neither the lattice families nor the
+// zero certificate reach: B with tails and C must leave them undecided, and the ulp moves
+// next to them (determinants down to far below u P) must get GMP's sign.
+//   symmetric: signed permutations of (a, b[, c]) lie on one sphere about the origin; with
+//     a, b, c across many binades their differences round. Scaled by 2^k (to the adaptive
+//     range's edges), or by an odd or arbitrary factor (the rounding keeps the symmetry).
+//   weighted: each point has coordinates +-a, +-b and one free coordinate y, weight y^2
+//     (exact: y of at most 26 bits), so every lift |p|^2 - w is the same: weights and
+//     coordinates with tails.
+//   flat: collinear (2D) or coplanar (3D) points with tails, arbitrary weights.
+// One coordinate or weight is then moved by 1 to 3 ulps in most cases, the smallest coordinate
+// often (a move of order u (b/a)^2 P), and each case is checked again with two points swapped.
+template <int D>
+StageCounts run_tail_zero_family(int family, int count, Random& rng) {
+  StageCounts counts;
+  auto mantissa = [&](int exponent, int bits) {
+    const std::uint64_t m = (rng.next() >> (64 - bits)) | (std::uint64_t{1} << (bits - 1));
+    return std::ldexp(static_cast<double>(m), exponent - (bits - 1));
+  };
+  auto sign = [&] { return rng.integer(0, 1) ? 1.0 : -1.0; };
+  const bool weighted = family != 0 && (family == 1 || rng.integer(0, 1));
+  for (int t = 0; t < count; ++t) {
+    double q[D + 2][3] = {}, w[D + 2] = {};
+    const int e = rng.integer(-100, 100);
+    if (family == 0) {
+      double v[3] = {mantissa(e, 53), 0, 0};
+      for (int k = 1; k < D; ++k) v[k] = mantissa(e - rng.integer(0, 100), rng.integer(0, 2) ? 53 : rng.integer(1, 53));
+      for (int i = 0; i < D + 2; ++i) {
+        int order[3] = {0, 1, 2};
+        for (int k = D - 1; k > 0; --k) std::swap(order[k], order[rng.integer(0, k)]);
+        for (int k = 0; k < D; ++k) q[i][k] = sign() * v[order[k]];
+      }
+      const int scaling = rng.integer(0, 3);
+      const double factor = scaling == 0   ? std::ldexp(1.0, rng.integer(-1, 1) * rng.integer(110, 125) - e)
+                            : scaling == 1 ? static_cast<double>(2 * rng.integer(1, 500) + 1)
+                            : scaling == 2 ? mantissa(rng.integer(-8, 8), 53)
+                                           : 1.0;
+      for (auto& point : q)
+        for (int k = 0; k < D; ++k) point[k] *= factor;
+    } else if (family == 1) {
+      const double a = mantissa(e, 53), b = mantissa(e - rng.integer(0, 60), 53);
+      for (int i = 0; i < D + 2; ++i) {
+        const double y = sign() * mantissa(e - rng.integer(-20, 80), rng.integer(1, 26));
+        const double fixed[2] = {sign() * a, sign() * b};
+        const int free = rng.integer(0, D - 1);
+        for (int k = 0, f = 0; k < D; ++k) q[i][k] = k == free ? y : fixed[f++];
+        w[i] = y * y;
+      }
+    } else {
+      const double m = (2 * rng.integer(0, 20) + 1) * std::ldexp(1.0, rng.integer(-5, 5)) * sign();
+      const int flat = rng.integer(1, D - 1);  // the coordinate that is m times the first
+      for (int i = 0; i < D + 2; ++i) {
+        const double x = sign() * mantissa(e - rng.integer(0, 90), rng.integer(10, 47));
+        for (int k = 1; k < D; ++k) q[i][k] = sign() * mantissa(e - rng.integer(0, 90), 53);
+        q[i][0] = x;
+        q[i][flat] = m * x;
+        if (weighted) w[i] = sign() * mantissa(2 * e - rng.integer(-30, 150), 53);
+      }
+    }
+    if (rng.integer(0, 3) != 0) {
+      const int i = rng.integer(0, D + 1), k = rng.integer(0, weighted ? D : D - 1);
+      double& x = k == D ? w[i] : q[i][k];
+      if (x != 0) x = move_ulps(x, rng.integer(1, 3) * (rng.integer(0, 1) ? 1 : -1));
+    }
+    std::vector<double> flat_coordinates, weights(w, w + D + 2);
+    for (const auto& point : q) flat_coordinates.insert(flat_coordinates.end(), point, point + D);
+    if (find_range_issue(flat_coordinates, D, weighted ? std::span<const double>(weights) : std::span<const double>()))
+      continue;
+    const std::string what = "tail family " + std::to_string(family) + " case " + std::to_string(t);
+    if (!check_adaptive_case<D>(q, w, weighted, counts, what)) break;
+    const int i = rng.integer(0, D + 1), j = (i + rng.integer(1, D + 1)) % (D + 2);
+    std::swap(q[i], q[j]);
+    std::swap(w[i], w[j]);
+    StageCounts ignored;
+    if (!check_adaptive_case<D>(q, w, weighted, ignored, what + " swapped")) break;
+  }
+  return counts;
+}
+
+class AdaptiveTailZeros : public ::testing::TestWithParam<int> {};
+
+TEST_P(AdaptiveTailZeros, AgreeWithGmp) {
+  const int dimension = GetParam();
+  Random rng(static_cast<std::uint64_t>(41 + dimension));
+  for (int family = 0; family < 3; ++family) {
+    const int count = 2000;
+    const StageCounts c = dimension == 2 ? run_tail_zero_family<2>(family, count, rng)
+                                         : run_tail_zero_family<3>(family, count, rng);
+    const int* s = c.by_stage;
+    const std::string summary = "b_zero=" + std::to_string(s[0]) + " b_exact=" + std::to_string(s[1]) +
+                                " b_inexact=" + std::to_string(s[2]) + " c=" + std::to_string(s[3]) +
+                                " d=" + std::to_string(s[4]) + " zeros=" + std::to_string(c.zeros) +
+                                " cases=" + std::to_string(c.cases);
+    RecordProperty("family" + std::to_string(family), summary);
+    SCOPED_TRACE("family " + std::to_string(family) + ": " + summary);
+    EXPECT_GT(c.cases, count * 9 / 10);
+    EXPECT_GT(c.zeros, c.cases / 5);  // the unmoved cases (and moves of zero coordinates)
+    EXPECT_GT(s[3], c.cases / 20);    // C decides some moves
+    EXPECT_GT(s[4], c.cases / 5);     // the zeros go on to the exact evaluation
+  }
+}
+
+std::string tail_zero_case_name(const ::testing::TestParamInfo<int>& info) {
+  return info.param == 2 ? "incircle_power_test2d" : "insphere_power_test3d";
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernel, AdaptiveTailZeros, ::testing::Values(2, 3), tail_zero_case_name);
+
 }  // namespace
 }  // namespace tessera::test
