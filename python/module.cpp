@@ -640,7 +640,6 @@ private:
   std::shared_ptr<const std::vector<double>> points_;
 };
 
-
 // ---- 3D
 
 // A Delaunay3's finite cells as simplices with their neighbours (across the facet opposite

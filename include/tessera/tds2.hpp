@@ -171,8 +171,24 @@ struct Tds2 {
     adj[g.slot()] = h.code();
   }
   // A slot for the triangle (a, b, c): a free one, else a new one at the end (the arrays
-  // grow by one slot; callers with side arrays compare slot_count()).
-  std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+  // grow by one slot; callers with side arrays compare slot_count()). Inline: the insertion
+  // loop makes about six per point.
+  std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    std::uint32_t t;
+    if (!free_slots.empty()) {
+      t = free_slots.back();
+      free_slots.pop_back();
+    } else {
+      t = static_cast<std::uint32_t>(slot_count());
+      tri.resize(tri.size() + 3);
+      adj.resize(adj.size() + 3, kNone);
+    }
+    std::uint32_t* v = &tri[3 * std::size_t{t}];
+    v[0] = a;
+    v[1] = b;
+    v[2] = c;
+    return t;
+  }
   void free_triangle(std::uint32_t t) {
     tri[3 * std::size_t{t}] = kFree;
     free_slots.push_back(t);

@@ -6,11 +6,6 @@
 #include "kernel.hpp"
 
 namespace tessera {
-namespace {
-
-
-}  // namespace
-
 Validation validate(const Cdt2& cdt) {
   Validation result;
   auto problem = [&](const std::string& what) {

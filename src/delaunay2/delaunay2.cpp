@@ -14,11 +14,6 @@
 #include "tessera/spatial_sort.hpp"
 
 namespace tessera {
-namespace {
-
-
-}  // namespace
-
 Delaunay2::Delaunay2(std::span<const double> x, std::span<const double> y,
                      const Delaunay2Options& options)
     : Delaunay2([&] {

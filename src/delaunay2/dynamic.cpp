@@ -18,11 +18,6 @@
 #include "tessera/spatial_sort.hpp"
 
 namespace tessera {
-namespace {
-
-
-}  // namespace
-
 void Delaunay2::prepare_insertion() { in_cavity_.resize(tds_.tri.size() / 3, 0); }
 
 void Delaunay2::index_vertex_cells() {

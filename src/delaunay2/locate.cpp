@@ -12,7 +12,6 @@
 namespace tessera {
 namespace {
 
-
 // Orders vertices by exact distance to p, ties by id: the order of every nearest query.
 struct CloserTo {
   const double* p;

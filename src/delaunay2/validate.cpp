@@ -7,7 +7,6 @@
 namespace tessera {
 namespace {
 
-
 bool strictly_between(const double* a, const double* b, const double* p) {
   const int k = a[0] != b[0] ? 0 : 1;
   return (a[k] < p[k] && p[k] < b[k]) || (b[k] < p[k] && p[k] < a[k]);

@@ -14,8 +14,6 @@ namespace {
 
 using detail::same_point;
 
-
-
 bool real_vertex(std::uint32_t v) { return v < kApex; }
 
 // Orders vertices by exact distance to p, ties by id: the order of every nearest query.

@@ -27,7 +27,6 @@
 namespace tessera {
 namespace {
 
-
 int index_of(const std::uint32_t* c, std::uint32_t v) {
   return c[0] == v ? 0 : c[1] == v ? 1 : c[2] == v ? 2 : 3;
 }
@@ -46,7 +45,6 @@ OrientedFacet oriented_facet(const std::uint32_t* c, std::uint32_t i, std::uint3
   else if (d < a && d < b) std::tie(a, b, d) = std::make_tuple(d, a, b);
   return {a, b, d, cell, i};
 }
-
 
 }  // namespace
 

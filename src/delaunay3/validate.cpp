@@ -13,8 +13,6 @@ namespace {
 using detail::collinear;
 using detail::same_point;
 
-
-
 // p strictly inside the segment ab, for p on the line of ab (a != b).
 bool strictly_between(const double* a, const double* b, const double* p) {
   const int k = a[0] != b[0] ? 0 : a[1] != b[1] ? 1 : 2;
@@ -23,7 +21,6 @@ bool strictly_between(const double* a, const double* b, const double* p) {
 
 // Edge (i, j), i < j, of a cell: one bit each.
 constexpr std::uint8_t kEdgeIndex[4][4] = {{0, 0, 1, 2}, {0, 0, 3, 4}, {0, 0, 0, 5}, {0, 0, 0, 0}};
-
 
 }  // namespace
 

@@ -20,7 +20,6 @@
 namespace tessera::detail {
 namespace {
 
-
 // Circumcentre of the triangle (0, a, b), counter-clockwise.
 void centre_from_origin(const double* a, const double* b, double* out) {
   const double d = 2.0 * (a[0] * b[1] - a[1] * b[0]);

@@ -96,13 +96,15 @@ struct AdaptiveResult {
 // Error bound of B's double-double evaluation over P. By the rules above: incircle 20.1 u^2
 // (lifts and minors 3.01 each, their products 14.03, two sums), power_test2d 23.1, insphere
 // 35.1 (2x2 minors 3.01, times z 6.02, 3x3 minors 12.04, lifts 6.02, products 26.1, two levels
-// of sums), power_test3d 38.1; 64 covers all, with the rounding of P (a few u) and of the
-// bounds themselves.
+// of sums), power_test3d 38.1 (an independent review derived 32.1 and 35.1 for the 3D two);
+// 64 covers all, with the rounding of P (up to 13 u deep for power_test3d) and of the bounds
+// themselves.
 inline constexpr double kAdaptiveDoubleDoubleBound = 64.0 * kUnitRoundoff * kUnitRoundoff;
 // Stage C over P: B's error (<= 38.1 u^2); the terms of second and higher order in the tails,
 // sum_{j >= 2} C(k, j) u^j <= 10.1 u^2 for k <= 5; the first-order terms evaluated on B's
 // rounded minors and lifts (<= u k u P = 5 u^2 P); their floating-point evaluation, at most
-// 12 roundings deep over a magnitude of at most k u P (<= 61 u^2 P). 111 u^2 in all; 256
+// 12 roundings deep over a magnitude of at most k u P (<= 61 u^2 P); the rounding of
+// fl(det.lo + change) (<= 5 u^2 P). About 119 u^2 in all; 256
 // leaves room. The final sum's rounding is bounded separately, relative to C's value.
 inline constexpr double kAdaptiveStageCBound = 256.0 * kUnitRoundoff * kUnitRoundoff;
 // Added to the adaptive bounds: underflow. Every multiplication may err by 2^-1074 in
@@ -228,7 +230,7 @@ AdaptiveResult adaptive_lifted_sign(const double* const* p, const double* w) noe
     if (std::abs(det.hi) > dd_error) return {sign_of(det.hi), AdaptiveStage::b_exact};
     if (magnitude == 0.0) return {0, AdaptiveStage::b_zero};
     // The determinant is a multiple of 2^E: C_i of 2^(D lowest_coordinate), L_i of
-    // 2^min(2 lowest_coordinate, lowest_weight). In range, -1010 <= E <= 1023.
+    // 2^min(2 lowest_coordinate, lowest_weight). Within the range guard, -860 <= E <= 600.
     const int e = D * lowest_coordinate + std::min(2 * lowest_coordinate, lowest_weight);
     if (std::abs(det.hi) * (1.0 + 4.0 * kUnitRoundoff) + dd_error < std::ldexp(1.0, e))
       return {0, AdaptiveStage::b_zero};

@@ -40,20 +40,4 @@ void Tds2::write_finite(std::span<const std::uint32_t> rank, std::span<std::uint
   }
 }
 
-std::uint32_t Tds2::new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-  std::uint32_t t;
-  if (!free_slots.empty()) {
-    t = free_slots.back();
-    free_slots.pop_back();
-  } else {
-    t = static_cast<std::uint32_t>(slot_count());
-    tri.resize(tri.size() + 3);
-    adj.resize(adj.size() + 3, kNone);
-  }
-  tri[3 * std::size_t{t}] = a;
-  tri[3 * std::size_t{t} + 1] = b;
-  tri[3 * std::size_t{t} + 2] = c;
-  return t;
-}
-
 }  // namespace tessera

@@ -15,11 +15,6 @@
 #include "tessera/voronoi2.hpp"
 
 namespace tessera {
-namespace {
-
-
-}  // namespace
-
 EmptyCircle largest_empty_circle(const Delaunay2& dt) {
   EmptyCircle best;
   const auto xy = dt.points();

@@ -20,7 +20,6 @@
 namespace tessera {
 namespace {
 
-
 struct Vec {
   double x, y, z;
 };

@@ -26,7 +26,6 @@ namespace tessera {
 
 namespace {
 
-
 // A cut whose plane passes within this fraction of the cell's size of one of its vertices
 // may be an artefact of rounding (the plane of a zero-area face touching the cell):
 // generous, since it only decides when to ask the exact predicates.
@@ -281,7 +280,6 @@ private:
   // The star of v: every cell having it.
   void collect_star(std::uint32_t v) { dt_.tds().star(v, b_.first_cell_[v], seen_, star_); }
 
-
   // The finite vertices of the star: v's Delaunay neighbours (in dimension 2, of the plane).
   void collect_neighbours(std::uint32_t v) {
     neighbours_.clear();
@@ -504,7 +502,6 @@ private:
     for (std::uint32_t k = 0; k < loop_size; ++k) sink_->loop.push_back(poly_.loop(k));
   }
 
-
   const Voronoi3Builder& b_;
   const Delaunay3& dt_;
   Voronoi3& out_;
@@ -607,7 +604,6 @@ void Voronoi3Builder::run(unsigned threads) {
     s = CellSink{};  // given back as soon as copied
   }
 }
-
 
 Voronoi3::Voronoi3(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options) {
   check_region(region);
