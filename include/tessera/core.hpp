@@ -2,6 +2,7 @@
 // a validator.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,6 +19,38 @@ inline constexpr std::uint32_t kFree = 0xFFFFFFFDu;
 // Delaunay3 of coplanar points: the extra vertex of every finite cell, a point off the plane
 // whose link is the planar triangulation (delaunay3.hpp).
 inline constexpr std::uint32_t kApex = 0xFFFFFFFCu;
+
+// A side of a cell with `Sides` sides (3: an edge of a triangle, 4: a facet of a
+// tetrahedron), packed as (cell << 2) | index: the form in which the adjacency arrays store
+// the neighbour across a side together with the neighbour's index of that side, so that a
+// walk needs no search. tds2.hpp names it HalfEdge, tds3.hpp Facet.
+template <std::uint32_t Sides>
+class CellSide {
+  static_assert(Sides == 3 || Sides == 4);
+
+public:
+  constexpr CellSide() noexcept = default;  // none
+  constexpr CellSide(std::uint32_t cell, std::uint32_t index) noexcept : code_(cell << 2 | index) {}
+  // The handle of a packed adjacency entry (kNone gives none).
+  static constexpr CellSide from_code(std::uint32_t code) noexcept {
+    CellSide s;
+    s.code_ = code;
+    return s;
+  }
+  constexpr std::uint32_t code() const noexcept { return code_; }
+  constexpr std::uint32_t cell() const noexcept { return code_ >> 2; }
+  constexpr std::uint32_t index() const noexcept { return code_ & 3; }
+  // Where the side across is stored: adj[slot()].
+  constexpr std::size_t slot() const noexcept { return Sides * std::size_t{cell()} + index(); }
+  // The next and previous sides of the same cell (index + 1, index - 1 mod Sides).
+  constexpr CellSide next() const noexcept { return {cell(), index() + 1 == Sides ? 0 : index() + 1}; }
+  constexpr CellSide prev() const noexcept { return {cell(), index() == 0 ? Sides - 1 : index() - 1}; }
+  constexpr bool valid() const noexcept { return code_ != kNone; }
+  friend constexpr bool operator==(CellSide, CellSide) noexcept = default;
+
+private:
+  std::uint32_t code_ = kNone;
+};
 
 // Result of a validator: empty `problems` means valid.
 struct Validation {

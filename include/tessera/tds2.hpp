@@ -33,32 +33,10 @@ namespace tessera {
 inline constexpr std::uint32_t next3(std::uint32_t i) noexcept { return i == 2 ? 0 : i + 1; }
 inline constexpr std::uint32_t prev3(std::uint32_t i) noexcept { return i == 0 ? 2 : i - 1; }
 
-// Edge `index` of triangle `triangle`, directed from v(index+1) to v(index+2).
-class HalfEdge {
-public:
-  constexpr HalfEdge() noexcept = default;  // none
-  constexpr HalfEdge(std::uint32_t triangle, std::uint32_t index) noexcept : code_(triangle << 2 | index) {}
-  // The handle of a packed adjacency entry (kNone gives none).
-  static constexpr HalfEdge from_code(std::uint32_t code) noexcept {
-    HalfEdge h;
-    h.code_ = code;
-    return h;
-  }
-  constexpr std::uint32_t code() const noexcept { return code_; }
-  constexpr std::uint32_t cell() const noexcept { return code_ >> 2; }
-  constexpr std::uint32_t index() const noexcept { return code_ & 3; }
-  // Where its twin is stored: adj[slot()].
-  constexpr std::size_t slot() const noexcept { return 3 * std::size_t{cell()} + index(); }
-  // The next and previous half-edges of the same triangle, counter-clockwise: next() starts
-  // where this one ends.
-  constexpr HalfEdge next() const noexcept { return {cell(), next3(index())}; }
-  constexpr HalfEdge prev() const noexcept { return {cell(), prev3(index())}; }
-  constexpr bool valid() const noexcept { return code_ != kNone; }
-  friend constexpr bool operator==(HalfEdge, HalfEdge) noexcept = default;
-
-private:
-  std::uint32_t code_ = kNone;
-};
+// Edge `index` of triangle `cell()`, directed from v(index+1) to v(index+2). next() and
+// prev() are the next and previous half-edges of the same triangle, counter-clockwise:
+// next() starts where this one ends.
+using HalfEdge = CellSide<3>;
 
 struct Tds2 {
   std::vector<std::uint32_t> tri;         // 3 vertex ids per slot

@@ -32,30 +32,9 @@
 
 namespace tessera {
 
-// Facet `index` of cell `cell`: the triangle opposite its vertex `index`.
-class Facet {
-public:
-  constexpr Facet() noexcept = default;  // none
-  constexpr Facet(std::uint32_t cell, std::uint32_t index) noexcept : code_(cell << 2 | index) {}
-  // The handle of a packed adjacency entry (kNone gives none).
-  static constexpr Facet from_code(std::uint32_t code) noexcept {
-    Facet f;
-    f.code_ = code;
-    return f;
-  }
-  constexpr std::uint32_t code() const noexcept { return code_; }
-  constexpr std::uint32_t cell() const noexcept { return code_ >> 2; }
-  constexpr std::uint32_t index() const noexcept { return code_ & 3; }
-  // Where its mirror is stored: adj[slot()].
-  constexpr std::size_t slot() const noexcept { return 4 * std::size_t{cell()} + index(); }
-  // The next facet of the same cell (index + 1 mod 4).
-  constexpr Facet next() const noexcept { return {cell(), (index() + 1) & 3}; }
-  constexpr bool valid() const noexcept { return code_ != kNone; }
-  friend constexpr bool operator==(Facet, Facet) noexcept = default;
-
-private:
-  std::uint32_t code_ = kNone;
-};
+// Facet `index` of cell `cell`: the triangle opposite its vertex `index`. next() is the
+// facet of index + 1 (mod 4) of the same cell.
+using Facet = CellSide<4>;
 
 // A set of ids for one walk around a vertex, in a small open-addressing table that stays in
 // L1, emptied entry by entry (no array of marks per cell, so each thread can have its own).

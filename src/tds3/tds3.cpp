@@ -1,6 +1,8 @@
 // Tds3: the parts that are not inline (see tds3.hpp).
 #include "tessera/tds3.hpp"
 
+#include "tds2/finite_lists.hpp"
+
 namespace tessera {
 
 std::vector<std::uint32_t> Tds3::finite_cells() const {
@@ -17,22 +19,11 @@ std::vector<std::uint32_t> Tds3::finite_neighbors() const {
   return out;
 }
 
-std::uint32_t Tds3::rank_finite(std::span<std::uint32_t> rank) const {
-  std::uint32_t count = 0;
-  for (std::uint32_t t = 0; t < slot_count(); ++t) rank[t] = is_finite(t) ? count++ : kNone;
-  return count;
-}
+std::uint32_t Tds3::rank_finite(std::span<std::uint32_t> rank) const { return detail::rank_finite(*this, rank); }
 
 void Tds3::write_finite(std::span<const std::uint32_t> rank, std::span<std::uint32_t> cells,
                         std::span<std::uint32_t> neighbors) const {
-  for (std::uint32_t t = 0; t < slot_count(); ++t) {
-    const std::size_t f = rank[t];
-    if (f == kNone) continue;
-    for (std::uint32_t i = 0; i < 4; ++i) {
-      if (!cells.empty()) cells[4 * f + i] = vertex(t, i);
-      if (!neighbors.empty()) neighbors[4 * f + i] = rank[neighbor(t, i)];
-    }
-  }
+  detail::write_finite<4>(*this, rank, cells, neighbors);
 }
 
 std::vector<std::uint32_t> Tds3::hull_triangles() const {
