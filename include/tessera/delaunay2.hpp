@@ -153,7 +153,7 @@ private:
   void remove_vertex(std::uint32_t v);
   // Fills the hole of a removed interior vertex (its link, counter-clockwise, and the
   // half-edges beyond the link edges) with the Delaunay triangles of the link.
-  void fill_star_polygon(std::span<const std::uint32_t> link, std::span<const std::uint32_t> outside);
+  void fill_star_polygon(std::span<const std::uint32_t> link, std::span<const HalfEdge> outside);
   // This object becomes the triangulation of a few distinct points (a removed vertex's
   // link), without the checks and the spatial sort of a full build.
   void triangulate_small(std::span<const double> xy);

@@ -55,8 +55,7 @@ struct Delaunay2Builder {
   std::uint32_t insert(std::uint32_t v, std::uint32_t hint);
 
   std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
-  // Half-edge codes as stored in adj (tds2.hpp).
-  void link(std::uint32_t h, std::uint32_t g) { dt.tds_.link(HalfEdge::from_code(h), HalfEdge::from_code(g)); }
+  void link(HalfEdge h, HalfEdge g) { dt.tds_.link(h, g); }
   // Point v equals vertex w: keep the smaller input index as the vertex.
   void merge_duplicate(std::uint32_t v, std::uint32_t w, std::uint32_t t);
 
@@ -72,7 +71,8 @@ struct Delaunay2Builder {
   std::size_t merged_ = 0;                      // insertions that met an equal vertex
   std::vector<std::uint32_t> cavity_;
   struct BoundaryEdge {
-    std::uint32_t from, to, outside;  // edge from -> to, seen from inside the cavity
+    std::uint32_t from, to;  // edge from -> to, seen from inside the cavity
+    HalfEdge outside;
   };
   std::vector<BoundaryEdge> boundary_;
   struct Frame {

@@ -108,7 +108,7 @@ void Delaunay2::remove(std::uint32_t id) {
 }
 
 void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
-                                  std::span<const std::uint32_t> outside) {
+                                  std::span<const HalfEdge> outside) {
   // The hole of an interior vertex is the polygon of its link, star-shaped, and the
   // triangles that fill it are Delaunay triangles of the remaining points (seed 001), so
   // their circumcircles are empty of every link vertex. Hence the triangle on the inner
@@ -121,7 +121,8 @@ void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
   // edge link[b] -> link[a], the interior on the left; `parent` is the half-edge beyond the
   // base. Link edge j (link[j] -> link[j+1]) has outside[j] beyond it.
   struct Polygon {
-    std::uint32_t a, b, parent;
+    std::uint32_t a, b;
+    HalfEdge parent;
   };
   thread_local std::vector<Polygon> pending;
   Delaunay2Builder builder(*this);
@@ -141,11 +142,11 @@ void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
     // Triangle (link[b], link[a], link[apex]): edge 2 is the base, edge 0 runs
     // link[a] -> link[apex], edge 1 link[apex] -> link[b].
     const std::uint32_t t = builder.new_triangle(link[p.b], link[p.a], link[apex]);
-    builder.link(HalfEdge(t, 2).code(), p.parent);
-    if (apex == p.a + 1) builder.link(HalfEdge(t, 0).code(), outside[p.a]);
-    else pending.push_back({p.a, apex, HalfEdge(t, 0).code()});
-    if (p.b == apex + 1) builder.link(HalfEdge(t, 1).code(), outside[apex]);
-    else pending.push_back({apex, p.b, HalfEdge(t, 1).code()});
+    builder.link(HalfEdge(t, 2), p.parent);
+    if (apex == p.a + 1) builder.link(HalfEdge(t, 0), outside[p.a]);
+    else pending.push_back({p.a, apex, HalfEdge(t, 0)});
+    if (p.b == apex + 1) builder.link(HalfEdge(t, 1), outside[apex]);
+    else pending.push_back({apex, p.b, HalfEdge(t, 1)});
   }
   // d triangles were removed, d - 2 made, all finite.
   finite_triangles_ -= 2;
@@ -155,7 +156,8 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
   // The star of v counter-clockwise: slot star[j] = (v, link[j], link[j+1]); outside[j]
   // is the half-edge beyond its link edge link[j] -> link[j+1]. Scratch reused from
   // removal to removal, so that a removal allocates nothing.
-  thread_local std::vector<std::uint32_t> star, link, outside;
+  thread_local std::vector<std::uint32_t> star, link;
+  thread_local std::vector<HalfEdge> outside;
   star.clear();
   link.clear();
   outside.clear();
@@ -164,7 +166,7 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     const std::uint32_t t = h.cell();
     star.push_back(t);
     link.push_back(tds_.destination(h));
-    outside.push_back(tds_.twin(h.next()).code());  // beyond the edge opposite v
+    outside.push_back(tds_.twin(h.next()));  // beyond the edge opposite v
     finite_star += !tds_.is_infinite(t);
   });
   const std::size_t m = star.size();
@@ -214,15 +216,15 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     for (std::size_t j = 0; j < m; ++j)
       if (link[j] != kInfinite && link[(j + 1) % m] != kInfinite) {
         made[j] = builder.new_triangle(link[j], link[(j + 1) % m], kInfinite);
-        builder.link(HalfEdge(made[j], 2).code(), outside[j]);
+        builder.link(HalfEdge(made[j], 2), outside[j]);
       }
     for (std::size_t j = 0; j < m; ++j) {
       if (made[j] == kNone) continue;
       const std::size_t next = (j + 1) % m;  // edge link[j+1] -> inf
       const std::size_t previous = (j + m - 1) % m;
-      if (made[next] != kNone) builder.link(HalfEdge(made[j], 0).code(), HalfEdge(made[next], 1).code());
-      else builder.link(HalfEdge(made[j], 0).code(), outside[next]);
-      if (made[previous] == kNone) builder.link(HalfEdge(made[j], 1).code(), outside[previous]);
+      if (made[next] != kNone) builder.link(HalfEdge(made[j], 0), HalfEdge(made[next], 1));
+      else builder.link(HalfEdge(made[j], 0), outside[next]);
+      if (made[previous] == kNone) builder.link(HalfEdge(made[j], 1), outside[previous]);
     }
   } else {
     // Flood the hole's triangles from the inner side of every link edge.
@@ -255,12 +257,12 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     for (const std::uint32_t s : queue)
       for (std::uint32_t i = 0; i < 3; ++i) {
         const std::size_t j = link_edge(htri[3 * s + next3(i)], htri[3 * s + prev3(i)]);
-        const std::uint32_t here = HalfEdge(made[s], i).code();
+        const HalfEdge here(made[s], i);
         if (j < m) {
           builder.link(here, outside[j]);
         } else {
           const HalfEdge h = hole.tds_.twin({s, i});
-          builder.link(here, HalfEdge(made[h.cell()], h.index()).code());
+          builder.link(here, HalfEdge(made[h.cell()], h.index()));
         }
       }
   }

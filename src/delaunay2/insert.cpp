@@ -230,13 +230,13 @@ std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {
     const std::uint32_t t = f.triangle, i = f.next_edge;
     f.next_edge = next3(i);
     --f.remaining;
-    const std::uint32_t h = dt.tds_.adj[3 * t + i];
-    const std::uint32_t n = h >> 2;
+    const HalfEdge h = dt.tds_.twin({t, i});
+    const std::uint32_t n = h.cell();
     if (in_cavity[n]) continue;
     if (in_conflict(n, p)) {
       in_cavity[n] = 1;
       cavity_.push_back(n);
-      stack_.push_back({n, next3(h & 3), 2});
+      stack_.push_back({n, next3(h.index()), 2});
     } else {
       const std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
       boundary_.push_back({c[next3(i)], c[prev3(i)], h});
@@ -255,12 +255,12 @@ std::uint32_t Delaunay2Builder::insert(std::uint32_t v, std::uint32_t hint) {
   for (std::size_t e = 0; e < k; ++e) {
     const BoundaryEdge& b = boundary_[e];
     const std::uint32_t t = new_triangle(b.from, b.to, v);
-    link(HalfEdge(t, 2).code(), b.outside);
-    if (previous != kNone) link(HalfEdge(previous, 0).code(), HalfEdge(t, 1).code());
+    link(HalfEdge(t, 2), b.outside);
+    if (previous != kNone) link(HalfEdge(previous, 0), HalfEdge(t, 1));
     else first = t;
     previous = t;
   }
-  link(HalfEdge(previous, 0).code(), HalfEdge(first, 1).code());
+  link(HalfEdge(previous, 0), HalfEdge(first, 1));
   return previous;
 }
 
@@ -290,13 +290,13 @@ void Delaunay2Builder::build() {
   const std::uint32_t t_bc = new_triangle(c, bb, kInfinite);  // beyond edge 0 (bb -> c)
   const std::uint32_t t_ca = new_triangle(a, c, kInfinite);   // beyond edge 1 (c -> a)
   const std::uint32_t t_ab = new_triangle(bb, a, kInfinite);  // beyond edge 2 (a -> bb)
-  link(HalfEdge(t, 0).code(), HalfEdge(t_bc, 2).code());
-  link(HalfEdge(t, 1).code(), HalfEdge(t_ca, 2).code());
-  link(HalfEdge(t, 2).code(), HalfEdge(t_ab, 2).code());
+  link(HalfEdge(t, 0), HalfEdge(t_bc, 2));
+  link(HalfEdge(t, 1), HalfEdge(t_ca, 2));
+  link(HalfEdge(t, 2), HalfEdge(t_ab, 2));
   // Around the infinite vertex: (c, bb, inf) meets (bb, a, inf) along bb-inf, and so on.
-  link(HalfEdge(t_bc, 0).code(), HalfEdge(t_ab, 1).code());
-  link(HalfEdge(t_ab, 0).code(), HalfEdge(t_ca, 1).code());
-  link(HalfEdge(t_ca, 0).code(), HalfEdge(t_bc, 1).code());
+  link(HalfEdge(t_bc, 0), HalfEdge(t_ab, 1));
+  link(HalfEdge(t_ab, 0), HalfEdge(t_ca, 1));
+  link(HalfEdge(t_ca, 0), HalfEdge(t_bc, 1));
 
   std::uint32_t hint = t;
   for (std::uint32_t v = 1; v < n32; ++v)
