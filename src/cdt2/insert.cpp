@@ -126,7 +126,7 @@ std::uint32_t Cdt2Kernel::insert_in(std::uint32_t v, std::uint32_t t) {
       if (orient2d(point(vertex(t, next3(i))), point(vertex(t, prev3(i))), p) == 0) zero = static_cast<int>(i);
     }
     if (zero >= 0) {
-      if (!split_edge(half_edge(t, static_cast<std::uint32_t>(zero)), v))
+      if (!split_edge(HalfEdge(t, static_cast<std::uint32_t>(zero)), v))
         throw std::logic_error("Cdt2: a point on an edge could not split it");
       legalize();
       return v;
@@ -140,7 +140,7 @@ std::uint32_t Cdt2Kernel::insert_in(std::uint32_t v, std::uint32_t t) {
 void Cdt2Kernel::split_triangle(std::uint32_t t, std::uint32_t v) {
   interpolate_in_triangle(v, t);
   const std::uint32_t a = vertex(t, 0), b = vertex(t, 1), d = vertex(t, 2);
-  const std::uint32_t out[3] = {twin(half_edge(t, 0)), twin(half_edge(t, 1)), twin(half_edge(t, 2))};
+  const HalfEdge out[3] = {twin(HalfEdge(t, 0)), twin(HalfEdge(t, 1)), twin(HalfEdge(t, 2))};
   const std::uint32_t cons[3] = {c.constraint_[3 * std::size_t{t}], c.constraint_[3 * std::size_t{t} + 1],
                                  c.constraint_[3 * std::size_t{t} + 2]};
   const std::int32_t region = c.region_[t];
@@ -154,24 +154,25 @@ void Cdt2Kernel::split_triangle(std::uint32_t t, std::uint32_t v) {
   c.region_[ta] = c.region_[tb] = c.region_[tc] = region;
   const std::uint32_t tk[3] = {ta, tb, tc};
   for (std::uint32_t k = 0; k < 3; ++k) {
-    link(half_edge(tk[k], k), out[k]);
+    link(HalfEdge(tk[k], k), out[k]);
     c.constraint_[3 * std::size_t{tk[k]} + k] = cons[k];
   }
-  link(half_edge(ta, 1), half_edge(tb, 0));
-  link(half_edge(ta, 2), half_edge(tc, 0));
-  link(half_edge(tb, 2), half_edge(tc, 1));
+  link(HalfEdge(ta, 1), HalfEdge(tb, 0));
+  link(HalfEdge(ta, 2), HalfEdge(tc, 0));
+  link(HalfEdge(tb, 2), HalfEdge(tc, 1));
   // Beyond the hull (region -1 before): the new finite triangle is in the domain only when
   // the domain is the hull.
   const std::int32_t outside = c.domain_.rule == DomainRule::hull ? 0 : -1;
   for (const std::uint32_t s : tk) c.region_[s] = is_infinite(s) ? -1 : (beyond_hull ? outside : region);
-  flip_stack_.push_back(half_edge(ta, 0));
-  flip_stack_.push_back(half_edge(tb, 1));
-  flip_stack_.push_back(half_edge(tc, 2));
+  flip_stack_.push_back(HalfEdge(ta, 0));
+  flip_stack_.push_back(HalfEdge(tb, 1));
+  flip_stack_.push_back(HalfEdge(tc, 2));
 }
 
-bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
-  const std::uint32_t t = h >> 2, i = h & 3;
-  const std::uint32_t g = twin(h), n = g >> 2, j = g & 3;
+bool Cdt2Kernel::split_edge(HalfEdge h, std::uint32_t v) {
+  const std::uint32_t t = h.cell(), i = h.index();
+  const HalfEdge g = twin(h);
+  const std::uint32_t n = g.cell(), j = g.index();
   const std::uint32_t a = vertex(t, i), b = tail(h), d_ = head(h), e = vertex(n, j);
   const double* p = point(v);
   // The finite ones of t1 = (a, b, v), t2 = (a, v, d), n1 = (e, d, v), n2 = (e, v, b) must be
@@ -179,21 +180,21 @@ bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
   // the rounding of v, which only constrained hull edges (boundaries) see (an unconstrained
   // one is only split by a point exactly on it, from insert_in).
   auto side_ok = [&](std::uint32_t apex, std::uint32_t from, std::uint32_t to) {
-    if (apex == kInfinite) return c.constraint_[slot(h)] != kNone || orient2d(point(from), point(to), p) == 0;
+    if (apex == kInfinite) return c.constraint_[h.slot()] != kNone || orient2d(point(from), point(to), p) == 0;
     return orient2d(point(apex), point(from), p) > 0 && orient2d(point(apex), p, point(to)) > 0;
   };
   if (!side_ok(a, b, d_) || !side_ok(e, d_, b)) return false;
   interpolate_on_edge(v, b, d_);
 
-  const std::uint32_t id = c.constraint_[slot(h)];
-  const std::uint32_t t_ab = twin(half_edge(t, prev3(i)));  // outside a -> b
-  const std::uint32_t t_da = twin(half_edge(t, next3(i)));  // outside d -> a
-  const std::uint32_t n_ed = twin(half_edge(n, prev3(j)));  // outside e -> d
-  const std::uint32_t n_be = twin(half_edge(n, next3(j)));  // outside b -> e
-  const std::uint32_t c_ab = c.constraint_[slot(half_edge(t, prev3(i)))];
-  const std::uint32_t c_da = c.constraint_[slot(half_edge(t, next3(i)))];
-  const std::uint32_t c_ed = c.constraint_[slot(half_edge(n, prev3(j)))];
-  const std::uint32_t c_be = c.constraint_[slot(half_edge(n, next3(j)))];
+  const std::uint32_t id = c.constraint_[h.slot()];
+  const HalfEdge t_ab = twin(HalfEdge(t, prev3(i)));  // outside a -> b
+  const HalfEdge t_da = twin(HalfEdge(t, next3(i)));  // outside d -> a
+  const HalfEdge n_ed = twin(HalfEdge(n, prev3(j)));  // outside e -> d
+  const HalfEdge n_be = twin(HalfEdge(n, next3(j)));  // outside b -> e
+  const std::uint32_t c_ab = c.constraint_[HalfEdge(t, prev3(i)).slot()];
+  const std::uint32_t c_da = c.constraint_[HalfEdge(t, next3(i)).slot()];
+  const std::uint32_t c_ed = c.constraint_[HalfEdge(n, prev3(j)).slot()];
+  const std::uint32_t c_be = c.constraint_[HalfEdge(n, next3(j)).slot()];
   const std::int32_t rt = c.region_[t], rn = c.region_[n];
   const std::uint32_t t1 = t, t2 = new_triangle(), n1 = n, n2 = new_triangle();
   set_triangle(t1, a, b, v);
@@ -204,62 +205,62 @@ bool Cdt2Kernel::split_edge(std::uint32_t h, std::uint32_t v) {
   c.region_[n1] = c.region_[n2] = rn;
   for (const std::uint32_t s : {t1, t2, n1, n2})
     for (std::size_t k = 0; k < 3; ++k) c.constraint_[3 * std::size_t{s} + k] = kNone;
-  link(half_edge(t1, 0), half_edge(n2, 0));
-  link(half_edge(t1, 1), half_edge(t2, 2));
-  link(half_edge(t2, 0), half_edge(n1, 0));
-  link(half_edge(n1, 1), half_edge(n2, 2));
-  link(half_edge(t1, 2), t_ab);
-  link(half_edge(t2, 1), t_da);
-  link(half_edge(n1, 2), n_ed);
-  link(half_edge(n2, 1), n_be);
-  c.constraint_[slot(half_edge(t1, 2))] = c_ab;
-  c.constraint_[slot(half_edge(t2, 1))] = c_da;
-  c.constraint_[slot(half_edge(n1, 2))] = c_ed;
-  c.constraint_[slot(half_edge(n2, 1))] = c_be;
+  link(HalfEdge(t1, 0), HalfEdge(n2, 0));
+  link(HalfEdge(t1, 1), HalfEdge(t2, 2));
+  link(HalfEdge(t2, 0), HalfEdge(n1, 0));
+  link(HalfEdge(n1, 1), HalfEdge(n2, 2));
+  link(HalfEdge(t1, 2), t_ab);
+  link(HalfEdge(t2, 1), t_da);
+  link(HalfEdge(n1, 2), n_ed);
+  link(HalfEdge(n2, 1), n_be);
+  c.constraint_[HalfEdge(t1, 2).slot()] = c_ab;
+  c.constraint_[HalfEdge(t2, 1).slot()] = c_da;
+  c.constraint_[HalfEdge(n1, 2).slot()] = c_ed;
+  c.constraint_[HalfEdge(n2, 1).slot()] = c_be;
   if (id != kNone) {
-    set_constraint(half_edge(t1, 0), id);
-    set_constraint(half_edge(t2, 0), id);
+    set_constraint(HalfEdge(t1, 0), id);
+    set_constraint(HalfEdge(t2, 0), id);
     if (c.vertex_segment_[v] == kNone) c.vertex_segment_[v] = id;
   }
-  flip_stack_.push_back(half_edge(t1, 2));
-  flip_stack_.push_back(half_edge(t2, 1));
-  flip_stack_.push_back(half_edge(n1, 2));
-  flip_stack_.push_back(half_edge(n2, 1));
+  flip_stack_.push_back(HalfEdge(t1, 2));
+  flip_stack_.push_back(HalfEdge(t2, 1));
+  flip_stack_.push_back(HalfEdge(n1, 2));
+  flip_stack_.push_back(HalfEdge(n2, 1));
   return true;
 }
 
-bool Cdt2Kernel::split_constrained_off(std::uint32_t h, std::uint32_t v) {
-  const std::uint32_t id = c.constraint_[slot(h)];
+bool Cdt2Kernel::split_constrained_off(HalfEdge h, std::uint32_t v) {
+  const std::uint32_t id = c.constraint_[h.slot()];
   const double* p = point(v);
   const int side = orient2d(point(tail(h)), point(head(h)), p);
   if (id == kNone || side == 0) return false;
   // The half-edge whose triangle (to its left) holds v.
-  const std::uint32_t g = side > 0 ? h : twin(h);
-  const std::uint32_t t = g >> 2, i = g & 3;
+  const HalfEdge g = side > 0 ? h : twin(h);
+  const std::uint32_t t = g.cell(), i = g.index();
   if (is_infinite(t)) return false;
   const std::uint32_t apex = vertex(t, i), b = tail(g), d = head(g);
   if (orient2d(point(d), point(apex), p) <= 0 || orient2d(point(apex), point(b), p) <= 0) return false;
-  const std::uint32_t outer = twin(g);
-  const std::int32_t beyond = is_infinite(outer >> 2) ? -1 : c.region_[outer >> 2];
+  const HalfEdge outer = twin(g);
+  const std::int32_t beyond = is_infinite(outer.cell()) ? -1 : c.region_[outer.cell()];
   split_triangle(t, v);
   // split_triangle replaces corner i by v in the triangle over edge g: that is the sliver
   // (v, b, d), now on the far side of the constraint b - v - d.
-  const std::uint32_t sliver = twin(outer) >> 2;
-  set_constraint(half_edge(sliver, i), kNone);
-  set_constraint(half_edge(sliver, next3(i)), id);
-  set_constraint(half_edge(sliver, prev3(i)), id);
+  const std::uint32_t sliver = twin(outer).cell();
+  set_constraint(HalfEdge(sliver, i), kNone);
+  set_constraint(HalfEdge(sliver, next3(i)), id);
+  set_constraint(HalfEdge(sliver, prev3(i)), id);
   c.region_[sliver] = beyond;
   if (c.vertex_segment_[v] == kNone) c.vertex_segment_[v] = id;
   interpolate_on_edge(v, b, d);  // a segment split, whichever triangle took the point
   return true;
 }
 
-bool Cdt2Kernel::should_flip(std::uint32_t h) const {
+bool Cdt2Kernel::should_flip(HalfEdge h) const {
   if (constrained(h)) return false;
-  const std::uint32_t t = h >> 2, i = h & 3;
-  const std::uint32_t g = twin(h);
+  const std::uint32_t t = h.cell(), i = h.index();
+  const HalfEdge g = twin(h);
   const std::uint32_t p = vertex(t, i), a = vertex(t, next3(i)), b = vertex(t, prev3(i));
-  const std::uint32_t q = vertex(g >> 2, g & 3);
+  const std::uint32_t q = vertex(g.cell(), g.index());
   if (q == kInfinite || p == kInfinite) return false;
   // Beyond the hull: flip while the new vertex sees a reflex hull vertex (convexity).
   if (a == kInfinite) return orient2d(point(p), point(q), point(b)) > 0;
@@ -269,25 +270,26 @@ bool Cdt2Kernel::should_flip(std::uint32_t h) const {
   return orient2d(point(p), point(a), point(q)) > 0 && orient2d(point(p), point(q), point(b)) > 0;
 }
 
-void Cdt2Kernel::flip(std::uint32_t h) {
-  const std::uint32_t t = h >> 2, i = h & 3;
-  const std::uint32_t g = twin(h), n = g >> 2, j = g & 3;
+void Cdt2Kernel::flip(HalfEdge h) {
+  const std::uint32_t t = h.cell(), i = h.index();
+  const HalfEdge g = twin(h);
+  const std::uint32_t n = g.cell(), j = g.index();
   const std::uint32_t p = vertex(t, i), a = vertex(t, next3(i)), b = vertex(t, prev3(i));
   const std::uint32_t q = vertex(n, j);
-  const std::uint32_t A1 = twin(half_edge(t, next3(i))), A2 = twin(half_edge(t, prev3(i)));
-  const std::uint32_t B1 = twin(half_edge(n, next3(j))), B2 = twin(half_edge(n, prev3(j)));
-  const std::uint32_t cA1 = c.constraint_[slot(half_edge(t, next3(i)))];
-  const std::uint32_t cA2 = c.constraint_[slot(half_edge(t, prev3(i)))];
-  const std::uint32_t cB1 = c.constraint_[slot(half_edge(n, next3(j)))];
-  const std::uint32_t cB2 = c.constraint_[slot(half_edge(n, prev3(j)))];
+  const HalfEdge A1 = twin(HalfEdge(t, next3(i))), A2 = twin(HalfEdge(t, prev3(i)));
+  const HalfEdge B1 = twin(HalfEdge(n, next3(j))), B2 = twin(HalfEdge(n, prev3(j)));
+  const std::uint32_t cA1 = c.constraint_[HalfEdge(t, next3(i)).slot()];
+  const std::uint32_t cA2 = c.constraint_[HalfEdge(t, prev3(i)).slot()];
+  const std::uint32_t cB1 = c.constraint_[HalfEdge(n, next3(j)).slot()];
+  const std::uint32_t cB2 = c.constraint_[HalfEdge(n, prev3(j)).slot()];
   const std::int32_t region = std::max(c.region_[t], c.region_[n]);
   set_triangle(t, p, a, q);
   set_triangle(n, p, q, b);
-  link(half_edge(t, 0), B1);
-  link(half_edge(t, 1), half_edge(n, 2));
-  link(half_edge(t, 2), A2);
-  link(half_edge(n, 0), B2);
-  link(half_edge(n, 1), A1);
+  link(HalfEdge(t, 0), B1);
+  link(HalfEdge(t, 1), HalfEdge(n, 2));
+  link(HalfEdge(t, 2), A2);
+  link(HalfEdge(n, 0), B2);
+  link(HalfEdge(n, 1), A1);
   std::uint32_t* ct = &c.constraint_[3 * std::size_t{t}];
   std::uint32_t* cn = &c.constraint_[3 * std::size_t{n}];
   ct[0] = cB1;
@@ -298,48 +300,47 @@ void Cdt2Kernel::flip(std::uint32_t h) {
   cn[2] = kNone;
   c.region_[t] = is_infinite(t) ? -1 : region;
   c.region_[n] = is_infinite(n) ? -1 : region;
-  flip_stack_.push_back(half_edge(t, 0));
-  flip_stack_.push_back(half_edge(n, 0));
+  flip_stack_.push_back(HalfEdge(t, 0));
+  flip_stack_.push_back(HalfEdge(n, 0));
 }
 
-void Cdt2Kernel::unconstrain(std::uint32_t h) {
+void Cdt2Kernel::unconstrain(HalfEdge h) {
   set_constraint(h, kNone);
   // The edge may not be locally Delaunay: general Lawson flips from it (each flip queues the
   // four edges of its quadrilateral).
   general_stack_.assign({h});
   while (!general_stack_.empty()) {
-    const std::uint32_t e = general_stack_.back();
+    const HalfEdge e = general_stack_.back();
     general_stack_.pop_back();
-    const std::uint32_t t = e >> 2;
+    const std::uint32_t t = e.cell();
     if (c.tds_.tri[3 * std::size_t{t}] == kFree) continue;
-    const std::uint32_t g = should_flip(e) ? e : should_flip(twin(e)) ? twin(e) : kNone;
-    if (g == kNone) continue;
+    const HalfEdge g = should_flip(e) ? e : should_flip(twin(e)) ? twin(e) : HalfEdge{};
+    if (!g.valid()) continue;
     flip(g);
     flip_stack_.clear();
-    const std::uint32_t a = g >> 2, b = twin(half_edge(a, 1)) >> 2;
-    general_stack_.insert(general_stack_.end(), {half_edge(a, 0), half_edge(a, 2), half_edge(b, 0), half_edge(b, 1)});
+    const std::uint32_t a = g.cell(), b = twin(HalfEdge(a, 1)).cell();
+    general_stack_.insert(general_stack_.end(), {HalfEdge(a, 0), HalfEdge(a, 2), HalfEdge(b, 0), HalfEdge(b, 1)});
   }
 }
 
 void Cdt2Kernel::legalize() {
   while (!flip_stack_.empty()) {
-    const std::uint32_t h = flip_stack_.back();
+    const HalfEdge h = flip_stack_.back();
     flip_stack_.pop_back();
     if (should_flip(h)) flip(h);
   }
 }
 
-std::uint32_t Cdt2Kernel::find_edge(std::uint32_t u, std::uint32_t w) const {
+HalfEdge Cdt2Kernel::find_edge(std::uint32_t u, std::uint32_t w) const {
   const std::uint32_t start = c.vertex_tri_[u];
-  if (start == kNone) return kNone;
-  std::uint32_t t = start;
+  if (start == kNone) return {};
+  const HalfEdge first = c.tds_.edge_from(start, u);
+  HalfEdge h = first;
   do {
-    const std::uint32_t* v = &c.tds_.tri[3 * std::size_t{t}];
-    const std::uint32_t k = v[0] == u ? 0 : v[1] == u ? 1 : 2;
-    if (v[next3(k)] == w) return half_edge(t, prev3(k));
-    t = c.tds_.adj[3 * std::size_t{t} + next3(k)] >> 2;
-  } while (t != start);
-  return kNone;
+    if (c.tds_.destination(h) == w) return h;
+    h = c.tds_.rotate_ccw(h);
+  } while (h != first);
+  return {};
 }
 
 }  // namespace tessera

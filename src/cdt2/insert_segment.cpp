@@ -40,7 +40,8 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
     const double* pb = point(b);
 
     // Around a: the edge to b, an edge along the segment, or the triangle it leaves a through.
-    std::uint32_t t = c.vertex_tri_[a], start_edge = kNone;
+    std::uint32_t t = c.vertex_tri_[a];
+    HalfEdge start_edge;
     const std::uint32_t first = t;
     bool done = false;
     do {
@@ -51,8 +52,8 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
         const int ox = x == b ? 0 : orient2d(pa, pb, point(x));
         if (ox == 0 && (x == b || dot_sign2d(pa, point(x), pa, pb) > 0)) {
           // Edge a -> x lies along the segment: constrain it and go on from x.
-          const std::uint32_t h = half_edge(t, prev3(k));
-          const std::uint32_t old = c.constraint_[slot(h)];
+          const HalfEdge h = HalfEdge(t, prev3(k));
+          const std::uint32_t old = c.constraint_[h.slot()];
           if (old == kNone) set_constraint(h, piece.id);
           else if (old != piece.id) merged_onto_ = old;
           if (old == kNone) ++fresh_pieces_;
@@ -61,14 +62,14 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
           break;
         }
         if (y != kInfinite && ox < 0 && orient2d(pa, pb, point(y)) > 0) {
-          start_edge = half_edge(t, k);
+          start_edge = HalfEdge(t, k);
           break;
         }
       }
-      t = c.tds_.adj[3 * std::size_t{t} + next3(k)] >> 2;
+      t = c.tds_.neighbor(t, next3(k));
     } while (t != first);
     if (done) continue;
-    if (start_edge == kNone) throw std::logic_error("Cdt2: no triangle at a segment's start");
+    if (!start_edge.valid()) throw std::logic_error("Cdt2: no triangle at a segment's start");
 
     // Walk across the edges the segment crosses.
     crossed_.clear();
@@ -77,47 +78,49 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
     left_out_.clear();
     right_out_.clear();
     {
-      const std::uint32_t k = start_edge & 3;
+      const std::uint32_t k = start_edge.index();
       left_.push_back(vertex(t, prev3(k)));
       right_.push_back(vertex(t, next3(k)));
-      left_out_.push_back(twin(half_edge(t, next3(k))));   // inside: y -> a
-      right_out_.push_back(twin(half_edge(t, prev3(k))));  // inside: a -> x
+      left_out_.push_back(twin(HalfEdge(t, next3(k))));   // inside: y -> a
+      right_out_.push_back(twin(HalfEdge(t, prev3(k))));  // inside: a -> x
       crossed_.push_back(t);
     }
-    std::uint32_t h = start_edge, target = kNone;
+    HalfEdge h = start_edge;
+    std::uint32_t target = kNone;
     bool crossing = false;
     for (;;) {
       if (constrained(h)) {
         crossing = true;
         break;
       }
-      const std::uint32_t g = twin(h), n = g >> 2, j = g & 3;
+      const HalfEdge g = twin(h);
+      const std::uint32_t n = g.cell(), j = g.index();
       const std::uint32_t q = vertex(n, j);
       if (q == kInfinite) throw std::logic_error("Cdt2: a segment left the convex hull");
       crossed_.push_back(n);
       const int o = q == b ? 0 : orient2d(pa, pb, point(q));
       if (o == 0) {
         left_.push_back(q);
-        left_out_.push_back(twin(half_edge(n, prev3(j))));   // inside: q -> y
+        left_out_.push_back(twin(HalfEdge(n, prev3(j))));   // inside: q -> y
         right_.push_back(q);
-        right_out_.push_back(twin(half_edge(n, next3(j))));  // inside: x -> q
+        right_out_.push_back(twin(HalfEdge(n, next3(j))));  // inside: x -> q
         target = q;
         break;
       }
       if (o > 0) {
         left_.push_back(q);
-        left_out_.push_back(twin(half_edge(n, prev3(j))));
-        h = half_edge(n, next3(j));  // x -> q
+        left_out_.push_back(twin(HalfEdge(n, prev3(j))));
+        h = HalfEdge(n, next3(j));  // x -> q
       } else {
         right_.push_back(q);
-        right_out_.push_back(twin(half_edge(n, next3(j))));
-        h = half_edge(n, prev3(j));  // q -> y
+        right_out_.push_back(twin(HalfEdge(n, next3(j))));
+        h = HalfEdge(n, prev3(j));  // q -> y
       }
     }
 
     if (crossing) {
       const std::uint32_t x = tail(h), y = head(h);
-      const std::uint32_t other = c.constraint_[slot(h)];
+      const std::uint32_t other = c.constraint_[h.slot()];
       if (!split_crossings_)
         throw InputError("constraint segments " + std::to_string(piece.id) + " and " + std::to_string(other) +
                          " cross (near vertices " + std::to_string(x) + " and " + std::to_string(y) + ")");
@@ -125,11 +128,11 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
       --crossing_budget_;
       double p[2];
       intersection(pa, pb, point(x), point(y), p);
-      const std::uint32_t w = insert_point(p, h >> 2);
+      const std::uint32_t w = insert_point(p, h.cell());
       c.report_.crossings.push_back({piece.id, other, w});
       if (w != x && w != y) {
-        const std::uint32_t e = find_edge(x, y);
-        if (e != kNone && constrained(e)) {
+        const HalfEdge e = find_edge(x, y);
+        if (e.valid() && constrained(e)) {
           // The rounded point is off x-y: that constraint becomes a polyline through w.
           unconstrain(e);
           pieces_.push_back({x, w, other});
@@ -153,20 +156,20 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
     for (const std::uint32_t s : crossed_) free_triangle(s);
     std::reverse(right_.begin(), right_.end());
     std::reverse(right_out_.begin(), right_out_.end());
-    const std::uint32_t hl = triangulate_polygon(left_, left_out_, 0, left_.size() - 1, region);
-    const std::uint32_t hr = triangulate_polygon(right_, right_out_, 0, right_.size() - 1, region);
+    const HalfEdge hl = triangulate_polygon(left_, left_out_, 0, left_.size() - 1, region);
+    const HalfEdge hr = triangulate_polygon(right_, right_out_, 0, right_.size() - 1, region);
     link(hl, hr);
     set_constraint(hl, piece.id);
     ++fresh_pieces_;
     if (target != b) pieces_.push_back({target, b, piece.id});
     for (const Hanging& hv : hanging_) {
-      insert_in(hv.vertex, locate(point(hv.vertex), hl >> 2));
+      insert_in(hv.vertex, locate(point(hv.vertex), hl.cell()));
       if (hv.id != kNone) pieces_.push_back({hv.vertex, hv.to, hv.id});
     }
   }
 }
 
-void Cdt2Kernel::remove_spikes(std::vector<std::uint32_t>& chain, std::vector<std::uint32_t>& outside) {
+void Cdt2Kernel::remove_spikes(std::vector<std::uint32_t>& chain, std::vector<HalfEdge>& outside) {
   std::size_t n = 0;  // kept so far (in place)
   for (std::size_t k = 0; k < chain.size(); ++k) {
     chain[n] = chain[k];
@@ -174,7 +177,7 @@ void Cdt2Kernel::remove_spikes(std::vector<std::uint32_t>& chain, std::vector<st
     ++n;
     while (n >= 3 && chain[n - 1] == chain[n - 3]) {
       // The spike chain[n-3] -> chain[n-2] -> chain[n-1]: its edge's constraint survives.
-      hanging_.push_back({chain[n - 2], chain[n - 3], c.constraint_[slot(outside[n - 3])]});
+      hanging_.push_back({chain[n - 2], chain[n - 3], c.constraint_[outside[n - 3].slot()]});
       n -= 2;
     }
   }
@@ -185,9 +188,8 @@ void Cdt2Kernel::remove_spikes(std::vector<std::uint32_t>& chain, std::vector<st
 // The polygon chain[i..j] lies left of its base chain[i] -> chain[j]; outside[k] is the
 // half-edge chain[k] -> chain[k+1] of the triangle beyond that polygon edge. Makes the
 // constrained Delaunay triangles of the polygon and returns the half-edge on the base.
-std::uint32_t Cdt2Kernel::triangulate_polygon(std::span<const std::uint32_t> chain,
-                                              std::span<const std::uint32_t> outside, std::size_t i,
-                                              std::size_t j, std::int32_t region) {
+HalfEdge Cdt2Kernel::triangulate_polygon(std::span<const std::uint32_t> chain, std::span<const HalfEdge> outside,
+                                         std::size_t i, std::size_t j, std::int32_t region) {
   if (j == i + 1) return outside[i];
   // The apex whose circle through the base holds no other chain vertex: the circles through
   // the base are nested on this side, so one scan finds it.
@@ -197,13 +199,13 @@ std::uint32_t Cdt2Kernel::triangulate_polygon(std::span<const std::uint32_t> cha
   const std::uint32_t t = new_triangle();
   set_triangle(t, chain[i], chain[j], chain[apex]);
   c.region_[t] = region;
-  const std::uint32_t right = triangulate_polygon(chain, outside, apex, j, region);
-  link(half_edge(t, 0), right);
-  c.constraint_[3 * std::size_t{t}] = c.constraint_[slot(right)];
-  const std::uint32_t left = triangulate_polygon(chain, outside, i, apex, region);
-  link(half_edge(t, 1), left);
-  c.constraint_[3 * std::size_t{t} + 1] = c.constraint_[slot(left)];
-  return half_edge(t, 2);
+  const HalfEdge right = triangulate_polygon(chain, outside, apex, j, region);
+  link(HalfEdge(t, 0), right);
+  c.constraint_[3 * std::size_t{t}] = c.constraint_[right.slot()];
+  const HalfEdge left = triangulate_polygon(chain, outside, i, apex, region);
+  link(HalfEdge(t, 1), left);
+  c.constraint_[3 * std::size_t{t} + 1] = c.constraint_[left.slot()];
+  return HalfEdge(t, 2);
 }
 
 }  // namespace tessera

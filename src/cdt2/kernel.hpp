@@ -27,25 +27,22 @@ namespace tessera {
 struct Cdt2Kernel {
   explicit Cdt2Kernel(Cdt2& target) : c(target) {}
 
-  // Half-edges are the codes of tds2.hpp (HalfEdge::code()), as stored in the adjacency.
-  static std::uint32_t half_edge(std::uint32_t t, std::uint32_t i) { return HalfEdge(t, i).code(); }
-  static std::size_t slot(std::uint32_t h) { return HalfEdge::from_code(h).slot(); }
 
   const double* point(std::uint32_t v) const { return c.points_.data() + 2 * std::size_t{v}; }
   std::uint32_t vertex(std::uint32_t t, std::uint32_t i) const { return c.tds_.tri[3 * std::size_t{t} + i]; }
   bool is_infinite(std::uint32_t t) const { return c.tds_.is_infinite(t); }
   // Tail and head of half-edge h.
-  std::uint32_t tail(std::uint32_t h) const { return c.tds_.origin(HalfEdge::from_code(h)); }
-  std::uint32_t head(std::uint32_t h) const { return c.tds_.destination(HalfEdge::from_code(h)); }
+  std::uint32_t tail(HalfEdge h) const { return c.tds_.origin(h); }
+  std::uint32_t head(HalfEdge h) const { return c.tds_.destination(h); }
   std::uint32_t vertex_triangle(std::uint32_t v) const { return c.vertex_tri_[v]; }
-  std::uint32_t twin(std::uint32_t h) const { return c.tds_.twin(HalfEdge::from_code(h)).code(); }
-  bool constrained(std::uint32_t h) const { return c.constraint_[slot(h)] != kNone; }
+  HalfEdge twin(HalfEdge h) const { return c.tds_.twin(h); }
+  bool constrained(HalfEdge h) const { return c.constraint_[h.slot()] != kNone; }
 
-  void link(std::uint32_t h, std::uint32_t g) { c.tds_.link(HalfEdge::from_code(h), HalfEdge::from_code(g)); }
+  void link(HalfEdge h, HalfEdge g) { c.tds_.link(h, g); }
   // Marks both sides of edge h with constraint id `id` (kNone clears).
-  void set_constraint(std::uint32_t h, std::uint32_t id) {
-    c.constraint_[slot(h)] = id;
-    c.constraint_[slot(twin(h))] = id;
+  void set_constraint(HalfEdge h, std::uint32_t id) {
+    c.constraint_[h.slot()] = id;
+    c.constraint_[twin(h).slot()] = id;
   }
   std::uint32_t new_triangle();
   void free_triangle(std::uint32_t t);
@@ -72,42 +69,43 @@ struct Cdt2Kernel {
   // Splits the edge of half-edge h at vertex v (on it, or close enough that the four
   // triangles are positively oriented; returns false, changing nothing, otherwise). The two
   // halves keep the edge's constraint.
-  bool split_edge(std::uint32_t h, std::uint32_t v);
+  bool split_edge(HalfEdge h, std::uint32_t v);
   // Splits constrained edge h at a vertex v strictly inside one of its two triangles (a
   // rounded split point off the edge, where a thin triangle on the other side could not take
   // it): that triangle is split at v, the constraint re-routed through v, and the sliver
   // between v and the old edge joins the other side's region. Returns false, changing
   // nothing, when v is in neither triangle.
-  bool split_constrained_off(std::uint32_t h, std::uint32_t v);
+  bool split_constrained_off(HalfEdge h, std::uint32_t v);
   void split_triangle(std::uint32_t t, std::uint32_t v);
   // Lawson flips from the queued half-edges (each opposite the new vertex in its triangle).
   void legalize();
   // Removes the constraint mark of edge h and restores the constrained Delaunay property.
-  void unconstrain(std::uint32_t h);
-  bool should_flip(std::uint32_t h) const;
-  void flip(std::uint32_t h);
+  void unconstrain(HalfEdge h);
+  bool should_flip(HalfEdge h) const;
+  void flip(HalfEdge h);
 
   // The half-edge from u to w, or kNone. Rotates around u from its walk start.
-  std::uint32_t find_edge(std::uint32_t u, std::uint32_t w) const;
+  HalfEdge find_edge(std::uint32_t u, std::uint32_t w) const;
   // Inserts segment a-b as constraint `id` (see cdt2.hpp for the degenerate cases).
   void insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t id);
-  std::uint32_t triangulate_polygon(std::span<const std::uint32_t> chain, std::span<const std::uint32_t> outside,
+  HalfEdge triangulate_polygon(std::span<const std::uint32_t> chain, std::span<const HalfEdge> outside,
                                     std::size_t i, std::size_t j, std::int32_t region);
 
   Cdt2& c;
-  std::vector<std::uint32_t> flip_stack_, general_stack_;
+  std::vector<HalfEdge> flip_stack_, general_stack_;
   std::uint64_t walk_random_ = 0x2545f4914f6cdd1dull;
   // Segment insertion scratch.
   struct Piece {
     std::uint32_t a, b, id;
   };
   std::vector<Piece> pieces_;
-  std::vector<std::uint32_t> crossed_, left_, right_, left_out_, right_out_;
+  std::vector<std::uint32_t> crossed_, left_, right_;
+  std::vector<HalfEdge> left_out_, right_out_;
   struct Hanging {
     std::uint32_t vertex, to, id;  // a vertex taken out of a cavity, its edge to `to` and its constraint
   };
   std::vector<Hanging> hanging_;
-  void remove_spikes(std::vector<std::uint32_t>& chain, std::vector<std::uint32_t>& outside);
+  void remove_spikes(std::vector<std::uint32_t>& chain, std::vector<HalfEdge>& outside);
   bool split_crossings_ = true;
   // Per inserted input segment: a constraint met that was already there, and how many
   // pieces were new (for Cdt2Report::merged_segments).

@@ -107,7 +107,8 @@ struct Cdt2Refiner {
     --queued;
     return e;
   }
-  std::vector<std::uint32_t> stamp, cavity, encroached;
+  std::vector<std::uint32_t> stamp, cavity;
+  std::vector<HalfEdge> encroached;
   std::uint32_t stamp_value = 0;
 
   const double* P(std::uint32_t v) const { return k.point(v); }
@@ -144,10 +145,10 @@ struct Cdt2Refiner {
   }
 
   // A vertex of an adjacent (domain) triangle strictly inside the diametral circle of h.
-  bool encroached_edge(std::uint32_t h) const {
+  bool encroached_edge(HalfEdge h) const {
     const std::uint32_t a = k.tail(h), b = k.head(h);
-    for (const std::uint32_t g : {h, k.twin(h)}) {
-      const std::uint32_t t = g >> 2, apex = k.vertex(t, g & 3);
+    for (const HalfEdge g : {h, k.twin(h)}) {
+      const std::uint32_t t = g.cell(), apex = k.vertex(t, g.index());
       if (apex != kInfinite && side(t) && dot_sign2d(P(a), P(b), P(apex)) < 0) return true;
     }
     return false;
@@ -163,14 +164,14 @@ struct Cdt2Refiner {
       const std::uint32_t* c = &cdt.tds_.tri[3 * std::size_t{t}];
       const std::uint32_t i = c[0] == v ? 0 : c[1] == v ? 1 : 2;
       f(t, i);
-      t = cdt.tds_.adj[3 * std::size_t{t} + next3(i)] >> 2;
+      t = cdt.tds_.neighbor(t, next3(i));
     } while (t != first);
   }
 
   void check_around(std::uint32_t v) {
     around(v, [&](std::uint32_t t, std::uint32_t i) {
       for (const std::uint32_t e : {i, prev3(i)}) {  // the edge opposite v, and v -> next
-        const std::uint32_t h = Cdt2Kernel::half_edge(t, e);
+        const HalfEdge h = HalfEdge(t, e);
         if (k.constrained(h) && k.vertex(t, next3(e)) != kInfinite && k.vertex(t, prev3(e)) != kInfinite &&
             encroached_edge(h))
           subsegments.push_back({k.tail(h), k.head(h)});
@@ -234,26 +235,26 @@ struct Cdt2Refiner {
       // Counter-clockwise from the edge apex -> q (edge of t opposite p).
       std::uint32_t s = t, i = static_cast<std::uint32_t>(m);
       for (std::size_t steps = 0; steps < 100000; ++steps) {
-        const std::uint32_t h = Cdt2Kernel::half_edge(s, next3(i));  // prev -> apex side: edge v(i+2) -> v(i)
+        const HalfEdge h = HalfEdge(s, next3(i));  // prev -> apex side: edge v(i+2) -> v(i)
         if (k.constrained(h)) {
           ccw = k.vertex(s, prev3(i));
-          seg_ccw = cdt.constraint_[Cdt2Kernel::slot(h)];
+          seg_ccw = cdt.constraint_[h.slot()];
           break;
         }
-        s = cdt.tds_.adj[Cdt2Kernel::slot(h)] >> 2;
+        s = k.twin(h).cell();
         if (s == t) break;
         i = cdt.tds_.tri[3 * std::size_t{s}] == apex ? 0 : cdt.tds_.tri[3 * std::size_t{s} + 1] == apex ? 1 : 2;
       }
       s = t;
       i = static_cast<std::uint32_t>(m);
       for (std::size_t steps = 0; steps < 100000 && ccw != kNone; ++steps) {
-        const std::uint32_t h = Cdt2Kernel::half_edge(s, prev3(i));  // apex -> v(i+1)
+        const HalfEdge h = HalfEdge(s, prev3(i));  // apex -> v(i+1)
         if (k.constrained(h)) {
           cw = k.vertex(s, next3(i));
-          seg_cw = cdt.constraint_[Cdt2Kernel::slot(h)];
+          seg_cw = cdt.constraint_[h.slot()];
           break;
         }
-        s = cdt.tds_.adj[Cdt2Kernel::slot(h)] >> 2;
+        s = k.twin(h).cell();
         if (s == t) break;
         i = cdt.tds_.tri[3 * std::size_t{s}] == apex ? 0 : cdt.tds_.tri[3 * std::size_t{s} + 1] == apex ? 1 : 2;
       }
@@ -327,10 +328,10 @@ struct Cdt2Refiner {
   }
   bool split_worsens(const Sub& s, const double* p) const {
     if (!beyond_guarantee) return false;
-    const std::uint32_t h = k.find_edge(s.a, s.b);
-    if (h == kNone) return false;
-    for (const std::uint32_t g : {h, k.twin(h)}) {
-      const std::uint32_t t = g >> 2, apex = k.vertex(t, g & 3);
+    const HalfEdge h = k.find_edge(s.a, s.b);
+    if (!h.valid()) return false;
+    for (const HalfEdge g : {h, k.twin(h)}) {
+      const std::uint32_t t = g.cell(), apex = k.vertex(t, g.index());
       if (apex == kInfinite || !side(t)) continue;
       const double* o = P(apex);
       const double* x = P(k.tail(g));
@@ -343,8 +344,8 @@ struct Cdt2Refiner {
     if (!beyond_guarantee) return false;
     for (const std::uint32_t s : cavity)
       for (std::uint32_t i = 0; i < 3; ++i) {
-        const std::uint32_t h = Cdt2Kernel::half_edge(s, i);
-        const std::uint32_t u = k.twin(h) >> 2;
+        const HalfEdge h = HalfEdge(s, i);
+        const std::uint32_t u = k.twin(h).cell();
         if (!k.constrained(h) && stamp[u] == stamp_value) continue;  // inside the cavity
         if (cdt.region_[s] >= 0 && worse(P(k.tail(h)), P(k.head(h)), centre)) return true;
       }
@@ -357,9 +358,9 @@ struct Cdt2Refiner {
     Reach r;
     reach_add(r, p, s.a);
     reach_add(r, p, s.b);
-    const std::uint32_t h = k.find_edge(s.a, s.b);
-    if (h != kNone)
-      for (const std::uint32_t g : {h, k.twin(h)}) reach_add(r, p, k.vertex(g >> 2, g & 3));
+    const HalfEdge h = k.find_edge(s.a, s.b);
+    if (h.valid())
+      for (const HalfEdge g : {h, k.twin(h)}) reach_add(r, p, k.vertex(g.cell(), g.index()));
     return r;
   }
   bool below_floor(const Sub& s) const {
@@ -379,8 +380,8 @@ struct Cdt2Refiner {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> refused;
 
   void split(const Sub& s) {
-    const std::uint32_t h = k.find_edge(s.a, s.b);
-    if (h == kNone || !k.constrained(h) || !may_split(h) || !splittable(s)) return;
+    const HalfEdge h = k.find_edge(s.a, s.b);
+    if (!h.valid() || !k.constrained(h) || !may_split(h) || !splittable(s)) return;
     // Copies: adding the split point may move the point array.
     const double a[2] = {P(s.a)[0], P(s.a)[1]}, b[2] = {P(s.b)[0], P(s.b)[1]};
     double p[2];
@@ -394,7 +395,7 @@ struct Cdt2Refiner {
     // subsegment, stepped one ulp at a time towards the domain side first, and the constraint
     // is re-routed through it (split_constrained_off).
     const double nx = -(b[1] - a[1]), ny = b[0] - a[0];  // towards the triangle left of h
-    const int prefer = cdt.region_[h >> 2] >= 0 ? 1 : -1;
+    const int prefer = cdt.region_[h.cell()] >= 0 ? 1 : -1;
     bool done = false;
     for (int attempt = 0; w != kNone && !done && attempt <= 8; ++attempt) {
       const int steps = (attempt + 1) / 2, direction = attempt % 2 == 1 ? prefer : -prefer;
@@ -421,18 +422,18 @@ struct Cdt2Refiner {
 
   // The triangle holding c, walking from t without crossing a constrained edge; kNone and
   // the blocking half-edge when one is in the way.
-  std::uint32_t walk_to(std::uint32_t t, const double* c, std::uint32_t& blocked) {
+  std::uint32_t walk_to(std::uint32_t t, const double* c, HalfEdge& blocked) {
     std::uint32_t previous = kNone;
     for (std::size_t steps = 0; steps < 1000000; ++steps) {
-      std::uint32_t exit = kNone, wall = kNone;
+      HalfEdge exit, wall;
       k.walk_random_ ^= k.walk_random_ << 13;
       k.walk_random_ ^= k.walk_random_ >> 7;
       k.walk_random_ ^= k.walk_random_ << 17;
       const std::uint32_t first = static_cast<std::uint32_t>(k.walk_random_ % 3);
       for (std::uint32_t j = 0; j < 3; ++j) {
         const std::uint32_t i = (first + j) % 3;
-        const std::uint32_t h = Cdt2Kernel::half_edge(t, i);
-        if ((k.twin(h) >> 2) == previous) continue;
+        const HalfEdge h = HalfEdge(t, i);
+        if ((k.twin(h).cell()) == previous) continue;
         if (orient2d(P(k.tail(h)), P(k.head(h)), c) >= 0) continue;
         if (k.constrained(h)) wall = h;
         else {
@@ -440,22 +441,22 @@ struct Cdt2Refiner {
           break;
         }
       }
-      if (exit == kNone) {
+      if (!exit.valid()) {
         blocked = wall;
-        return wall == kNone ? t : kNone;
+        return wall.valid() ? kNone : t;
       }
       previous = t;
-      t = k.twin(exit) >> 2;
+      t = k.twin(exit).cell();
     }
-    blocked = kNone;
+    blocked = {};
     return kNone;
   }
 
   // Whether refinement may split constrained edge h (MeshOptions::segment_splits).
-  bool may_split(std::uint32_t h) const {
+  bool may_split(HalfEdge h) const {
     if (opt.segment_splits == MeshOptions::SegmentSplits::all) return true;
     if (opt.segment_splits == MeshOptions::SegmentSplits::none) return false;
-    return (cdt.region_[h >> 2] >= 0) == (cdt.region_[k.twin(h) >> 2] >= 0);
+    return (cdt.region_[h.cell()] >= 0) == (cdt.region_[k.twin(h).cell()] >= 0);
   }
 
   // The point that improves bad triangle t (why: badness); false if it cannot be computed.
@@ -492,11 +493,11 @@ struct Cdt2Refiner {
   // insertion point, if that is why.
   std::string beyond_kept_subsegment(std::uint32_t t, int why) {
     double centre[2];
-    std::uint32_t blocked = kNone;
-    if (!insertion_point(t, why, centre) || walk_to(t, centre, blocked) != kNone || blocked == kNone || may_split(blocked))
+    HalfEdge blocked;
+    if (!insertion_point(t, why, centre) || walk_to(t, centre, blocked) != kNone || !blocked.valid() || may_split(blocked))
       return {};
     return "its circumcentre lies beyond subsegment " + std::to_string(k.tail(blocked)) + "-" +
-           std::to_string(k.head(blocked)) + " of segment " + segment_name(cdt.constraint_[Cdt2Kernel::slot(blocked)]) +
+           std::to_string(k.head(blocked)) + " of segment " + segment_name(cdt.constraint_[blocked.slot()]) +
            ", which may not be split (no Steiner points on " +
            (opt.segment_splits == MeshOptions::SegmentSplits::none ? "segments)" : "the boundary)");
   }
@@ -505,12 +506,12 @@ struct Cdt2Refiner {
   // `encroached`, the subsegments it encroaches (or the one in the way); in `cavity`, the
   // triangles it would replace.
   std::uint32_t locate_candidate(std::uint32_t t, const double* centre) {
-    std::uint32_t blocked = kNone;
+    HalfEdge blocked;
     const std::uint32_t at = walk_to(t, centre, blocked);
     encroached.clear();
     cavity.clear();
     if (at == kNone) {
-      if (blocked != kNone) encroached.push_back(blocked);
+      if (blocked.valid()) encroached.push_back(blocked);
     } else {
       // The cavity the circumcentre would open; subsegments on its boundary that it encroaches.
       if (++stamp_value == 0) {
@@ -523,12 +524,12 @@ struct Cdt2Refiner {
       for (std::size_t q = 0; q < cavity.size(); ++q) {
         const std::uint32_t s = cavity[q];
         for (std::uint32_t i = 0; i < 3; ++i) {
-          const std::uint32_t h = Cdt2Kernel::half_edge(s, i);
+          const HalfEdge h = HalfEdge(s, i);
           if (k.constrained(h)) {
             if (dot_sign2d(P(k.tail(h)), P(k.head(h)), centre) < 0) encroached.push_back(h);
             continue;
           }
-          const std::uint32_t u = k.twin(h) >> 2;
+          const std::uint32_t u = k.twin(h).cell();
           if (stamp[u] == stamp_value || k.is_infinite(u)) continue;
           if (incircle_sos(P(k.vertex(u, 0)), P(k.vertex(u, 1)), P(k.vertex(u, 2)), centre) > 0) {
             stamp[u] = stamp_value;
@@ -571,7 +572,7 @@ struct Cdt2Refiner {
         return "its circumcentre would make a triangle with an angle below " + format_angle(kGuaranteedAngle) +
                " deg" + beyond;
     }
-    for (const std::uint32_t h : encroached) {
+    for (const HalfEdge h : encroached) {
       const Sub s{k.tail(h), k.head(h)};
       if (!may_split(h) || !below_floor(s)) continue;
       double p[2];
@@ -607,7 +608,7 @@ struct Cdt2Refiner {
       }
     }
     bool any = false, stuck = at == kNone;
-    for (const std::uint32_t h : encroached) {
+    for (const HalfEdge h : encroached) {
       if (!may_split(h)) continue;  // encroached it stays: the point goes in anyway (if it can)
       const Sub s{k.tail(h), k.head(h)};
       if (splittable(s)) {
@@ -623,7 +624,7 @@ struct Cdt2Refiner {
       return;
     }
     for (std::uint32_t i = 0; i < 3; ++i) {  // exactly on a subsegment that may not be split
-      const std::uint32_t h = Cdt2Kernel::half_edge(at, i);
+      const HalfEdge h = HalfEdge(at, i);
       if (k.constrained(h) && !may_split(h) && orient2d(P(k.tail(h)), P(k.head(h)), centre) == 0) {
         ++report.rejected_circumcentres;
         return;
@@ -701,14 +702,14 @@ struct Cdt2Refiner {
         if (!live(static_cast<std::uint32_t>(t)) || !k.is_infinite(static_cast<std::uint32_t>(t))) continue;
         const std::uint32_t i = k.vertex(static_cast<std::uint32_t>(t), 0) == kInfinite ? 0
                                 : k.vertex(static_cast<std::uint32_t>(t), 1) == kInfinite ? 1 : 2;
-        const std::uint32_t h = Cdt2Kernel::half_edge(static_cast<std::uint32_t>(t), i);
-        if (!k.constrained(h) && cdt.region_[k.twin(h) >> 2] >= 0) k.set_constraint(h, Cdt2::kHullSegment);
+        const HalfEdge h = HalfEdge(static_cast<std::uint32_t>(t), i);
+        if (!k.constrained(h) && cdt.region_[k.twin(h).cell()] >= 0) k.set_constraint(h, Cdt2::kHullSegment);
       }
     for (std::size_t t = 0; t < slots; ++t) {
       if (!live(static_cast<std::uint32_t>(t)) || k.is_infinite(static_cast<std::uint32_t>(t))) continue;
       for (std::uint32_t i = 0; i < 3; ++i) {
-        const std::uint32_t h = Cdt2Kernel::half_edge(static_cast<std::uint32_t>(t), i);
-        if (k.constrained(h) && (k.tail(h) < k.head(h) || k.is_infinite(k.twin(h) >> 2)) && encroached_edge(h))
+        const HalfEdge h = HalfEdge(static_cast<std::uint32_t>(t), i);
+        if (k.constrained(h) && (k.tail(h) < k.head(h) || k.is_infinite(k.twin(h).cell())) && encroached_edge(h))
           subsegments.push_back({k.tail(h), k.head(h)});
       }
       if (!opt.conforming && cdt.region_[t] >= 0) queue_if_bad(static_cast<std::uint32_t>(t));
@@ -736,8 +737,8 @@ struct Cdt2Refiner {
       if (!live(static_cast<std::uint32_t>(t)) || k.is_infinite(static_cast<std::uint32_t>(t))) continue;
       if (opt.conforming) {
         for (std::uint32_t i = 0; i < 3; ++i) {
-          const std::uint32_t h = Cdt2Kernel::half_edge(static_cast<std::uint32_t>(t), i);
-          if (k.constrained(h) && (k.tail(h) < k.head(h) || k.is_infinite(k.twin(h) >> 2)) && encroached_edge(h))
+          const HalfEdge h = HalfEdge(static_cast<std::uint32_t>(t), i);
+          if (k.constrained(h) && (k.tail(h) < k.head(h) || k.is_infinite(k.twin(h).cell())) && encroached_edge(h))
             ++report.unsplit_subsegments;
         }
         continue;
