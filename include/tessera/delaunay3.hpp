@@ -20,13 +20,13 @@
 #pragma once
 
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "tessera/core.hpp"
 #include "tessera/tds3.hpp"
+#include "tessera/triangulation3.hpp"
 
 namespace tessera {
 
@@ -53,7 +53,8 @@ struct Delaunay3Options {
   unsigned threads = 0;
 };
 
-class Delaunay3 {
+// The state (points, cells, vertex map) is the engine's (triangulation3.hpp), kept private.
+class Delaunay3 : private detail::Triangulation3 {
 public:
   Delaunay3() = default;
   // Builds the triangulation of interleaved coordinates x0, y0, z0, x1, ...
@@ -149,7 +150,7 @@ public:
   }
 
 private:
-  friend struct Delaunay3Builder;
+  friend Validation validate(const Delaunay3& dt);
   // Inserts the vertices `ids` (their coordinates in points_) in that order (dimension 2
   // or 3, no change of dimension).
   void insert_vertices(std::span<const std::uint32_t> ids);
@@ -170,41 +171,7 @@ private:
   // whose hull triangle p is strictly beyond.
   std::uint32_t walk(const double* p, std::uint32_t hint) const;
   void track_magnitudes(std::span<const double> xyz);
-  double smallest_magnitude_ = 0.0, largest_magnitude_ = 0.0;
-
-  std::vector<double> points_;
-  std::vector<std::uint32_t> vertex_of_input_;
-  Tds3 tds_;
-  std::vector<std::uint32_t> chain_;  // dimension <= 1: the vertices along the line
-  // From the first removal on: per vertex, a cell that had it when it was written. Checked
-  // before use (insertions leave stale entries), a walk otherwise.
-  std::vector<std::uint32_t> vertex_cell_;
-  void note_cell(std::uint32_t t);  // the map's entries for t's vertices, if it is kept
-  // Insertion state: the marks of the cavity search, two bits per cell (in the cavity;
-  // tested and not in conflict), packed: 1 byte per 4 cells.
-  std::vector<std::uint64_t> cell_marks_;
-  double apex_[3] = {0.0, 0.0, 0.0};
-  std::uint32_t walk_start_ = 0;  // a live cell near the last change
-  // A cell near the last query's point, where the next query's walk starts (queries in a
-  // coherent order then walk a few steps). Queries may run concurrently: any live cell is a
-  // correct start, so a relaxed atomic is enough.
-  struct LastQuery {
-    std::atomic<std::uint32_t> cell{kNone};
-    LastQuery() = default;
-    LastQuery(const LastQuery& other) : cell(other.cell.load(std::memory_order_relaxed)) {}
-    LastQuery& operator=(const LastQuery& other) {
-      cell.store(other.cell.load(std::memory_order_relaxed), std::memory_order_relaxed);
-      return *this;
-    }
-  };
-  mutable LastQuery last_query_;
-  std::size_t vertex_count_ = 0;
-  std::size_t live_inputs_ = 0;  // input points not removed
-  std::size_t finite_cells_ = 0;
-  std::size_t parallel_insertions_ = 0;
-  int dimension_ = -1;
-  int plane_axis_ = -1;
-  bool apex_below_ = true;  // along plane_axis_ (dimension 2)
+  void note_cell(std::uint32_t t);  // the vertex-to-cell map's entries for t's vertices, if it is kept
 };
 
 // Checks a triangulation exactly: orientation of every finite cell, neighbour symmetry,

@@ -12,8 +12,9 @@
 #include <span>
 #include <vector>
 
-#include "tessera/delaunay3.hpp"
+#include "conflict.hpp"
 #include "tessera/predicates.hpp"
+#include "tessera/triangulation3.hpp"
 
 namespace tessera {
 
@@ -29,17 +30,22 @@ namespace tessera {
 // at the end (the perturbation is lexicographic, so numbering is free). After construction
 // the same machinery serves dynamic insertion, with input indices and the object's own
 // coordinates.
-struct Delaunay3Builder {
+//
+// The conflict test C (conflict.hpp) is the only geometry in which the triangulations
+// differ: Delaunay3Builder for Delaunay3, Builder3<PowerTest3> for weighted points.
+template <ConflictTest3 C>
+struct Builder3 {
   static_assert(kApex < kFree && kApex < kInfinite);
 
   // Bulk construction of every point of xyz, in the given order (copied with it, so the
   // order may be freed after); dimension 2 (target.apex_ set) or 3.
-  Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
-                   std::span<const std::uint32_t> insertion_order, unsigned threads = 1);
+  // The weights, if any, are target.weights_ (input order).
+  Builder3(detail::Triangulation3& target, std::span<const double> xyz, std::span<const std::uint32_t> insertion_order,
+           unsigned threads = 1);
   // Dynamic use on an existing triangulation of dimension 2 or 3.
-  explicit Delaunay3Builder(Delaunay3& target);
+  explicit Builder3(detail::Triangulation3& target);
   // A concurrent worker beside `main` (sharing its coordinates), tagged 1..63.
-  Delaunay3Builder(Delaunay3Builder& main, std::uint8_t tag);
+  Builder3(Builder3& main, std::uint8_t tag);
 
   // Fills dt's cells, numbered by insertion rank. `first` holds the positions in the
   // insertion order of an affinely independent start (three in dimension 2).
@@ -56,33 +62,27 @@ struct Delaunay3Builder {
   // Cell containing p (closed), or an infinite cell whose hull triangle p is strictly
   // beyond; walks from `start` across facets that separate it from p.
   std::uint32_t locate(const double* p, std::uint32_t start);
-  // Whether p is in the circumsphere of t. For an infinite cell: strictly beyond its hull
-  // triangle, or in its plane and inside its circumcircle, which the in-sphere test of the
-  // finite cell across it decides exactly with the same perturbation (the limit of the
-  // sphere as the infinite vertex recedes).
-  [[gnu::always_inline]] bool in_conflict(std::uint32_t t, const double* p) const {
+  // Whether p (of vertex v) is in conflict with t (Delaunay: in its circumsphere). For an
+  // infinite cell: strictly beyond its hull triangle, or in its plane and in conflict with
+  // the finite cell across it, which decides exactly with the same perturbation (the limit
+  // of the sphere as the infinite vertex recedes: in the plane, the test of the triangle).
+  [[gnu::always_inline]] bool in_conflict(std::uint32_t t, const double* p, std::uint32_t v) const {
     const std::uint32_t* c = cell(t);
     // One test for the common case, four finite vertices none of which is the apex: the
     // special ids are the largest, so any of them makes the bitwise or at least kApex
     // (a finite cell with huge ids may go the general way too, which is only slower).
     if ((c[0] | c[1] | c[2] | c[3]) < kApex) [[likely]] {
       const double* q = coords_;
-      const double *a = q + 3 * std::size_t{c[0]}, *b = q + 3 * std::size_t{c[1]};
-      const double *d = q + 3 * std::size_t{c[2]}, *e = q + 3 * std::size_t{c[3]};
-      if (small_integers_) {
-        // The plain determinant is exact: no filter, no exact evaluation of its zeros.
-        const double det = insphere_determinant(a, b, d, e, p);
-        return det != 0.0 ? det > 0.0 : detail::insphere_perturbed(a, b, d, e, p) > 0;
-      }
-      return insphere_sos(a, b, d, e, p) > 0;
+      return conflict_.test(q + 3 * std::size_t{c[0]}, q + 3 * std::size_t{c[1]}, q + 3 * std::size_t{c[2]},
+                            q + 3 * std::size_t{c[3]}, p, c, v) > 0;
     }
-    if (Tds3::infinite_index(c) < 0) return finite_conflict(t, p);
-    return infinite_conflict(t, p);
+    if (Tds3::infinite_index(c) < 0) return finite_conflict(t, p, v);
+    return infinite_conflict(t, p, v);
   }
-  bool infinite_conflict(std::uint32_t t, const double* p) const;
-  bool finite_conflict(std::uint32_t t, const double* p) const {
+  bool infinite_conflict(std::uint32_t t, const double* p, std::uint32_t v) const;
+  bool finite_conflict(std::uint32_t t, const double* p, std::uint32_t v) const {
     const std::uint32_t* c = cell(t);
-    return insphere_sos(point(c[0]), point(c[1]), point(c[2]), point(c[3]), p) > 0;
+    return conflict_.test(point(c[0]), point(c[1]), point(c[2]), point(c[3]), p, c, v) > 0;
   }
   // How an insertion shares the triangulation with other threads.
   enum class Sharing {
@@ -98,7 +98,8 @@ struct Delaunay3Builder {
     // in no other): nothing is locked, and no memory per cell is needed.
     kSlab,
   };
-  // Inserts vertex v; returns a cell incident to it (the next walk's start).
+  // Inserts vertex v; returns a cell incident to it (the next walk's start), or, when v is
+  // hidden, the cell containing it.
   std::uint32_t insert(std::uint32_t v, std::uint32_t hint) { return insert_impl<Sharing::kAlone>(v, hint); }
   // The same for a worker: kNone when it gave up (then nothing was changed and v is to be
   // inserted later).
@@ -135,7 +136,7 @@ struct Delaunay3Builder {
   // Fewer points than this left for a pass go one by one.
   static constexpr std::size_t kParallelRest = 256;
   // Their parts (parallel.cpp).
-  using Workers = std::vector<std::unique_ptr<Delaunay3Builder>>;
+  using Workers = std::vector<std::unique_ptr<Builder3>>;
   void grow_to(std::size_t limit, unsigned threads);
   Workers make_workers(unsigned threads, std::uint8_t* owners, std::atomic<std::size_t>& next);
   void join_workers(const Workers& workers, std::size_t next, std::size_t limit);
@@ -158,8 +159,11 @@ struct Delaunay3Builder {
   // Point v equals vertex w: v is merged onto w (renumber() then makes the smallest input
   // index of each class its vertex).
   void merge_duplicate(std::uint32_t v, std::uint32_t w);
+  // C::kHides: the vertices of the cavity's cells that are on none of its boundary facets
+  // go to hidden_ (the cavity took all their cells).
+  void hide_swallowed_vertices();
 
-  Delaunay3& dt;
+  detail::Triangulation3& dt;
   // Workers: the owner bytes (kOwnerBytes: owner tag in the low 6 bits, the cavity marks in
   // the top 2 while owned), this worker's tag, the cells it holds, its own free cells (kept
   // owned, so that nobody else walks into them), and the cells it may take from the shared
@@ -227,9 +231,13 @@ struct Delaunay3Builder {
   // the process costs more than copying into it).
   std::vector<double> xyz_;
   const double* coords_ = nullptr;              // xyz_, or dt.points_ when dynamic
-  // Bulk, dimension 3: every coordinate an integer, and the differences on each axis below
-  // 2^9 (integer grids), so that insphere_determinant is exact.
-  bool small_integers_ = false;
+  // Bulk: the weights in insertion order, if any.
+  std::vector<double> ranked_weights_;
+  C conflict_;
+  // Vertices in no cell (C::kHides): inserted in conflict with none, or whose last cell a
+  // cavity took; bulk: ranks, input indices after renumber().
+  std::vector<std::uint32_t> hidden_;
+  std::vector<std::uint32_t> swallowed_;  // scratch of hide_swallowed_vertices
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
   // Cavity marks, two bits per cell, in cell_marks_. A kOwnerBytes worker keeps them in the
   // owner bytes of the cells it holds. A kSlab worker keeps those of the insertion at hand in
@@ -340,13 +348,15 @@ struct Delaunay3Builder {
   // them cell by cell) and are trimmed to this when the builder is done.
   std::size_t used_cells_ = 0;
   void trim();
-  ~Delaunay3Builder() {
+  ~Builder3() {
     if (!worker_) trim();
   }
-  Delaunay3Builder(const Delaunay3Builder&) = delete;
-  Delaunay3Builder& operator=(const Delaunay3Builder&) = delete;
+  Builder3(const Builder3&) = delete;
+  Builder3& operator=(const Builder3&) = delete;
   std::uint64_t walk_random_ = 0x2545f4914f6cdd1dull;
 };
+
+using Delaunay3Builder = Builder3<InSphere3>;
 
 // The walk of locate(), shared with the queries: from cell t across facets whose plane
 // separates it from p (visibility walk; terminates in a Delaunay triangulation,

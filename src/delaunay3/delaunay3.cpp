@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "builder.hpp"
+#include "engine.hpp"
 #include "points3.hpp"
 #include "../kernel/dynamic_inputs.hpp"
 #include "tessera/error.hpp"
@@ -51,13 +52,19 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
                      std::to_string(kMaxPoints) + ")");
   check_range(xyz, 3);
   track_magnitudes(xyz);
-  const std::size_t n = xyz.size() / 3;
-  live_inputs_ = n;
-  if (n == 0) return;
-
   const unsigned threads =
       std::clamp(options.threads != 0 ? options.threads : std::thread::hardware_concurrency(), 1u, 63u);
-  std::vector<std::uint32_t> order = brio_order_3d(xyz, options.seed, threads);
+  detail::build3<InSphere3>(*this, xyz, options.seed, threads);
+}
+
+namespace detail {
+
+template <ConflictTest3 C>
+void build3(Triangulation3& dt, std::span<const double> xyz, std::uint64_t seed, unsigned threads) {
+  const std::size_t n = xyz.size() / 3;
+  dt.live_inputs_ = n;
+  if (n == 0) return;
+  std::vector<std::uint32_t> order = brio_order_3d(xyz, seed, threads);
   auto at = [&](std::size_t k) { return &xyz[3 * std::size_t{order[k]}]; };
   // The first affinely independent points in insertion order.
   const double* a = at(0);
@@ -71,38 +78,39 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
     while (id < n && orient3d(a, at(ib), at(ic), at(id)) == 0) ++id;
 
   if (ic >= n) {
+    if constexpr (C::kHides) throw Error("weighted points on a line: not supported yet");
     // Dimension 0 or 1: the distinct points in lexicographic order, duplicates merged onto
     // the first index. On one line this is the order along the line.
-    points_.assign(xyz.begin(), xyz.end());
-    vertex_of_input_.resize(n);
-    std::iota(vertex_of_input_.begin(), vertex_of_input_.end(), 0u);
+    dt.points_.assign(xyz.begin(), xyz.end());
+    dt.vertex_of_input_.resize(n);
+    std::iota(dt.vertex_of_input_.begin(), dt.vertex_of_input_.end(), 0u);
     std::vector<std::uint32_t> sorted(n);
     std::iota(sorted.begin(), sorted.end(), 0u);
     std::sort(sorted.begin(), sorted.end(), [&](std::uint32_t i, std::uint32_t j) {
-      const double* p = point(i);
-      const double* q = point(j);
+      const double* p = dt.point(i);
+      const double* q = dt.point(j);
       if (p[0] != q[0]) return p[0] < q[0];
       if (p[1] != q[1]) return p[1] < q[1];
       if (p[2] != q[2]) return p[2] < q[2];
       return i < j;
     });
     for (const std::uint32_t v : sorted) {
-      if (!chain_.empty() && same_point(point(chain_.back()), point(v)))
-        vertex_of_input_[v] = chain_.back();
+      if (!dt.chain_.empty() && same_point(dt.point(dt.chain_.back()), dt.point(v)))
+        dt.vertex_of_input_[v] = dt.chain_.back();
       else
-        chain_.push_back(v);
+        dt.chain_.push_back(v);
     }
-    vertex_count_ = chain_.size();
-    dimension_ = ib >= n ? 0 : 1;
+    dt.vertex_count_ = dt.chain_.size();
+    dt.dimension_ = ib >= n ? 0 : 1;
     return;
   }
 
   std::vector<std::uint32_t> first = {0, static_cast<std::uint32_t>(ib), static_cast<std::uint32_t>(ic)};
   if (id < n) {
-    dimension_ = 3;
+    dt.dimension_ = 3;
     first.push_back(static_cast<std::uint32_t>(id));
   } else {
-    dimension_ = 2;
+    dt.dimension_ = 2;
     // The coordinate plane onto which the plane projects best (any with a nonzero exact
     // projected orientation would do).
     double best = -1.0;
@@ -113,36 +121,44 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
                                    (at(ib)[w] - a[w]) * (at(ic)[u] - a[u]));
       if (area > best) {
         best = area;
-        plane_axis_ = axis;
+        dt.plane_axis_ = axis;
       }
     }
     // Below a along the axis (above if a is at -largest there), at a magnitude of the data:
     // off the plane, since the plane is a graph over the coordinate plane.
-    std::copy(a, a + 3, apex_);
-    const double largest = largest_magnitude_;
-    apex_[plane_axis_] = a[plane_axis_] > -largest ? -largest : largest;
-    apex_below_ = apex_[plane_axis_] < a[plane_axis_];
+    std::copy(a, a + 3, dt.apex_);
+    const double largest = dt.largest_magnitude_;
+    dt.apex_[dt.plane_axis_] = a[dt.plane_axis_] > -largest ? -largest : largest;
+    dt.apex_below_ = dt.apex_[dt.plane_axis_] < a[dt.plane_axis_];
   }
   {
     // The builder keeps its own copy of the coordinates in insertion order, whose storage
     // then takes the points in input order. (Holding the order through the build adds
     // nothing to the peak: vertex_of_input is made from its storage.)
-    Delaunay3Builder builder(*this, xyz, order, threads);
+    Builder3<C> builder(dt, xyz, order, threads);
     builder.build(first, threads);
     builder.renumber(order, threads);
-    points_ = std::move(builder.xyz_);
+    dt.points_ = std::move(builder.xyz_);
+    dt.hidden_ = std::move(builder.hidden_);
   }
-  std::copy(xyz.begin(), xyz.end(), points_.begin());
+  std::copy(xyz.begin(), xyz.end(), dt.points_.begin());
   // The cavity marks serve insertions only: made again by the first one (dynamic use).
-  cell_marks_ = {};
-  vertex_count_ = 0;
-  for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
+  dt.cell_marks_ = {};
+  dt.vertex_count_ = 0;
+  for (std::size_t i = 0; i < n; ++i) dt.vertex_count_ += dt.vertex_of_input_[i] == i;
+  dt.vertex_count_ -= dt.hidden_.size();
   std::size_t finite = 0;
-  const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(tds_.tet.size() / 4);
+  const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(dt.tds_.tet.size() / 4);
 #pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) reduction(+ : finite)
-  for (std::ptrdiff_t t = 0; t < cells; ++t) finite += Tds3::is_finite(&tds_.tet[4 * static_cast<std::size_t>(t)]);
-  finite_cells_ = finite;
+  for (std::ptrdiff_t t = 0; t < cells; ++t) finite += Tds3::is_finite(&dt.tds_.tet[4 * static_cast<std::size_t>(t)]);
+  dt.finite_cells_ = finite;
 }
+
+
+template void build3<InSphere3>(Triangulation3&, std::span<const double>, std::uint64_t, unsigned);
+template void build3<PowerTest3>(Triangulation3&, std::span<const double>, std::uint64_t, unsigned);
+
+}  // namespace detail
 
 std::vector<std::uint32_t> Delaunay3::tetrahedra() const {
   return dimension_ == 3 ? tds_.finite_cells() : std::vector<std::uint32_t>{};

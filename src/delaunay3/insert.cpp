@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "builder.hpp"
+#include "tessera/delaunay3.hpp"
 #include "points3.hpp"
 #include "kernel/huge_pages.hpp"
 #include "tessera/error.hpp"
@@ -19,7 +20,8 @@ using detail::same_point;
 
 }  // namespace
 
-bool Delaunay3Builder::infinite_conflict(std::uint32_t t, const double* p) const {
+template <ConflictTest3 C>
+bool Builder3<C>::infinite_conflict(std::uint32_t t, const double* p, std::uint32_t v) const {
   const std::uint32_t* c = cell(t);
   const int i = Tds3::infinite_index(c);
   // Positively oriented with p in place of the infinite vertex iff p is strictly beyond
@@ -32,10 +34,11 @@ bool Delaunay3Builder::infinite_conflict(std::uint32_t t, const double* p) const
   // plane in its circumcircle, and the perturbed in-sphere sign of p does not depend on
   // that fourth point (its cofactor is the zero orientation of the plane), so the finite
   // cell across decides, consistently with its own test.
-  return finite_conflict(dt.tds_.adj[4 * std::size_t{t} + static_cast<std::size_t>(i)] >> 2, p);
+  return finite_conflict(dt.tds_.adj[4 * std::size_t{t} + static_cast<std::size_t>(i)] >> 2, p, v);
 }
 
-std::uint32_t Delaunay3Builder::locate(const double* p, std::uint32_t t) {
+template <ConflictTest3 C>
+std::uint32_t Builder3<C>::locate(const double* p, std::uint32_t t) {
   if (dt.dimension_ == 3)  // no cell has the apex
     return visibility_walk3(
         dt.tds_.tet.data(), dt.tds_.adj.data(), [q = coords_](std::uint32_t v) { return q + 3 * std::size_t{v}; }, p, t,
@@ -45,7 +48,8 @@ std::uint32_t Delaunay3Builder::locate(const double* p, std::uint32_t t) {
       walk_random_);
 }
 
-std::uint32_t Delaunay3Builder::grow_cells() {
+template <ConflictTest3 C>
+std::uint32_t Builder3<C>::grow_cells() {
   const std::size_t t = used_cells_++;
   if (4 * used_cells_ > dt.tds_.tet.size()) {
     if (t >= kMaxCells) throw Error("Delaunay3: more than 2^30 cells");
@@ -57,7 +61,8 @@ std::uint32_t Delaunay3Builder::grow_cells() {
   return static_cast<std::uint32_t>(t);
 }
 
-void Delaunay3Builder::grow_marks(std::size_t k) {
+template <ConflictTest3 C>
+void Builder3<C>::grow_marks(std::size_t k) {
   std::size_t size = std::max<std::size_t>(256, mark_slots_.size());
   while (4 * (mark_count_ + k) > size) size *= 2;
   std::vector<MarkSlot> old(size);
@@ -70,14 +75,16 @@ void Delaunay3Builder::grow_marks(std::size_t k) {
 
 // (cell_marks_ keeps its size: covering more cells is harmless, and resizing it would
 // write it.)
-void Delaunay3Builder::trim() {
+template <ConflictTest3 C>
+void Builder3<C>::trim() {
   dt.tds_.tet.resize(4 * used_cells_);
   dt.tds_.adj.resize(4 * used_cells_);
 }
 
-Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xyz,
-                                   std::span<const std::uint32_t> insertion_order, unsigned threads)
-    : dt(target), bulk_(true), points_(insertion_order.size()) {
+template <ConflictTest3 C>
+Builder3<C>::Builder3(detail::Triangulation3& target, std::span<const double> xyz,
+                      std::span<const std::uint32_t> insertion_order, unsigned threads)
+    : dt(target), bulk_(true), points_(insertion_order.size()), conflict_(nullptr) {
   const std::size_t n = insertion_order.size();
   xyz_.reserve(3 * n);
   detail::advise_huge_pages(xyz_);
@@ -115,23 +122,43 @@ Delaunay3Builder::Delaunay3Builder(Delaunay3& target, std::span<const double> xy
   }
   for (int j = 0; j < 3; ++j) apex_[j] = scaled(dt.apex_[j]);
   coords_ = xyz_.data();
-  small_integers_ = dt.dimension_ == 3 && integers && high_x - low_x < 512 && high_y - low_y < 512 &&
-                    high_z - low_z < 512;
+  if (!dt.weights_.empty()) {
+    // (Weights are squared distances: the coordinates' scaling by 2^shift scales them by
+    // 2^(2 shift), which changes no sign either.)
+    ranked_weights_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) ranked_weights_[k] = std::ldexp(dt.weights_[insertion_order[k]], 2 * shift);
+    conflict_ = C(ranked_weights_.data());
+  }
+  if constexpr (requires { conflict_.small_integers; })
+    conflict_.small_integers = dt.dimension_ == 3 && integers && high_x - low_x < 512 && high_y - low_y < 512 &&
+                               high_z - low_z < 512;
 }
 
-Delaunay3Builder::Delaunay3Builder(Delaunay3& target)
-    : dt(target), coords_(target.points_.data()), used_cells_(target.tds_.tet.size() / 4) {
+template <ConflictTest3 C>
+Builder3<C>::Builder3(detail::Triangulation3& target)
+    : dt(target),
+      coords_(target.points_.data()),
+      conflict_(target.weights_.empty() ? nullptr : target.weights_.data()),
+      used_cells_(target.tds_.tet.size() / 4) {
   std::copy(target.apex_, target.apex_ + 3, apex_);
 }
 
-Delaunay3Builder::Delaunay3Builder(Delaunay3Builder& main, std::uint8_t tag)
-    : dt(main.dt), tag_(tag), worker_(true), bulk_(main.bulk_), points_(main.points_), coords_(main.coords_) {
+template <ConflictTest3 C>
+Builder3<C>::Builder3(Builder3& main, std::uint8_t tag)
+    : dt(main.dt),
+      tag_(tag),
+      worker_(true),
+      bulk_(main.bulk_),
+      points_(main.points_),
+      coords_(main.coords_),
+      conflict_(main.conflict_) {
   std::copy(main.apex_, main.apex_ + 3, apex_);
   walk_random_ ^= std::uint64_t{tag} * 0x9e3779b97f4a7c15ull;
   held_.reserve(512);
 }
 
-void Delaunay3Builder::merge_duplicate(std::uint32_t v, std::uint32_t w) {
+template <ConflictTest3 C>
+void Builder3<C>::merge_duplicate(std::uint32_t v, std::uint32_t w) {
   ++merged_;
   // Dynamic: v is the newest input, w its vertex. Bulk: which comes first in the input is
   // settled at the end. The points are equal and the perturbation is lexicographic, so
@@ -147,7 +174,8 @@ void Delaunay3Builder::merge_duplicate(std::uint32_t v, std::uint32_t w) {
 // under the reversed edge. (Turning around each edge through the old cavity takes fewer
 // instructions, but its loops end unpredictably; so does a table that links an edge on
 // its second visit. Here almost every probe hits its slot at once.)
-void Delaunay3Builder::link_new_cells() {
+template <ConflictTest3 C>
+void Builder3<C>::link_new_cells() {
   const std::size_t entries = 3 * boundary_.size;
   std::size_t slots = std::max<std::size_t>(edge_slots_.size(), 512);
   while (slots < 4 * entries) slots *= 2;
@@ -200,8 +228,9 @@ void Delaunay3Builder::link_new_cells() {
   }
 }
 
-template <Delaunay3Builder::Sharing S>
-std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint) {
+template <ConflictTest3 C>
+template <typename Builder3<C>::Sharing S>
+std::uint32_t Builder3<C>::insert_impl(std::uint32_t v, std::uint32_t hint) {
   constexpr bool kOwners = S == Sharing::kOwnerBytes, kSlab = S == Sharing::kSlab;
   const double* p = point(v);
   std::uint32_t t0;
@@ -235,12 +264,29 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   const std::uint32_t* c0 = cell(t0);
   if (Tds3::infinite_index(c0) < 0)
     for (int i = 0; i < 4; ++i)
-      if (same_point(point(c0[i]), p)) {
+      if (same_point(point(c0[i]), p) && conflict_.duplicate(v, c0[i])) {
         merge_duplicate(v, c0[i]);
         if constexpr (kOwners) release_held();
         return t0;
       }
-  assert(in_conflict(t0, p));
+  if constexpr (C::kHides) {
+    if constexpr (kOwners) {
+      // (The test of an infinite cell reads the finite cell across.)
+      const int infinite = Tds3::infinite_index(c0);
+      if (infinite >= 0 && !acquire(dt.tds_.adj[4 * std::size_t{t0} + static_cast<std::size_t>(infinite)] >> 2)) {
+        release_held();
+        return kNone;
+      }
+    }
+    // In conflict with no cell iff not with the one containing it (the conflict zone, when
+    // there is one, contains p: seed 000's lower hull of the lifted points seen from below).
+    if (!in_conflict(t0, p, v)) {
+      hidden_.push_back(v);
+      if constexpr (kOwners) release_held();
+      return t0;
+    }
+  }
+  assert(in_conflict(t0, p, v));
 
   // Search of the conflict zone (connected: it is star-shaped from p), breadth first
   // through the cavity list itself. Cells found not in conflict are marked too, so that
@@ -299,7 +345,7 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
           abandon<S>();
           return kNone;
         }
-      const bool conflict = in_conflict(n, p);
+      const bool conflict = in_conflict(n, p, v);
       set_mark<S>(n, kRejected - std::uint32_t{conflict});  // kInCavity if in conflict
       cavity[cavity_.size] = n;
       cavity_.size += conflict;
@@ -331,6 +377,8 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
       own_free_.push_back(static_cast<std::uint32_t>(t));
     }
   }
+
+  if constexpr (C::kHides) hide_swallowed_vertices();
 
   // The new cells, one per boundary facet, joined to the cells beyond it. They take slots
   // freed by earlier insertions: the cavity's own cells are read below, and freed after.
@@ -382,12 +430,28 @@ std::uint32_t Delaunay3Builder::insert_impl(std::uint32_t v, std::uint32_t hint)
   return last;
 }
 
-template std::uint32_t Delaunay3Builder::insert_impl<Delaunay3Builder::Sharing::kAlone>(std::uint32_t, std::uint32_t);
-template std::uint32_t Delaunay3Builder::insert_impl<Delaunay3Builder::Sharing::kOwnerBytes>(std::uint32_t,
-                                                                                            std::uint32_t);
-template std::uint32_t Delaunay3Builder::insert_impl<Delaunay3Builder::Sharing::kSlab>(std::uint32_t, std::uint32_t);
+template <ConflictTest3 C>
+void Builder3<C>::hide_swallowed_vertices() {
+  // Cavities are small (about 20 cells): sorted lists beat a map per vertex.
+  swallowed_.clear();
+  for (const std::uint32_t t : cavity_)
+    for (int i = 0; i < 4; ++i)
+      if (cell(t)[i] < kApex) swallowed_.push_back(cell(t)[i]);
+  std::sort(swallowed_.begin(), swallowed_.end());
+  swallowed_.erase(std::unique(swallowed_.begin(), swallowed_.end()), swallowed_.end());
+  for (const std::uint32_t f : boundary_) {
+    const std::uint32_t* c = cell(f >> 2);
+    for (const std::uint8_t x : Tds3::kFacetVertex[f & 3]) {
+      const auto at = std::lower_bound(swallowed_.begin(), swallowed_.end(), c[x]);
+      if (at != swallowed_.end() && *at == c[x]) *at = kNone;
+    }
+  }
+  for (const std::uint32_t u : swallowed_)
+    if (u != kNone) hidden_.push_back(u);
+}
 
-void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned threads) {
+template <ConflictTest3 C>
+void Builder3<C>::build(std::span<const std::uint32_t> first, unsigned threads) {
   const std::uint32_t n32 = static_cast<std::uint32_t>(points_);
   const std::size_t n = n32;
   // About 6.7 n cells for uniform points (and fewer for most inputs): reserved once so that
@@ -457,7 +521,8 @@ void Delaunay3Builder::build(std::span<const std::uint32_t> first, unsigned thre
   coords_ = nullptr;
 }
 
-void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order, unsigned threads) {
+template <ConflictTest3 C>
+void Builder3<C>::renumber(std::vector<std::uint32_t>& order, unsigned threads) {
   std::uint32_t* tet = dt.tds_.tet.data();
   const std::ptrdiff_t entries = static_cast<std::ptrdiff_t>(dt.tds_.tet.size());
 #pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) schedule(static)
@@ -469,6 +534,7 @@ void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order, unsigned thre
     from = order[from];
     to = order[to];
   }
+  for (std::uint32_t& h : hidden_) h = order[h];
   // The order's storage becomes vertex_of_input (peak memory).
   auto& rep = dt.vertex_of_input_;
   rep = std::move(order);
@@ -483,9 +549,24 @@ void Delaunay3Builder::renumber(std::vector<std::uint32_t>& order, unsigned thre
     renamed |= rep[to] != to;
   }
   // Classes whose vertex is not their first input: the cells take that input's index.
-  if (renamed)
+  if (renamed) {
     for (std::uint32_t& u : dt.tds_.tet)
       if (u < kApex) u = rep[u];
+    for (std::uint32_t& h : hidden_) h = rep[h];
+  }
 }
+
+// (Builder3's members defined in parallel.cpp are instantiated there.)
+template struct Builder3<InSphere3>;
+template struct Builder3<PowerTest3>;
+#define TESSERA_INSERT_IMPL(C, S) \
+  template std::uint32_t Builder3<C>::insert_impl<Builder3<C>::Sharing::S>(std::uint32_t, std::uint32_t);
+TESSERA_INSERT_IMPL(InSphere3, kAlone)
+TESSERA_INSERT_IMPL(InSphere3, kOwnerBytes)
+TESSERA_INSERT_IMPL(InSphere3, kSlab)
+TESSERA_INSERT_IMPL(PowerTest3, kAlone)
+TESSERA_INSERT_IMPL(PowerTest3, kOwnerBytes)
+TESSERA_INSERT_IMPL(PowerTest3, kSlab)
+#undef TESSERA_INSERT_IMPL
 
 }  // namespace tessera

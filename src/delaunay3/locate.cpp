@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "builder.hpp"
+#include "tessera/delaunay3.hpp"
 #include "points3.hpp"
 #include "tessera/error.hpp"
 #include "tessera/range.hpp"

@@ -87,7 +87,8 @@ std::vector<double> slab_cuts(std::size_t count, unsigned threads, Coordinate co
   return cuts;
 }
 
-void set_slabs(const Delaunay3Builder::Workers& workers, const std::vector<double>& cuts, int axis) {
+template <class Workers>
+void set_slabs(const Workers& workers, const std::vector<double>& cuts, int axis) {
   for (std::size_t w = 0; w < workers.size(); ++w) {
     workers[w]->slab_axis_ = axis;
     workers[w]->slab_lo_ = w == 0 ? -INFINITY : cuts[w - 1];
@@ -116,7 +117,8 @@ void run_workers(unsigned threads, Body body) {
 
 // Cells up to `limit` in the arrays (free), so that the workers take them without resizing;
 // all threads fault in the new pages.
-void Delaunay3Builder::grow_to(std::size_t limit, unsigned threads) {
+template <ConflictTest3 C>
+void Builder3<C>::grow_to(std::size_t limit, unsigned threads) {
   if (4 * limit <= dt.tds_.tet.size()) return;
   populate_in_parallel(dt.tds_.tet, 4 * limit, threads);
   populate_in_parallel(dt.tds_.adj, 4 * limit, threads);
@@ -126,18 +128,19 @@ void Delaunay3Builder::grow_to(std::size_t limit, unsigned threads) {
 
 // Workers beside this builder, which share its free cells out in runs (each stays its
 // worker's until used; with owner bytes, owned by it) and take the reserve from `next` on.
-Delaunay3Builder::Workers Delaunay3Builder::make_workers(unsigned threads, std::uint8_t* owners,
-                                                         std::atomic<std::size_t>& next) {
+template <ConflictTest3 C>
+typename Builder3<C>::Workers Builder3<C>::make_workers(unsigned threads, std::uint8_t* owners,
+                                                       std::atomic<std::size_t>& next) {
   Workers workers;
   for (unsigned w = 0; w < threads; ++w) {
-    workers.push_back(std::make_unique<Delaunay3Builder>(*this, static_cast<std::uint8_t>(w + 1)));
-    Delaunay3Builder& b = *workers.back();
+    workers.push_back(std::make_unique<Builder3>(*this, static_cast<std::uint8_t>(w + 1)));
+    Builder3& b = *workers.back();
     b.owner_ = owners;
     b.next_cell_ = &next;
     b.stable_cells_ = used_cells_;
   }
   for (std::size_t k = 0; k < dt.tds_.free_slots.size(); ++k) {
-    Delaunay3Builder& b = *workers[k * threads / dt.tds_.free_slots.size()];
+    Builder3& b = *workers[k * threads / dt.tds_.free_slots.size()];
     if (owners) b.owner(dt.tds_.free_slots[k]).store(b.tag_, std::memory_order_relaxed);
     b.own_free_.push_back(dt.tds_.free_slots[k]);
   }
@@ -147,7 +150,8 @@ Delaunay3Builder::Workers Delaunay3Builder::make_workers(unsigned threads, std::
 
 // One thread again: the workers' results join this builder's (their free cells, the rest of
 // their runs of the reserve, counts and duplicates). `next` is where the reserve was taken to.
-void Delaunay3Builder::join_workers(const Workers& workers, std::size_t next, std::size_t limit) {
+template <ConflictTest3 C>
+void Builder3<C>::join_workers(const Workers& workers, std::size_t next, std::size_t limit) {
   used_cells_ = std::min(next, limit);
   for (const auto& b : workers) {
     dt.tds_.free_slots.insert(dt.tds_.free_slots.end(), b->own_free_.begin(), b->own_free_.end());
@@ -158,19 +162,22 @@ void Delaunay3Builder::join_workers(const Workers& workers, std::size_t next, st
     finite_delta_ += b->finite_delta_;
     merged_ += b->merged_;
     merged_onto_.insert(merged_onto_.end(), b->merged_onto_.begin(), b->merged_onto_.end());
+    hidden_.insert(hidden_.end(), b->hidden_.begin(), b->hidden_.end());
   }
 }
 
 // A live cell to go on from: a worker's last, unless another worker freed it since.
-std::uint32_t Delaunay3Builder::live_cell(std::span<const std::uint32_t> last) const {
+template <ConflictTest3 C>
+std::uint32_t Builder3<C>::live_cell(std::span<const std::uint32_t> last) const {
   for (const std::uint32_t h : last)
     if (h != kNone && dt.tds_.tet[4 * std::size_t{h}] != kFree) return h;
   for (std::size_t t = 0;; ++t)
     if (dt.tds_.tet[4 * t] != kFree) return static_cast<std::uint32_t>(t);
 }
 
-std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads,
-                                                std::uint32_t hint) {
+template <ConflictTest3 C>
+std::uint32_t Builder3<C>::insert_parallel(std::uint32_t begin, std::uint32_t end, unsigned threads,
+                                           std::uint32_t hint) {
   const std::size_t count = end - begin;
   // One owner byte per cell, zeroed by the system: pages of cells the round never reaches
   // stay off the resident set. Mapped directly rather than through malloc, whose threshold
@@ -203,9 +210,10 @@ std::uint32_t Delaunay3Builder::insert_parallel(std::uint32_t begin, std::uint32
   return hint;
 }
 
-template <Delaunay3Builder::Sharing S>
-std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks, unsigned threads, std::uint32_t& hint,
-                                                             const SlabPasses& how, std::vector<std::uint32_t>* left) {
+template <ConflictTest3 C>
+template <typename Builder3<C>::Sharing S>
+std::vector<std::uint32_t> Builder3<C>::insert_in_slabs(const Ranks& ranks, unsigned threads, std::uint32_t& hint,
+                                                        const SlabPasses& how, std::vector<std::uint32_t>* left) {
   const std::size_t count = ranks.size();
   const int axis = how.axis;
   std::atomic<std::size_t> next{used_cells_};
@@ -217,7 +225,7 @@ std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks,
   // insertion). kSlab: if none is, it gives back all its points.
   std::vector<std::uint32_t> last(threads, kNone);
   for (unsigned w = 0; w < threads; ++w) {
-    const Delaunay3Builder& b = *workers[w];
+    const Builder3& b = *workers[w];
     std::vector<std::pair<double, std::uint32_t>> tries;  // (distance to the slab's ends, rank)
     for (std::size_t k = 0; k < count; k += std::max<std::size_t>(1, count / (64 * threads))) {
       const double x = point(ranks[k])[axis];
@@ -256,13 +264,13 @@ std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks,
     }
     std::vector<std::size_t> inserted(threads, 0);
     run_workers(threads, [&](unsigned w) {
-      Delaunay3Builder& b = *workers[w];
+      Builder3& b = *workers[w];
       std::uint32_t h = last[w];
       std::size_t k = resume[w], done = 0;  // (a local count: the entries of `inserted` share a cache line)
       for (; k < count; ++k) {
         const std::uint32_t r = ranks[k];
         if (!b.in_slab(b.point(r))) continue;
-        const std::uint32_t t = h == kNone ? kNone : b.insert_impl<S>(r, h);
+        const std::uint32_t t = h == kNone ? kNone : b.template insert_impl<S>(r, h);
         if (t != kNone) {
           h = t;
           ++done;
@@ -303,5 +311,15 @@ std::vector<std::uint32_t> Delaunay3Builder::insert_in_slabs(const Ranks& ranks,
   std::sort(back.begin(), back.end());
   return back;
 }
+
+#define TESSERA_PARALLEL(C)                                                                                 \
+  template void Builder3<C>::grow_to(std::size_t, unsigned);                                                \
+  template Builder3<C>::Workers Builder3<C>::make_workers(unsigned, std::uint8_t*, std::atomic<std::size_t>&); \
+  template void Builder3<C>::join_workers(const Workers&, std::size_t, std::size_t);                        \
+  template std::uint32_t Builder3<C>::live_cell(std::span<const std::uint32_t>) const;                      \
+  template std::uint32_t Builder3<C>::insert_parallel(std::uint32_t, std::uint32_t, unsigned, std::uint32_t);
+TESSERA_PARALLEL(InSphere3)
+TESSERA_PARALLEL(PowerTest3)
+#undef TESSERA_PARALLEL
 
 }  // namespace tessera

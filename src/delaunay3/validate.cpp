@@ -3,9 +3,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "builder.hpp"
+#include "engine.hpp"
+#include "points3.hpp"
 #include "tessera/delaunay3.hpp"
 #include "tessera/predicates.hpp"
-#include "points3.hpp"
 
 namespace tessera {
 namespace {
@@ -24,7 +26,12 @@ constexpr std::uint8_t kEdgeIndex[4][4] = {{0, 0, 1, 2}, {0, 0, 3, 4}, {0, 0, 0,
 
 }  // namespace
 
-Validation validate(const Delaunay3& dt) {
+Validation validate(const Delaunay3& dt) { return detail::validate3<InSphere3>(dt); }
+
+namespace detail {
+
+template <ConflictTest3 C>
+Validation validate3(const Triangulation3& dt) {
   Validation result;
   auto problem = [&](const std::string& what) {
     if (result.problems.size() < 20) result.problems.push_back(what);
@@ -33,21 +40,28 @@ Validation validate(const Delaunay3& dt) {
   // Data far from unit scale defeat the predicates' floating-point filters (underflow,
   // overflow); a power-of-two scaling is exact and changes no sign, as in the builder.
   double largest = 0.0;
-  for (const double x : dt.points()) largest = std::max(largest, std::abs(x));
-  for (int k = 0; k < 3; ++k) largest = std::max(largest, std::abs(dt.apex()[k]));
+  for (const double x : dt.points_) largest = std::max(largest, std::abs(x));
+  for (int k = 0; k < 3; ++k) largest = std::max(largest, std::abs(dt.apex_[k]));
   const int shift = largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
-  std::vector<double> scaled;
+  std::vector<double> scaled, weights = dt.weights_;
   double apex[3];
   if (shift != 0) {
-    scaled.resize(dt.points().size());
-    for (std::size_t k = 0; k < scaled.size(); ++k) scaled[k] = std::ldexp(dt.points()[k], shift);
-    for (int k = 0; k < 3; ++k) apex[k] = std::ldexp(dt.apex()[k], shift);
+    scaled.resize(dt.points_.size());
+    for (std::size_t k = 0; k < scaled.size(); ++k) scaled[k] = std::ldexp(dt.points_[k], shift);
+    for (int k = 0; k < 3; ++k) apex[k] = std::ldexp(dt.apex_[k], shift);
+    for (double& w : weights) w = std::ldexp(w, 2 * shift);  // (squared lengths)
   }
+  const C conflict(weights.empty() ? nullptr : weights.data());
   const auto P = [&](std::uint32_t v) {
     if (shift == 0) return dt.point(v);
     return v == kApex ? static_cast<const double*>(apex) : scaled.data() + 3 * std::size_t{v};
   };
-  const auto vertex_of_input = dt.vertex_of_input();
+  const std::span<const std::uint32_t> vertex_of_input = dt.vertex_of_input_;
+  std::vector<std::uint8_t> hidden(n, 0);
+  for (const std::uint32_t h : dt.hidden_) {
+    if (h >= n || vertex_of_input[h] != h || hidden[h]) problem("hidden input " + std::to_string(h) + " is no vertex, or hidden twice");
+    else hidden[h] = 1;
+  }
 
   // Every input point is removed, a vertex, or merged onto an equal earlier vertex that is
   // its own. (A removed vertex in a cell is reported with the cells.)
@@ -60,8 +74,8 @@ Validation validate(const Delaunay3& dt) {
   }
 
   std::vector<std::uint8_t> used(n, 0);
-  if (dt.dimension() < 2) {
-    const auto chain = dt.chain();
+  if (dt.dimension_ < 2) {
+    const std::span<const std::uint32_t> chain = dt.chain_;
     for (std::size_t k = 0; k < chain.size(); ++k) {
       if (chain[k] >= n || vertex_of_input[chain[k]] != chain[k]) {
         problem("chain holds an unknown, merged or removed vertex");
@@ -74,14 +88,14 @@ Validation validate(const Delaunay3& dt) {
         else if (!strictly_between(a, c, b)) problem("chain is not in order at vertex " + std::to_string(chain[k + 1]));
       }
     }
-    if (dt.dimension() == 0 && chain.size() != 1) problem("dimension 0 with other than one vertex");
-    if (dt.dimension() == 1 && chain.size() < 2) problem("dimension 1 with fewer than two vertices");
-    if (!dt.tds().raw_tetrahedra().empty()) problem("a degenerate triangulation has cells");
+    if (dt.dimension_ == 0 && chain.size() != 1) problem("dimension 0 with other than one vertex");
+    if (dt.dimension_ == 1 && chain.size() < 2) problem("dimension 1 with fewer than two vertices");
+    if (!dt.tds_.raw_tetrahedra().empty()) problem("a degenerate triangulation has cells");
   } else {
-    const Tds3& tds = dt.tds();
+    const Tds3& tds = dt.tds_;
     const auto tet = tds.raw_tetrahedra();
     const std::size_t slots = tds.slot_count();
-    const bool planar = dt.dimension() == 2;
+    const bool planar = dt.dimension_ == 2;
     std::size_t finite = 0, infinite = 0, live = 0, edges = 0;
     std::vector<std::uint8_t> edge_seen(slots, 0);  // per cell, its 6 edges
     const double* plane[3] = {nullptr, nullptr, nullptr};
@@ -163,7 +177,7 @@ Validation validate(const Delaunay3& dt) {
           const double* r[4];
           for (std::uint32_t q = 0; q < 4; ++q) r[q] = q == i ? P(x) : P(c[q]);
           const int o = orient3d(r[0], r[1], r[2], r[3]);
-          if (o > 0 || (o == 0 && insphere_sos(P(d[0]), P(d[1]), P(d[2]), P(d[3]), P(x)) >= 0))
+          if (o > 0 || (o == 0 && conflict.test(P(d[0]), P(d[1]), P(d[2]), P(d[3]), P(x), d, x) > 0))
             problem("hull is not convex (or not Delaunay in its plane) at the hull triangle of " + name +
                     ", vertex " + std::to_string(x));
         }
@@ -182,12 +196,13 @@ Validation validate(const Delaunay3& dt) {
           if (orient3d(plane[0], plane[1], plane[2], x) != 0) problem(name + " is off the plane");
       }
       // Empty sphere: the vertex across each facet is outside (perturbed), so every facet
-      // is locally Delaunay; by Delaunay's lemma the triangulation is Delaunay.
+      // is locally Delaunay; by Delaunay's lemma the triangulation is Delaunay. (Weighted:
+      // locally regular, hence regular, with the hidden points checked below.)
       for (std::uint32_t i = 0; i < 4; ++i) {
         const Facet h = tds.mirror({static_cast<std::uint32_t>(t), i});
         const std::uint32_t q = tds.vertex(h.cell(), h.index());
         if (q == kInfinite || h.cell() < t) continue;  // each interior facet once
-        if (insphere_sos(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(q)) >= 0)
+        if (conflict.test(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(q), c, q) > 0)
           problem(name + ": vertex " + std::to_string(q) + " across facet " + std::to_string(i) +
                   " is not outside its circumsphere");
       }
@@ -195,7 +210,7 @@ Validation validate(const Delaunay3& dt) {
     // The cells close the space with the infinite vertex into a triangulated 3-sphere:
     // V - E + F - C = 0 with F = 2C (each facet in two cells), so E = V + C.
     std::size_t vertices = 0;
-    for (std::size_t i = 0; i < n; ++i) vertices += vertex_of_input[i] == i;
+    for (std::size_t i = 0; i < n; ++i) vertices += vertex_of_input[i] == i && !hidden[i];
     const std::size_t v_all = vertices + 1 + (planar ? 1 : 0);
     if (edges != v_all + live) {
       std::ostringstream out;
@@ -205,19 +220,37 @@ Validation validate(const Delaunay3& dt) {
     // The hull (dimension 3) is a triangulated sphere: its triangles number 2k - 4 for k
     // hull vertices, which the Euler relation above implies; the finite count is checked
     // against the object's own.
-    if (finite != dt.tetrahedron_count() + dt.triangle_count())
-      problem("the cell count disagrees with the storage");
+    if (finite != dt.finite_cells_) problem("the cell count disagrees with the storage");
     if (infinite < 4) problem("fewer than 4 hull triangles");
+    // Each hidden input is in conflict with no cell: with none, iff not with the cell
+    // containing it (conflict.hpp).
+    std::uint32_t start = 0;
+    while (start < slots && tds.is_free(start)) ++start;
+    std::uint64_t random = 1;
+    for (const std::uint32_t h : dt.hidden_) {
+      if (h >= n || start == slots) break;
+      const std::uint32_t t = visibility_walk3(tet.data(), tds.raw_adjacency().data(), P, P(h), start, random);
+      const std::uint32_t* c = tds.vertices(t);
+      if (used[h]) problem("hidden input " + std::to_string(h) + " is in a cell");
+      else if (Tds3::has_infinite(c) || conflict.test(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(h), c, h) > 0)
+        problem("hidden input " + std::to_string(h) + " is in conflict with cell " + std::to_string(t));
+    }
   }
   std::size_t own = 0;
   for (std::size_t i = 0; i < n; ++i) {
     own += vertex_of_input[i] == i;
-    if (vertex_of_input[i] == i && !used[i]) problem("vertex " + std::to_string(i) + " is missing");
+    if (vertex_of_input[i] == i && !used[i] && !hidden[i]) problem("vertex " + std::to_string(i) + " is missing");
   }
-  if (own != dt.vertex_count())
-    problem("vertex_count() is " + std::to_string(dt.vertex_count()) + " but " +
-            std::to_string(own) + " inputs are their own vertex");
+  own -= dt.hidden_.size();
+  if (own != dt.vertex_count_)
+    problem("vertex_count() is " + std::to_string(dt.vertex_count_) + " but " + std::to_string(own) +
+            " inputs are their own vertex, not hidden");
   return result;
 }
+
+template Validation validate3<InSphere3>(const Triangulation3&);
+template Validation validate3<PowerTest3>(const Triangulation3&);
+
+}  // namespace detail
 
 }  // namespace tessera
