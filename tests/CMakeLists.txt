@@ -42,6 +42,9 @@ tessera_test(test_voronoi3 voronoi3/test_voronoi3.cpp)
 tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
 tessera_test(test_delaunay3_dynamic delaunay3/test_dynamic.cpp)
+tessera_test(test_engine3 delaunay3/test_engine3.cpp)
+# Real data from the project's shared folder (tests skip what is not there).
+target_compile_definitions(test_engine3 PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 tessera_test(test_cdt2 cdt2/test_cdt2.cpp)
 tessera_test(test_refine cdt2/test_refine.cpp)
 

@@ -237,7 +237,7 @@ struct Builder3 {
   // Vertices in no cell (C::kHides): inserted in conflict with none, or whose last cell a
   // cavity took; bulk: ranks, input indices after renumber().
   std::vector<std::uint32_t> hidden_;
-  std::vector<std::uint32_t> swallowed_;  // scratch of hide_swallowed_vertices
+  std::vector<std::uint32_t> swallowed_, kept_;  // scratch of hide_swallowed_vertices
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
   // Cavity marks, two bits per cell, in cell_marks_. A kOwnerBytes worker keeps them in the
   // owner bytes of the cells it holds. A kSlab worker keeps those of the insertion at hand in

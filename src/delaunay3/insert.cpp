@@ -4,6 +4,7 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 
 #include "builder.hpp"
@@ -433,21 +434,20 @@ std::uint32_t Builder3<C>::insert_impl(std::uint32_t v, std::uint32_t hint) {
 template <ConflictTest3 C>
 void Builder3<C>::hide_swallowed_vertices() {
   // Cavities are small (about 20 cells): sorted lists beat a map per vertex.
+  auto sorted = [](std::vector<std::uint32_t>& ids) {
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  };
   swallowed_.clear();
   for (const std::uint32_t t : cavity_)
     for (int i = 0; i < 4; ++i)
       if (cell(t)[i] < kApex) swallowed_.push_back(cell(t)[i]);
-  std::sort(swallowed_.begin(), swallowed_.end());
-  swallowed_.erase(std::unique(swallowed_.begin(), swallowed_.end()), swallowed_.end());
-  for (const std::uint32_t f : boundary_) {
-    const std::uint32_t* c = cell(f >> 2);
-    for (const std::uint8_t x : Tds3::kFacetVertex[f & 3]) {
-      const auto at = std::lower_bound(swallowed_.begin(), swallowed_.end(), c[x]);
-      if (at != swallowed_.end() && *at == c[x]) *at = kNone;
-    }
-  }
-  for (const std::uint32_t u : swallowed_)
-    if (u != kNone) hidden_.push_back(u);
+  kept_.clear();
+  for (const std::uint32_t f : boundary_)
+    for (const std::uint8_t x : Tds3::kFacetVertex[f & 3]) kept_.push_back(cell(f >> 2)[x]);
+  sorted(swallowed_);
+  sorted(kept_);
+  std::set_difference(swallowed_.begin(), swallowed_.end(), kept_.begin(), kept_.end(), std::back_inserter(hidden_));
 }
 
 template <ConflictTest3 C>
