@@ -25,6 +25,7 @@ add_library(tessera
   cdt2/validate.cpp
   delaunay3/delaunay3.cpp
   delaunay3/insert.cpp
+  delaunay3/insert_power.cpp
   delaunay3/parallel.cpp
   delaunay3/locate.cpp
   delaunay3/remove.cpp

@@ -73,8 +73,8 @@ struct Builder3 {
     // (a finite cell with huge ids may go the general way too, which is only slower).
     if ((c[0] | c[1] | c[2] | c[3]) < kApex) [[likely]] {
       const double* q = coords_;
-      return conflict_.test(q + 3 * std::size_t{c[0]}, q + 3 * std::size_t{c[1]}, q + 3 * std::size_t{c[2]},
-                            q + 3 * std::size_t{c[3]}, p, c, v) > 0;
+      return conflict_.in_conflict(q + 3 * std::size_t{c[0]}, q + 3 * std::size_t{c[1]}, q + 3 * std::size_t{c[2]},
+                            q + 3 * std::size_t{c[3]}, p, c, v);
     }
     if (Tds3::infinite_index(c) < 0) return finite_conflict(t, p, v);
     return infinite_conflict(t, p, v);
@@ -82,7 +82,7 @@ struct Builder3 {
   bool infinite_conflict(std::uint32_t t, const double* p, std::uint32_t v) const;
   bool finite_conflict(std::uint32_t t, const double* p, std::uint32_t v) const {
     const std::uint32_t* c = cell(t);
-    return conflict_.test(point(c[0]), point(c[1]), point(c[2]), point(c[3]), p, c, v) > 0;
+    return conflict_.in_conflict(point(c[0]), point(c[1]), point(c[2]), point(c[3]), p, c, v);
   }
   // How an insertion shares the triangulation with other threads.
   enum class Sharing {

@@ -23,16 +23,16 @@
 namespace tessera {
 
 // C(weights) is made from the per-vertex weights in the builder's numbering (nullptr for
-// a test without them). test(a, b, c, d, p, ids, v): > 0 if the point p of vertex v is in
-// conflict with the positively oriented cell a b c d of vertices ids[0..3] (finite, the
-// apex of dimension 2 possibly among them), < 0 if not; never 0 (perturbed).
+// a test without them). in_conflict(a, b, c, d, p, ids, v): whether the point p of vertex
+// v is in conflict with the positively oriented cell a b c d of vertices ids[0..3]
+// (finite, the apex of dimension 2 possibly among them); never undecided (perturbed).
 // duplicate(v, w): whether v, at the same point as vertex w, is merged onto it (otherwise
 // the test decides which of them is hidden). kHides: whether points can be hidden.
 template <class C>
 concept ConflictTest3 = std::constructible_from<C, const double*> &&
                         requires(const C& c, const double* q, const std::uint32_t* ids, std::uint32_t v) {
                           { C::kHides } -> std::convertible_to<bool>;
-                          { c.test(q, q, q, q, q, ids, v) } -> std::same_as<int>;
+                          { c.in_conflict(q, q, q, q, q, ids, v) } -> std::same_as<bool>;
                           { c.duplicate(v, v) } -> std::same_as<bool>;
                         };
 
@@ -42,13 +42,13 @@ struct InSphere3 {
   // Every coordinate an integer, and the differences on each axis below 2^9 (integer
   // grids): the plain determinant is exact, no filter is needed (set by the builder).
   bool small_integers = false;
-  [[gnu::always_inline]] int test(const double* a, const double* b, const double* c, const double* d,
-                                  const double* p, const std::uint32_t*, std::uint32_t) const {
+  [[gnu::always_inline]] bool in_conflict(const double* a, const double* b, const double* c, const double* d,
+                                          const double* p, const std::uint32_t*, std::uint32_t) const {
     if (small_integers) {
       const double det = insphere_determinant(a, b, c, d, p);
-      return det > 0.0 ? 1 : det < 0.0 ? -1 : detail::insphere_perturbed(a, b, c, d, p);
+      return det != 0.0 ? det > 0.0 : detail::insphere_perturbed(a, b, c, d, p) > 0;
     }
-    return insphere_sos(a, b, c, d, p);
+    return insphere_sos(a, b, c, d, p) > 0;
   }
   bool duplicate(std::uint32_t, std::uint32_t) const { return true; }
 };
@@ -61,10 +61,10 @@ struct PowerTest3 {
   // orthogonal circle, so the apex's weight does not change the sign for points on the
   // plane (as its position does not for in-sphere tests, delaunay3.cpp).
   double weight(std::uint32_t v) const { return v < kApex ? weights_[v] : 0.0; }
-  int test(const double* a, const double* b, const double* c, const double* d, const double* p,
-           const std::uint32_t* ids, std::uint32_t v) const {
+  bool in_conflict(const double* a, const double* b, const double* c, const double* d, const double* p,
+                   const std::uint32_t* ids, std::uint32_t v) const {
     return power_test3d_sos(a, weight(ids[0]), b, weight(ids[1]), c, weight(ids[2]), d, weight(ids[3]), p,
-                            weight(v));
+                            weight(v)) > 0;
   }
   bool duplicate(std::uint32_t v, std::uint32_t w) const { return weights_[v] == weights_[w]; }
 

@@ -177,7 +177,7 @@ Validation validate3(const Triangulation3& dt) {
           const double* r[4];
           for (std::uint32_t q = 0; q < 4; ++q) r[q] = q == i ? P(x) : P(c[q]);
           const int o = orient3d(r[0], r[1], r[2], r[3]);
-          if (o > 0 || (o == 0 && conflict.test(P(d[0]), P(d[1]), P(d[2]), P(d[3]), P(x), d, x) > 0))
+          if (o > 0 || (o == 0 && conflict.in_conflict(P(d[0]), P(d[1]), P(d[2]), P(d[3]), P(x), d, x)))
             problem("hull is not convex (or not Delaunay in its plane) at the hull triangle of " + name +
                     ", vertex " + std::to_string(x));
         }
@@ -202,7 +202,7 @@ Validation validate3(const Triangulation3& dt) {
         const Facet h = tds.mirror({static_cast<std::uint32_t>(t), i});
         const std::uint32_t q = tds.vertex(h.cell(), h.index());
         if (q == kInfinite || h.cell() < t) continue;  // each interior facet once
-        if (conflict.test(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(q), c, q) > 0)
+        if (conflict.in_conflict(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(q), c, q))
           problem(name + ": vertex " + std::to_string(q) + " across facet " + std::to_string(i) +
                   " is not outside its circumsphere");
       }
@@ -232,7 +232,7 @@ Validation validate3(const Triangulation3& dt) {
       const std::uint32_t t = visibility_walk3(tet.data(), tds.raw_adjacency().data(), P, P(h), start, random);
       const std::uint32_t* c = tds.vertices(t);
       if (used[h]) problem("hidden input " + std::to_string(h) + " is in a cell");
-      else if (Tds3::has_infinite(c) || conflict.test(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(h), c, h) > 0)
+      else if (Tds3::has_infinite(c) || conflict.in_conflict(P(c[0]), P(c[1]), P(c[2]), P(c[3]), P(h), c, h))
         problem("hidden input " + std::to_string(h) + " is in conflict with cell " + std::to_string(t));
     }
   }
