@@ -14,6 +14,7 @@ add_library(tessera
   delaunay2/dynamic.cpp
   delaunay2/locate.cpp
   delaunay2/insert.cpp
+  delaunay2/insert_power.cpp
   delaunay2/lawson_flip.cpp
   delaunay2/lifting_map.cpp
   delaunay2/validate.cpp

@@ -43,8 +43,11 @@ tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
 tessera_test(test_delaunay3_dynamic delaunay3/test_dynamic.cpp)
 tessera_test(test_engine3 delaunay3/test_engine3.cpp)
+tessera_test(test_engine2 delaunay2/test_engine2.cpp)
 # Real data from the project's shared folder (tests skip what is not there).
-target_compile_definitions(test_engine3 PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+foreach(test test_engine2 test_engine3)
+  target_compile_definitions(${test} PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+endforeach()
 tessera_test(test_cdt2 cdt2/test_cdt2.cpp)
 tessera_test(test_refine cdt2/test_refine.cpp)
 

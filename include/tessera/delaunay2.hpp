@@ -17,6 +17,7 @@
 
 #include "tessera/core.hpp"
 #include "tessera/tds2.hpp"
+#include "tessera/triangulation2.hpp"
 
 namespace tessera {
 
@@ -48,7 +49,9 @@ struct Delaunay2Options {
   Delaunay2Algorithm algorithm = Delaunay2Algorithm::incremental;
 };
 
-class Delaunay2 {
+// The state (points, triangles, vertex map) is the engine's (triangulation2.hpp), kept
+// private.
+class Delaunay2 : private detail::Triangulation2 {
 public:
   Delaunay2() = default;
   // Builds the triangulation of interleaved coordinates x0, y0, x1, y1, ...
@@ -137,7 +140,7 @@ public:
   std::uint32_t locate_slot(double x, double y, std::uint32_t start = kNone) const;
 
 private:
-  friend struct Delaunay2Builder;
+  friend Validation validate(const Delaunay2& dt);
   // Insertion scratch (the cavity marks) sized to the storage.
   void prepare_insertion();
   // vertex_cell_ from the triangles.
@@ -159,25 +162,9 @@ private:
   void triangulate_small(std::span<const double> xy);
   // Range of the coordinates so far (for the range check of inserted points).
   void track_magnitudes(std::span<const double> xy);
-  double smallest_magnitude_ = 0.0, largest_magnitude_ = 0.0;
-  std::size_t live_inputs_ = 0;    // input points not removed
-  std::uint32_t walk_start_ = 0;   // a live triangle slot near the last change
   // Sets the storage from finite counter-clockwise triangles (input ids) that triangulate
   // the convex hull of the distinct points, adding the infinite triangles.
   void assemble(std::span<const std::uint32_t> finite_triangles);
-
-  std::vector<double> points_;
-  std::vector<std::uint32_t> vertex_of_input_;
-  Tds2 tds_;
-  std::vector<std::uint32_t> chain_;  // dimension <= 1: the vertices along the line
-  // Insertion state: the cavity marks of the search.
-  std::vector<std::uint8_t> in_cavity_;
-  // Dimension 2: one triangle slot per vertex (where walks from a hint start, and where
-  // removal finds the star); kNone for inputs that are not vertices.
-  std::vector<std::uint32_t> vertex_cell_;
-  std::size_t vertex_count_ = 0;
-  std::size_t finite_triangles_ = 0;
-  int dimension_ = -1;
 };
 
 // Checks a triangulation exactly: orientation of every triangle, neighbour symmetry, the

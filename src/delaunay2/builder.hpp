@@ -9,8 +9,9 @@
 #include <span>
 #include <vector>
 
-#include "tessera/delaunay2.hpp"
+#include "conflict.hpp"
 #include "tessera/predicates.hpp"
+#include "tessera/triangulation2.hpp"
 
 namespace tessera {
 
@@ -23,18 +24,22 @@ namespace tessera {
 //
 // After construction the same machinery serves the dynamic operations, with vertices
 // numbered by input index (the second constructor).
+//
+// The conflict test C (conflict.hpp) is the only geometry in which the triangulations
+// differ: Delaunay2Builder for Delaunay2, Builder2<PowerTest2> for weighted points.
 // The triangle containing p (closed), or an infinite triangle whose hull edge p is strictly
 // beyond: walks from t across edges that separate it from p. `coords` holds the points of
 // the vertex numbers used in tri.
 std::uint32_t visibility_walk(const Tds2& tds, const double* coords, const double* p, std::uint32_t t,
                               std::uint64_t& random);
 
-struct Delaunay2Builder {
-  // Bulk construction of every point of target.points_, inserted in the given order (a
-  // permutation of the input indices).
-  Delaunay2Builder(Delaunay2& target, std::vector<std::uint32_t> insertion_order);
+template <ConflictTest2 C>
+struct Builder2 {
+  // Bulk construction of every point of target.points_ (and target.weights_, if any),
+  // inserted in the given order (a permutation of the input indices).
+  Builder2(detail::Triangulation2& target, std::vector<std::uint32_t> insertion_order);
   // Dynamic use on an existing two-dimensional triangulation.
-  explicit Delaunay2Builder(Delaunay2& target);
+  explicit Builder2(detail::Triangulation2& target);
 
   // Fills dt: triangles, and vertex_of_input (the duplicates merged).
   void build();
@@ -48,10 +53,13 @@ struct Delaunay2Builder {
   // Triangle containing p (closed), or an infinite triangle whose hull edge p is strictly
   // beyond; walks from `start` across edges that separate it from p.
   std::uint32_t locate(const double* p, std::uint32_t start);
-  // Whether p is in the circumcircle of t (for an infinite triangle: beyond its hull edge,
-  // or on the open hull edge itself, the limit of the circle as its third vertex recedes).
-  bool in_conflict(std::uint32_t t, const double* p) const;
-  // Inserts vertex v; returns a triangle incident to it (the next walk's start).
+  // Whether p (of vertex v) is in conflict with t (Delaunay: in its circumcircle). For an
+  // infinite triangle: strictly beyond its hull edge, or on the edge's line and in conflict
+  // with the finite triangle across, the limit of the circle as the infinite vertex
+  // recedes (Delaunay: on the open hull edge).
+  bool in_conflict(std::uint32_t t, const double* p, std::uint32_t v) const;
+  // Inserts vertex v; returns a triangle incident to it (the next walk's start), or, when v
+  // is hidden, the triangle containing it.
   std::uint32_t insert(std::uint32_t v, std::uint32_t hint);
 
   std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
@@ -59,10 +67,19 @@ struct Delaunay2Builder {
   // Point v equals vertex w: keep the smaller input index as the vertex.
   void merge_duplicate(std::uint32_t v, std::uint32_t w, std::uint32_t t);
 
-  Delaunay2& dt;
+  // C::kHides: the vertices of the cavity's triangles that are on none of its boundary
+  // edges go to hidden_ (the cavity took all their triangles).
+  void hide_swallowed_vertices();
+
+  detail::Triangulation2& dt;
   std::vector<std::uint32_t> order_;  // bulk: insertion rank -> input index
   int shift_ = 0;                     // bulk: coordinates scaled by 2^shift_ while building
   const double* coords_ = nullptr;    // dt.points_
+  std::vector<double> ranked_weights_;  // bulk: the weights in insertion order, if any
+  C conflict_;
+  // Vertices in no triangle (C::kHides); bulk: ranks, input indices after build().
+  std::vector<std::uint32_t> hidden_;
+  std::vector<std::uint32_t> swallowed_, kept_;  // scratch of hide_swallowed_vertices
   struct Merge {
     std::uint32_t duplicate, vertex;  // bulk: insertion ranks of two equal points
   };
@@ -81,5 +98,7 @@ struct Delaunay2Builder {
   std::vector<Frame> stack_;
   std::uint64_t walk_random_ = 0x2545f4914f6cdd1dull;
 };
+
+using Delaunay2Builder = Builder2<InCircle2>;
 
 }  // namespace tessera

@@ -8,12 +8,37 @@
 
 #include "algorithms.hpp"
 #include "builder.hpp"
+#include "engine.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/range.hpp"
 #include "tessera/spatial_sort.hpp"
 
 namespace tessera {
+namespace detail {
+
+template <ConflictTest2 C>
+void build2(Triangulation2& dt, std::vector<std::uint32_t> order) {
+  dt.dimension_ = 2;
+  {
+    Builder2<C> builder(dt, std::move(order));
+    builder.build();
+    dt.hidden_ = std::move(builder.hidden_);
+  }
+  dt.in_cavity_ = {};  // made again by the first insertion: no memory kept for it
+  dt.vertex_count_ = 0;
+  for (std::size_t i = 0; i < dt.input_size(); ++i) dt.vertex_count_ += dt.vertex_of_input_[i] == i;
+  dt.vertex_count_ -= dt.hidden_.size();
+  dt.finite_triangles_ = 0;
+  for (std::size_t t = 0; t < dt.tds_.slot_count(); ++t)
+    dt.finite_triangles_ += dt.tds_.is_finite(static_cast<std::uint32_t>(t));
+}
+
+template void build2<InCircle2>(Triangulation2&, std::vector<std::uint32_t>);
+template void build2<PowerTest2>(Triangulation2&, std::vector<std::uint32_t>);
+
+}  // namespace detail
+
 Delaunay2::Delaunay2(std::span<const double> x, std::span<const double> y,
                      const Delaunay2Options& options)
     : Delaunay2([&] {
@@ -56,14 +81,8 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
     while (ic < n && orient2d(a, point(ib), point(ic)) == 0) ++ic;
 
   if (ic < n && options.algorithm == Delaunay2Algorithm::incremental) {
-    dimension_ = 2;
-    Delaunay2Builder(*this, std::move(order)).build();
-    in_cavity_ = {};  // made again by the first insertion: no memory kept for it
+    detail::build2<InCircle2>(*this, std::move(order));
     index_vertex_cells();
-    vertex_count_ = 0;
-    for (std::size_t i = 0; i < n; ++i) vertex_count_ += vertex_of_input_[i] == i;
-    finite_triangles_ = 0;
-    for (std::size_t t = 0; t < tds_.tri.size() / 3; ++t) finite_triangles_ += tds_.is_finite(static_cast<std::uint32_t>(t));
     return;
   }
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "builder.hpp"
+#include "tessera/delaunay2.hpp"
 #include "../kernel/dynamic_inputs.hpp"
 #include "tessera/error.hpp"
 #include "tessera/range.hpp"

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "builder.hpp"
+#include "tessera/delaunay2.hpp"
 #include "tessera/error.hpp"
 #include "tessera/range.hpp"
 

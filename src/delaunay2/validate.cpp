@@ -1,6 +1,8 @@
 // Exact validation of a Delaunay2 (see delaunay2.hpp).
 #include <sstream>
 
+#include "builder.hpp"
+#include "engine.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/predicates.hpp"
 
@@ -14,15 +16,26 @@ bool strictly_between(const double* a, const double* b, const double* p) {
 
 }  // namespace
 
-Validation validate(const Delaunay2& dt) {
+Validation validate(const Delaunay2& dt) { return detail::validate2<InCircle2>(dt); }
+
+namespace detail {
+
+template <ConflictTest2 C>
+Validation validate2(const Triangulation2& dt) {
   Validation result;
   auto problem = [&](const std::string& what) {
     if (result.problems.size() < 20) result.problems.push_back(what);
   };
-  const std::span<const double> pts = dt.points();
+  const std::span<const double> pts = dt.points_;
   const std::size_t n = dt.input_size();
   const auto P = [&](std::size_t v) { return pts.data() + 2 * v; };
-  const auto vertex_of_input = dt.vertex_of_input();
+  const std::span<const std::uint32_t> vertex_of_input = dt.vertex_of_input_;
+  const C conflict(dt.weights_.empty() ? nullptr : dt.weights_.data());
+  std::vector<std::uint8_t> hidden(n, 0);
+  for (const std::uint32_t h : dt.hidden_) {
+    if (h >= n || vertex_of_input[h] != h || hidden[h]) problem("hidden input " + std::to_string(h) + " is no vertex, or hidden twice");
+    else hidden[h] = 1;
+  }
 
   // Every input point is a vertex, merged onto an equal vertex that is its own, or removed.
   for (std::size_t i = 0; i < n; ++i) {
@@ -35,8 +48,8 @@ Validation validate(const Delaunay2& dt) {
   }
 
   std::vector<std::uint8_t> used(n, 0);
-  if (dt.dimension() < 2) {
-    const auto chain = dt.hull();
+  if (dt.dimension_ < 2) {
+    const std::span<const std::uint32_t> chain = dt.chain_;
     for (std::size_t k = 0; k < chain.size(); ++k) {
       used[chain[k]] = 1;
       if (k + 2 < chain.size() && orient2d(P(chain[k]), P(chain[k + 1]), P(chain[k + 2])) != 0)
@@ -44,9 +57,9 @@ Validation validate(const Delaunay2& dt) {
       if (k + 2 < chain.size() && !strictly_between(P(chain[k]), P(chain[k + 2]), P(chain[k + 1])))
         problem("chain is not in order at vertex " + std::to_string(chain[k + 1]));
     }
-    if (dt.triangle_count() != 0) problem("a degenerate triangulation has triangles");
+    if (dt.finite_triangles_ != 0) problem("a degenerate triangulation has triangles");
   } else {
-    const Tds2& tds = dt.tds();
+    const Tds2& tds = dt.tds_;
     const auto tri = tds.raw_triangles();
     const std::size_t slots = tds.slot_count();
     std::size_t finite = 0, infinite = 0;
@@ -92,12 +105,13 @@ Validation validate(const Delaunay2& dt) {
       ++finite;
       if (orient2d(P(c[0]), P(c[1]), P(c[2])) <= 0) problem(name + " is not counter-clockwise");
       // Empty circle: the vertex across each edge is outside (perturbed), so every edge is
-      // locally Delaunay; by Delaunay's lemma the triangulation is Delaunay.
+      // locally Delaunay; by Delaunay's lemma the triangulation is Delaunay. (Weighted:
+      // locally regular, hence regular, with the hidden points checked below.)
       for (int i = 0; i < 3; ++i) {
         const HalfEdge h = tds.twin({static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i)});
         const std::uint32_t q = tds.vertex(h.cell(), h.index());  // opposite the shared edge
         if (q == kInfinite || h.cell() < t) continue;  // each finite edge once
-        if (incircle_sos(P(c[0]), P(c[1]), P(c[2]), P(q)) >= 0)
+        if (conflict.in_conflict(P(c[0]), P(c[1]), P(c[2]), P(q), c, q))
           problem(name + ": vertex " + std::to_string(q) + " across edge " + std::to_string(i) +
                   " is not outside its circumcircle");
       }
@@ -105,7 +119,7 @@ Validation validate(const Delaunay2& dt) {
     // Euler counts of a triangulated convex polygon (seed 000): f = 2n - 2 - k finite
     // triangles and e = 3n - 3 - k edges, k hull vertices; e follows from 3f + k = 2e.
     std::size_t vertices = 0;
-    for (std::size_t i = 0; i < n; ++i) vertices += vertex_of_input[i] == i;
+    for (std::size_t i = 0; i < n; ++i) vertices += vertex_of_input[i] == i && !hidden[i];
     const std::size_t k = infinite;
     if (finite != 2 * vertices - 2 - k) {
       std::ostringstream out;
@@ -115,17 +129,36 @@ Validation validate(const Delaunay2& dt) {
     }
     if ((3 * finite + k) % 2 != 0 || (3 * finite + k) / 2 != 3 * vertices - 3 - k)
       problem("edge count differs from 3n - 3 - k");
-    if (finite != dt.triangle_count()) problem("triangle_count() disagrees with the storage");
+    if (finite != dt.finite_triangles_) problem("triangle_count() disagrees with the storage");
+    // Each hidden input is in conflict with no triangle: with none, iff not with the one
+    // containing it (conflict.hpp).
+    std::uint32_t start = 0;
+    while (start < slots && tds.is_free(start)) ++start;
+    std::uint64_t random = 1;
+    for (const std::uint32_t h : dt.hidden_) {
+      if (h >= n || start == slots) break;
+      const std::uint32_t t = visibility_walk(tds, pts.data(), P(h), start, random);
+      const std::uint32_t* c = tds.vertices(t);
+      if (used[h]) problem("hidden input " + std::to_string(h) + " is in a triangle");
+      else if (tds.is_infinite(t) || conflict.in_conflict(P(c[0]), P(c[1]), P(c[2]), P(h), c, h))
+        problem("hidden input " + std::to_string(h) + " is in conflict with triangle " + std::to_string(t));
+    }
   }
   std::size_t own = 0;
   for (std::size_t i = 0; i < n; ++i) {
     own += vertex_of_input[i] == i;
-    if (vertex_of_input[i] == i && !used[i]) problem("vertex " + std::to_string(i) + " is missing");
+    if (vertex_of_input[i] == i && !used[i] && !hidden[i]) problem("vertex " + std::to_string(i) + " is missing");
   }
-  if (own != dt.vertex_count())
-    problem("vertex_count() is " + std::to_string(dt.vertex_count()) + " but " +
-            std::to_string(own) + " inputs are their own vertex");
+  own -= dt.hidden_.size();
+  if (own != dt.vertex_count_)
+    problem("vertex_count() is " + std::to_string(dt.vertex_count_) + " but " + std::to_string(own) +
+            " inputs are their own vertex, not hidden");
   return result;
 }
+
+template Validation validate2<InCircle2>(const Triangulation2&);
+template Validation validate2<PowerTest2>(const Triangulation2&);
+
+}  // namespace detail
 
 }  // namespace tessera
