@@ -154,12 +154,6 @@ private:
   std::uint32_t walk(const double* p, std::uint32_t hint) const;
   // Removes vertex v from a two-dimensional triangulation (vertex_of_input already updated).
   void remove_vertex(std::uint32_t v);
-  // Fills the hole of a removed interior vertex (its link, counter-clockwise, and the
-  // half-edges beyond the link edges) with the Delaunay triangles of the link.
-  void fill_star_polygon(std::span<const std::uint32_t> link, std::span<const HalfEdge> outside);
-  // This object becomes the triangulation of a few distinct points (a removed vertex's
-  // link), without the checks and the spatial sort of a full build.
-  void triangulate_small(std::span<const double> xy);
   // Range of the coordinates so far (for the range check of inserted points).
   void track_magnitudes(std::span<const double> xy);
   // Sets the storage from finite counter-clockwise triangles (input ids) that triangulate

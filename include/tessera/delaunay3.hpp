@@ -171,7 +171,6 @@ private:
   // whose hull triangle p is strictly beyond.
   std::uint32_t walk(const double* p, std::uint32_t hint) const;
   void track_magnitudes(std::span<const double> xyz);
-  void note_cell(std::uint32_t t);  // the vertex-to-cell map's entries for t's vertices, if it is kept
 };
 
 // Checks a triangulation exactly: orientation of every finite cell, neighbour symmetry,

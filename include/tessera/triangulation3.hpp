@@ -59,6 +59,14 @@ struct Triangulation3 {
   const double* point(std::uint32_t v) const noexcept {
     return v == kApex ? apex_ : points_.data() + 3 * std::size_t{v};
   }
+  // The vertex-to-cell map's entries for cell t's vertices, if the map is kept.
+  void note_cell(std::uint32_t t) noexcept {
+    if (vertex_cell_.empty()) return;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const std::uint32_t v = tds_.tet[4 * std::size_t{t} + i];
+      if (v < kApex) vertex_cell_[v] = t;
+    }
+  }
 };
 
 }  // namespace tessera::detail

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "builder.hpp"
+#include "engine.hpp"
 #include "tessera/delaunay2.hpp"
 #include "../kernel/dynamic_inputs.hpp"
 #include "tessera/error.hpp"
@@ -108,8 +109,41 @@ void Delaunay2::remove(std::uint32_t id) {
   if (finite_triangles_ == 0) rebuild_from_live_points();  // the rest is collinear
 }
 
-void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
-                                  std::span<const HalfEdge> outside) {
+namespace detail {
+
+template <ConflictTest2 C>
+void triangulate_small2(Triangulation2& dt, std::span<const double> xy) {
+  const std::size_t n = xy.size() / 2;
+  dt.tds_.tri.clear();
+  dt.tds_.adj.clear();
+  dt.tds_.free_slots.clear();
+  dt.in_cavity_.clear();
+  dt.chain_.clear();
+  dt.vertex_cell_.clear();
+  dt.hidden_.clear();
+  dt.points_.assign(xy.begin(), xy.end());
+  // Distinct points (a link); collinear ones leave the dimension at 1.
+  std::size_t c = 2;
+  while (c < n && orient2d(&xy[0], &xy[2], &xy[2 * c]) == 0) ++c;
+  if (c >= n) {
+    dt.dimension_ = 1;
+    return;
+  }
+  dt.dimension_ = 2;
+  // Links are small: in their own order unless large (a point among many cocircular).
+  std::vector<std::uint32_t> order;
+  if (n > 64) {
+    order = hilbert_order_2d(xy);
+  } else {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0u);
+  }
+  Builder2<C>(dt, std::move(order)).build();
+}
+
+
+template <ConflictTest2 C>
+void fill_star_polygon2(Triangulation2& dt, std::span<const std::uint32_t> link, std::span<const HalfEdge> outside) {
   // The hole of an interior vertex is the polygon of its link, star-shaped, and the
   // triangles that fill it are Delaunay triangles of the remaining points (seed 001), so
   // their circumcircles are empty of every link vertex. Hence the triangle on the inner
@@ -126,9 +160,9 @@ void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
     HalfEdge parent;
   };
   thread_local std::vector<Polygon> pending;
-  Delaunay2Builder builder(*this);
+  Builder2<C> builder(dt);
   const std::uint32_t d = static_cast<std::uint32_t>(link.size());
-  auto point = [&](std::uint32_t j) { return &points_[2 * std::size_t{link[j]}]; };
+  auto point = [&](std::uint32_t j) { return &dt.points_[2 * std::size_t{link[j]}]; };
   pending.assign(1, {0, d - 1, outside[d - 1]});
   while (!pending.empty()) {
     const Polygon p = pending.back();
@@ -136,10 +170,12 @@ void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
     const double* from = point(p.b);
     const double* to = point(p.a);
     std::uint32_t apex = kNone;
-    for (std::uint32_t k = p.a + 1; k < p.b; ++k)
+    for (std::uint32_t k = p.a + 1; k < p.b; ++k) {
+      const std::uint32_t ids[3] = {link[p.b], link[p.a], apex == kNone ? kNone : link[apex]};
       if (orient2d(from, to, point(k)) > 0 &&
-          (apex == kNone || incircle_sos(from, to, point(apex), point(k)) > 0))
+          (apex == kNone || builder.conflict_.in_conflict(from, to, point(apex), point(k), ids, link[k])))
         apex = k;
+    }
     // Triangle (link[b], link[a], link[apex]): edge 2 is the base, edge 0 runs
     // link[a] -> link[apex], edge 1 link[apex] -> link[b].
     const std::uint32_t t = builder.new_triangle(link[p.b], link[p.a], link[apex]);
@@ -150,10 +186,11 @@ void Delaunay2::fill_star_polygon(std::span<const std::uint32_t> link,
     else pending.push_back({apex, p.b, HalfEdge(t, 1)});
   }
   // d triangles were removed, d - 2 made, all finite.
-  finite_triangles_ -= 2;
+  dt.finite_triangles_ -= 2;
 }
 
-void Delaunay2::remove_vertex(std::uint32_t v) {
+template <ConflictTest2 C>
+void remove_vertex2(Triangulation2& dt, std::uint32_t v) {
   // The star of v counter-clockwise: slot star[j] = (v, link[j], link[j+1]); outside[j]
   // is the half-edge beyond its link edge link[j] -> link[j+1]. Scratch reused from
   // removal to removal, so that a removal allocates nothing.
@@ -163,22 +200,22 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
   link.clear();
   outside.clear();
   std::size_t finite_star = 0;
-  tds_.for_each_edge_from(v, vertex_cell_[v], [&](HalfEdge h) {
+  dt.tds_.for_each_edge_from(v, dt.vertex_cell_[v], [&](HalfEdge h) {
     const std::uint32_t t = h.cell();
     star.push_back(t);
-    link.push_back(tds_.destination(h));
-    outside.push_back(tds_.twin(h.next()));  // beyond the edge opposite v
-    finite_star += !tds_.is_infinite(t);
+    link.push_back(dt.tds_.destination(h));
+    outside.push_back(dt.tds_.twin(h.next()));  // beyond the edge opposite v
+    finite_star += !dt.tds_.is_infinite(t);
   });
   const std::size_t m = star.size();
   for (const std::uint32_t s : star) {
-    tds_.tri[3 * std::size_t{s}] = kFree;
-    tds_.free_slots.push_back(s);
+    dt.tds_.tri[3 * std::size_t{s}] = kFree;
+    dt.tds_.free_slots.push_back(s);
   }
-  vertex_cell_[v] = kNone;
+  dt.vertex_cell_[v] = kNone;
   if (std::find(link.begin(), link.end(), kInfinite) == link.end()) {
-    fill_star_polygon(link, outside);
-    walk_start_ = vertex_cell_[link[0]];
+    fill_star_polygon2<C>(dt, link, outside);
+    dt.walk_start_ = dt.vertex_cell_[link[0]];
     return;
   }
 
@@ -192,8 +229,8 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     }
     link_local[j] = static_cast<std::uint32_t>(local_to_global.size());
     local_to_global.push_back(link[j]);
-    xy.push_back(points_[2 * std::size_t{link[j]}]);
-    xy.push_back(points_[2 * std::size_t{link[j]} + 1]);
+    xy.push_back(dt.points_[2 * std::size_t{link[j]}]);
+    xy.push_back(dt.points_[2 * std::size_t{link[j]} + 1]);
   }
   // Which link edge (index j) a directed local edge is, if any, in constant time: every
   // link vertex starts exactly one link edge.
@@ -205,13 +242,16 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
     return j < m && link_local[(j + 1) % m] == to ? j : m;
   };
 
-  Delaunay2Builder builder(*this);
+  Builder2<C> builder(dt);
   builder.finite_delta_ = -static_cast<std::ptrdiff_t>(finite_star);
 
   // Reused from removal to removal: its storage keeps its capacity.
-  thread_local Delaunay2 hole;
-  hole.triangulate_small(xy);
-  if (hole.dimension() < 2) {
+  thread_local Triangulation2 hole;
+  hole.weights_.clear();
+  if (!dt.weights_.empty())
+    for (const std::uint32_t u : local_to_global) hole.weights_.push_back(dt.weights_[u]);
+  triangulate_small2<C>(hole, xy);
+  if (hole.dimension_ < 2) {
     // A hull vertex whose finite link is a straight chain: the chain becomes hull.
     std::vector<std::uint32_t> made(m, kNone);
     for (std::size_t j = 0; j < m; ++j)
@@ -268,37 +308,16 @@ void Delaunay2::remove_vertex(std::uint32_t v) {
       }
   }
   // The star's slots were marked free above; the two the new triangles did not reuse stay so.
-  finite_triangles_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_triangles_) + builder.finite_delta_);
-  walk_start_ = vertex_cell_[link[0] != kInfinite ? link[0] : link[1]];
+  dt.finite_triangles_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(dt.finite_triangles_) + builder.finite_delta_);
+  dt.walk_start_ = dt.vertex_cell_[link[0] != kInfinite ? link[0] : link[1]];
 }
 
-void Delaunay2::triangulate_small(std::span<const double> xy) {
-  const std::size_t n = xy.size() / 2;
-  tds_.tri.clear();
-  tds_.adj.clear();
-  tds_.free_slots.clear();
-  in_cavity_.clear();
-  chain_.clear();
-  vertex_cell_.clear();
-  points_.assign(xy.begin(), xy.end());
-  // Distinct points (a link); collinear ones leave the dimension at 1.
-  std::size_t c = 2;
-  while (c < n && orient2d(&xy[0], &xy[2], &xy[2 * c]) == 0) ++c;
-  if (c >= n) {
-    dimension_ = 1;
-    return;
-  }
-  dimension_ = 2;
-  // Links are small: in their own order unless large (a point among many cocircular).
-  std::vector<std::uint32_t> order;
-  if (n > 64) {
-    order = hilbert_order_2d(xy);
-  } else {
-    order.resize(n);
-    std::iota(order.begin(), order.end(), 0u);
-  }
-  Delaunay2Builder(*this, std::move(order)).build();
-}
+template void remove_vertex2<InCircle2>(Triangulation2&, std::uint32_t);
+template void remove_vertex2<PowerTest2>(Triangulation2&, std::uint32_t);
+
+}  // namespace detail
+
+void Delaunay2::remove_vertex(std::uint32_t v) { detail::remove_vertex2<InCircle2>(*this, v); }
 
 void Delaunay2::move(std::uint32_t id, double x, double y) {
   if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to move");

@@ -24,4 +24,12 @@ void build2(Triangulation2& dt, std::vector<std::uint32_t> order);
 template <ConflictTest2 C>
 Validation validate2(const Triangulation2& dt);
 
+// Takes vertex v out of dt of dimension 2, whose vertex-to-triangle map is kept and whose
+// cavity marks are sized (dynamic.cpp): the hole of an interior vertex is filled by the
+// pencil of C's circles through each hole edge, that of a hull vertex with the link's own
+// triangulation. Weighted points hidden by the star's triangles are not brought back here:
+// that takes their list per triangle (the weighted issue).
+template <ConflictTest2 C>
+void remove_vertex2(Triangulation2& dt, std::uint32_t v);
+
 }  // namespace tessera::detail

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "conflict.hpp"
 #include "tessera/core.hpp"
@@ -24,5 +25,13 @@ void build3(Triangulation3& dt, std::span<const double> xyz, std::uint64_t seed,
 // with no cell: together they give the unique triangulation that C defines.
 template <ConflictTest3 C>
 Validation validate3(const Triangulation3& dt);
+
+// Takes vertex v, with its star (the cells having it), out of dt of dimension 2 or 3 (the
+// vertex map is the caller's): the hole is filled with the cells of the link's own
+// triangulation under C on v's side (remove.cpp). False when the rest has a lower
+// dimension, which only a rebuild gives. Weighted points hidden by the star's cells are
+// not brought back here: that takes their list per cell (the weighted issue).
+template <ConflictTest3 C>
+bool remove_vertex3(Triangulation3& dt, std::uint32_t v, const std::vector<std::uint32_t>& star);
 
 }  // namespace tessera::detail

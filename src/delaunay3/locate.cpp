@@ -62,14 +62,6 @@ void Delaunay3::check_query(const double* p) const {
     throw InputError("query point: " + issue->message);
 }
 
-void Delaunay3::note_cell(std::uint32_t t) {
-  if (vertex_cell_.empty()) return;
-  for (int i = 0; i < 4; ++i) {
-    const std::uint32_t v = tds_.tet[4 * std::size_t{t} + static_cast<std::size_t>(i)];
-    if (real_vertex(v)) vertex_cell_[v] = t;
-  }
-}
-
 std::uint32_t Delaunay3::cell_of(std::uint32_t v) const {
   if (dimension_ < 2 || v >= input_size() || vertex_of_input_[v] != v) return kNone;
   return find_cell(v);

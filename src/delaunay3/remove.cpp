@@ -19,6 +19,7 @@
 #include <tuple>
 
 #include "../kernel/dynamic_inputs.hpp"
+#include "engine.hpp"
 #include "points3.hpp"
 #include "tessera/delaunay3.hpp"
 #include "tessera/error.hpp"
@@ -69,15 +70,18 @@ std::vector<std::uint32_t> Delaunay3::star_of(std::uint32_t v) {
   return star;
 }
 
-bool Delaunay3::remove_vertex(std::uint32_t v) {
-  // The star of v and its link: the facet opposite v of every star cell, with the cell
-  // beyond it.
-  const std::vector<std::uint32_t> star = star_of(v);
+bool Delaunay3::remove_vertex(std::uint32_t v) { return detail::remove_vertex3<InSphere3>(*this, v, star_of(v)); }
+
+namespace detail {
+
+template <ConflictTest3 C>
+bool remove_vertex3(Triangulation3& dt, std::uint32_t v, const std::vector<std::uint32_t>& star) {
+  // The link: the facet opposite v of every star cell, with the cell beyond it.
   std::vector<std::uint32_t> link;  // the link's vertices (the infinite one, the apex included)
   std::size_t finite_star = 0;
   bool infinite_in_star = false;
   for (const std::uint32_t t : star) {
-    const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+    const std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{t}];
     const bool infinite = std::find(c, c + 4, kInfinite) != c + 4;
     for (std::uint32_t i = 0; i < 4; ++i)
       if (c[i] != v) link.push_back(c[i]);
@@ -92,13 +96,13 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   bool flat = link.size() < 4;
   if (!flat) {
     std::size_t k = 2;
-    while (k < link.size() && detail::collinear(point(link[0]), point(link[1]), point(link[k]))) ++k;
+    while (k < link.size() && detail::collinear(dt.point(link[0]), dt.point(link[1]), dt.point(link[k]))) ++k;
     const std::uint32_t c = k < link.size() ? link[k] : kNone;
     flat = true;
     for (std::size_t j = 2; j < link.size() && flat && c != kNone; ++j)
-      flat = orient3d(point(link[0]), point(link[1]), point(c), point(link[j])) == 0;
+      flat = orient3d(dt.point(link[0]), dt.point(link[1]), dt.point(c), dt.point(link[j])) == 0;
   }
-  const std::uint32_t finite_cells_before = static_cast<std::uint32_t>(finite_cells_);
+  const std::uint32_t finite_cells_before = static_cast<std::uint32_t>(dt.finite_cells_);
   if (flat) {
     assert(infinite_in_star);
     if (finite_star == finite_cells_before || !infinite_in_star) return false;  // the rest is flat
@@ -106,43 +110,45 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
     // beyond it, so the infinite vertex takes v's place with the orientation kept); the
     // infinite star cells go, their neighbours beyond the link meet the converted cells.
     for (const std::uint32_t t : star) {
-      std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+      std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{t}];
       if (std::find(c, c + 4, kInfinite) != c + 4) continue;
       c[index_of(c, v)] = kInfinite;
     }
     for (const std::uint32_t t : star) {
-      const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+      const std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{t}];
       if (std::find(c, c + 4, v) != c + 4) continue;  // an infinite star cell, to go
       for (std::uint32_t i = 0; i < 4; ++i) {
-        const std::uint32_t n = tds_.neighbor(t, i);
-        const int at = tds_.index_of(n, v);
+        const std::uint32_t n = dt.tds_.neighbor(t, i);
+        const int at = dt.tds_.index_of(n, v);
         if (at < 0) continue;  // a converted cell or beyond the link
         // n is an infinite star cell (v, x, y, inf): what lies beyond its link facet.
-        tds_.link({t, i}, tds_.mirror({n, static_cast<std::uint32_t>(at)}));
+        dt.tds_.link({t, i}, dt.tds_.mirror({n, static_cast<std::uint32_t>(at)}));
       }
     }
     for (const std::uint32_t t : star) {
-      std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+      std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{t}];
       if (std::find(c, c + 4, v) == c + 4) {
-        walk_start_ = t;
-        note_cell(t);
+        dt.walk_start_ = t;
+        dt.note_cell(t);
         continue;
       }
       std::fill(c, c + 4, kFree);
-      tds_.free_slots.push_back(t);
+      dt.tds_.free_slots.push_back(t);
     }
-    finite_cells_ -= finite_star;
-    last_query_.cell.store(kNone, std::memory_order_relaxed);
+    dt.finite_cells_ -= finite_star;
+    dt.last_query_.cell.store(kNone, std::memory_order_relaxed);
     return true;
   }
 
   // The link's own Delaunay triangulation; its vertex k is link[k].
   std::vector<double> xyz;
   xyz.reserve(3 * link.size());
-  for (const std::uint32_t u : link) xyz.insert(xyz.end(), point(u), point(u) + 3);
-  Delaunay3Options options;
-  options.threads = 1;
-  const Delaunay3 sub(xyz, options);
+  for (const std::uint32_t u : link) xyz.insert(xyz.end(), dt.point(u), dt.point(u) + 3);
+  Triangulation3 sub;
+  track_magnitudes(xyz, sub.smallest_magnitude_, sub.largest_magnitude_);
+  if (!dt.weights_.empty())  // (weighted: the apex, in dimension 2, weighs 0 as in the tests)
+    for (const std::uint32_t u : link) sub.weights_.push_back(u < kApex ? dt.weights_[u] : 0.0);
+  build3<C>(sub, xyz, 0, 1);
   if (sub.dimension_ != 3) return false;  // (cannot happen: the link is not flat)
   auto global = [&](std::uint32_t u) { return u < kApex ? link[u] : u; };
   const std::size_t sub_cells = sub.tds_.tet.size() / 4;
@@ -153,7 +159,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   std::vector<OrientedFacet> link_facets;
   link_facets.reserve(star.size());
   for (const std::uint32_t t : star) {
-    const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];
+    const std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{t}];
     link_facets.push_back(oriented_facet(c, static_cast<std::uint32_t>(index_of(c, v)), t));
   }
   std::size_t mask = 15;
@@ -209,7 +215,7 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
   // The beyond-link neighbours, read before the star's slots are reused.
   std::vector<std::uint32_t> beyond(link_facets.size());
   for (std::size_t a = 0; a < link_facets.size(); ++a)
-    beyond[a] = tds_.mirror({link_facets[a].cell, link_facets[a].facet}).code();
+    beyond[a] = dt.tds_.mirror({link_facets[a].cell, link_facets[a].facet}).code();
   // Slots for the new cells: the star's, then free ones, then new ones.
   std::vector<std::uint32_t> slot_of(sub_cells, kNone);
   std::size_t reused = 0;
@@ -217,43 +223,48 @@ bool Delaunay3::remove_vertex(std::uint32_t v) {
     std::uint32_t g;
     if (reused < star.size()) {
       g = star[reused++];
-    } else if (!tds_.free_slots.empty()) {
-      g = tds_.free_slots.back();
-      tds_.free_slots.pop_back();
+    } else if (!dt.tds_.free_slots.empty()) {
+      g = dt.tds_.free_slots.back();
+      dt.tds_.free_slots.pop_back();
     } else {
-      g = static_cast<std::uint32_t>(tds_.tet.size() / 4);
+      g = static_cast<std::uint32_t>(dt.tds_.tet.size() / 4);
       if (g >= (std::size_t{1} << 30)) throw Error("Delaunay3: more than 2^30 cells");
-      tds_.tet.resize(tds_.tet.size() + 4);
-      tds_.adj.resize(tds_.adj.size() + 4, kNone);
+      dt.tds_.tet.resize(dt.tds_.tet.size() + 4);
+      dt.tds_.adj.resize(dt.tds_.adj.size() + 4, kNone);
     }
     slot_of[s] = g;
   }
   for (std::size_t k = reused; k < star.size(); ++k) {
-    std::fill(&tds_.tet[4 * std::size_t{star[k]}], &tds_.tet[4 * std::size_t{star[k]}] + 4, kFree);
-    tds_.free_slots.push_back(star[k]);
+    std::fill(&dt.tds_.tet[4 * std::size_t{star[k]}], &dt.tds_.tet[4 * std::size_t{star[k]}] + 4, kFree);
+    dt.tds_.free_slots.push_back(star[k]);
   }
   std::size_t finite_new = 0;
   for (const std::uint32_t s : inside) {
     const std::uint32_t g = slot_of[s];
-    std::uint32_t* c = &tds_.tet[4 * std::size_t{g}];
+    std::uint32_t* c = &dt.tds_.tet[4 * std::size_t{g}];
     for (std::uint32_t j = 0; j < 4; ++j) c[j] = global(sub.tds_.tet[4 * std::size_t{s} + j]);
     finite_new += std::find(c, c + 4, kInfinite) == c + 4;
-    note_cell(g);
+    dt.note_cell(g);
     for (std::uint32_t j = 0; j < 4; ++j) {
       const std::uint32_t a = on_link[4 * std::size_t{s} + j];
       if (a != kNone) {
-        tds_.link({g, j}, Facet::from_code(beyond[a]));
+        dt.tds_.link({g, j}, Facet::from_code(beyond[a]));
       } else {
         const Facet h = sub.tds_.mirror({s, j});
-        tds_.adj[4 * std::size_t{g} + j] = Facet(slot_of[h.cell()], h.index()).code();
+        dt.tds_.adj[4 * std::size_t{g} + j] = Facet(slot_of[h.cell()], h.index()).code();
       }
     }
   }
-  finite_cells_ = finite_cells_ - finite_star + finite_new;
-  walk_start_ = slot_of[inside[0]];
-  last_query_.cell.store(kNone, std::memory_order_relaxed);
+  dt.finite_cells_ = dt.finite_cells_ - finite_star + finite_new;
+  dt.walk_start_ = slot_of[inside[0]];
+  dt.last_query_.cell.store(kNone, std::memory_order_relaxed);
   return true;
 }
+
+template bool remove_vertex3<InSphere3>(Triangulation3&, std::uint32_t, const std::vector<std::uint32_t>&);
+template bool remove_vertex3<PowerTest3>(Triangulation3&, std::uint32_t, const std::vector<std::uint32_t>&);
+
+}  // namespace detail
 
 void Delaunay3::rename_vertex(std::uint32_t v, std::uint32_t id) {
   for (auto& r : vertex_of_input_)

@@ -196,6 +196,65 @@ TEST(Engine2, FinWeightedPoints) {
   EXPECT_TRUE(v.ok()) << problems(v);
 }
 
+TEST(Engine2, RemovalWithWeightsGivesTheRegularTriangulationOfTheRest) {
+  // Weights that hide nothing (removal brings no hidden point back: not yet), a third of
+  // the points removed one by one, hull vertices among them; then the brute force of the
+  // rest, in the remaining ids.
+  Random rng(17);
+  const std::size_t n = 90;
+  std::vector<double> xy, w;
+  for (std::size_t i = 0; i < n; ++i) {
+    xy.push_back(rng.uniform());
+    xy.push_back(rng.uniform());
+  }
+  // Balls inside half the distance to the nearest other point are disjoint: each centre
+  // is in its own power cell, so nothing is hidden.
+  for (std::size_t i = 0; i < n; ++i) {
+    double nearest = INFINITY;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i) nearest = std::min(nearest, std::hypot(xy[2 * i] - xy[2 * j], xy[2 * i + 1] - xy[2 * j + 1]));
+    w.push_back(rng.uniform() * 0.24 * nearest * nearest);
+  }
+  detail::Triangulation2 t = weighted(xy, w);
+  ASSERT_TRUE(t.hidden_.empty());
+  t.vertex_cell_.assign(n, kNone);
+  for (std::uint32_t s = 0; s < t.tds_.slot_count(); ++s)
+    if (!t.tds_.is_free(s))
+      for (int i = 0; i < 3; ++i)
+        if (t.tds_.vertex(s, i) != kInfinite) t.vertex_cell_[t.tds_.vertex(s, i)] = s;
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (v % 3 != 1) {
+      kept.push_back(v);
+      continue;
+    }
+    t.in_cavity_.resize(t.tds_.slot_count(), 0);
+    t.vertex_of_input_[v] = kNone;
+    --t.vertex_count_;
+    --t.live_inputs_;
+    detail::remove_vertex2<PowerTest2>(t, v);
+    const Validation check = detail::validate2<PowerTest2>(t);
+    ASSERT_TRUE(check.ok()) << "after removing " << v << "\n" << problems(check);
+  }
+  std::vector<double> rest_xy, rest_w;
+  for (const std::uint32_t v : kept) {
+    rest_xy.insert(rest_xy.end(), {xy[2 * v], xy[2 * v + 1]});
+    rest_w.push_back(w[v]);
+  }
+  Regular r = brute_force(rest_xy, rest_w);
+  for (Triangle& tri : r.triangles)
+    for (std::uint32_t& u : tri) u = kept[u];
+  std::sort(r.triangles.begin(), r.triangles.end());
+  EXPECT_EQ(triangles(t), r.triangles);
+  // (The weights matter: the Delaunay triangulation of the rest differs.)
+  std::vector<Triangle> plain = test::canonical(Delaunay2(rest_xy));
+  for (Triangle& tri : plain)
+    for (std::uint32_t& u : tri) u = kept[u];
+  for (Triangle& tri : plain) std::rotate(tri.begin(), std::min_element(tri.begin(), tri.end()), tri.end());
+  std::sort(plain.begin(), plain.end());
+  EXPECT_NE(plain, r.triangles);
+}
+
 TEST(Engine2, ValidatorCatchesAWrongWeightAndAFalseHiddenClaim) {
   Random rng(2);
   std::vector<double> xy, w;

@@ -212,6 +212,61 @@ TEST(Engine3, CaffeineAtomsAsBalls) {
   EXPECT_TRUE(v.ok()) << problems(v);
 }
 
+TEST(Engine3, RemovalWithWeightsGivesTheRegularTriangulationOfTheRest) {
+  // Weights that hide nothing (removal brings no hidden point back: not yet), a third of
+  // the points removed one by one, hull vertices among them; then the brute force of the
+  // rest, in the remaining ids.
+  Random rng(19);
+  const std::size_t n = 36;
+  std::vector<double> xyz, w;
+  for (std::size_t i = 0; i < 3 * n; ++i) xyz.push_back(rng.uniform());
+  // Balls inside half the distance to the nearest other point are disjoint: each centre
+  // is in its own power cell, so nothing is hidden.
+  for (std::size_t i = 0; i < n; ++i) {
+    double nearest = INFINITY;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i)
+        nearest = std::min(nearest, std::hypot(xyz[3 * i] - xyz[3 * j], xyz[3 * i + 1] - xyz[3 * j + 1],
+                                               xyz[3 * i + 2] - xyz[3 * j + 2]));
+    w.push_back(rng.uniform() * 0.24 * nearest * nearest);
+  }
+  detail::Triangulation3 t = weighted(xyz, w);
+  ASSERT_TRUE(t.hidden_.empty());
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (v % 3 != 1) {
+      kept.push_back(v);
+      continue;
+    }
+    std::uint32_t start = 0;
+    while (t.tds_.is_free(start) || t.tds_.index_of(start, v) < 0) ++start;
+    IdSet seen;
+    std::vector<std::uint32_t> star;
+    t.tds_.star(v, start, seen, star);
+    t.vertex_of_input_[v] = kNone;
+    --t.vertex_count_;
+    --t.live_inputs_;
+    ASSERT_TRUE(detail::remove_vertex3<PowerTest3>(t, v, star));
+    const Validation check = detail::validate3<PowerTest3>(t);
+    ASSERT_TRUE(check.ok()) << "after removing " << v << "\n" << problems(check);
+  }
+  std::vector<double> rest_xyz, rest_w;
+  for (const std::uint32_t v : kept) {
+    rest_xyz.insert(rest_xyz.end(), {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]});
+    rest_w.push_back(w[v]);
+  }
+  Regular r = brute_force(rest_xyz, rest_w);
+  for (Tetrahedron& c : r.cells)
+    for (std::uint32_t& u : c) u = kept[u];
+  std::vector<std::uint32_t> flat;
+  for (const Tetrahedron& c : r.cells) flat.insert(flat.end(), c.begin(), c.end());
+  EXPECT_EQ(cells(t), canonical_tetrahedra(flat));
+  // (The weights matter: the Delaunay triangulation of the rest differs.)
+  std::vector<std::uint32_t> plain = Delaunay3(rest_xyz).tetrahedra();
+  for (std::uint32_t& u : plain) u = kept[u];
+  EXPECT_NE(canonical_tetrahedra(plain), canonical_tetrahedra(flat));
+}
+
 TEST(Engine3, ValidatorCatchesAWrongHiddenPointAndANonRegularFacet) {
   Random rng(2);
   std::vector<double> xyz, w;
