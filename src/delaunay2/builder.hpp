@@ -4,6 +4,7 @@
 // fan keeps the triangulation Delaunay).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -57,7 +58,14 @@ struct Builder2 {
   // infinite triangle: strictly beyond its hull edge, or on the edge's line and in conflict
   // with the finite triangle across, the limit of the circle as the infinite vertex
   // recedes (Delaunay: on the open hull edge).
-  bool in_conflict(std::uint32_t t, const double* p, std::uint32_t v) const;
+  [[gnu::always_inline]] bool in_conflict(std::uint32_t t, const double* p, std::uint32_t v) const {
+    const std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
+    // (The infinite vertex has the largest id: one comparison finds a finite triangle.)
+    if (std::max({c[0], c[1], c[2]}) < kInfinite) [[likely]]
+      return conflict_.in_conflict(point(c[0]), point(c[1]), point(c[2]), p, c, v);
+    return infinite_conflict(t, p, v);
+  }
+  bool infinite_conflict(std::uint32_t t, const double* p, std::uint32_t v) const;
   // Inserts vertex v; returns a triangle incident to it (the next walk's start), or, when v
   // is hidden, the triangle containing it.
   std::uint32_t insert(std::uint32_t v, std::uint32_t hint);

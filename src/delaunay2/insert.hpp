@@ -27,10 +27,9 @@ inline bool same_point2(const double* a, const double* b) { return a[0] == b[0] 
 }  // namespace detail
 
 template <ConflictTest2 C>
-bool Builder2<C>::in_conflict(std::uint32_t t, const double* p, std::uint32_t v) const {
+bool Builder2<C>::infinite_conflict(std::uint32_t t, const double* p, std::uint32_t v) const {
   const std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
-  const int i = c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : c[2] == kInfinite ? 2 : -1;
-  if (i < 0) return conflict_.in_conflict(point(c[0]), point(c[1]), point(c[2]), p, c, v);
+  const int i = c[0] == kInfinite ? 0 : c[1] == kInfinite ? 1 : 2;
   // The infinite triangle (u, w, infinite) lies left of u -> w. On the line of u w, the
   // circle (orthogonal circle) of the finite triangle across meets the line where that of
   // the infinite one does in the limit (Delaunay: p strictly between u and w).
@@ -50,7 +49,6 @@ std::uint32_t Builder2<C>::locate(const double* p, std::uint32_t t) {
 template <ConflictTest2 C>
 std::uint32_t Builder2<C>::new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
   const std::uint32_t t = dt.tds_.new_triangle(a, b, c);
-  if (dt.in_cavity_.size() < dt.tds_.slot_count()) dt.in_cavity_.resize(dt.tds_.slot_count(), 0);
   if (!dt.vertex_cell_.empty())
     for (const std::uint32_t v : {a, b, c})
       if (v < kFree) dt.vertex_cell_[v] = t;
@@ -137,6 +135,9 @@ std::uint32_t Builder2<C>::insert(std::uint32_t v, std::uint32_t hint) {
   boundary_.clear();
   stack_.clear();
   auto& in_cavity = dt.in_cavity_;
+  // Marks for every triangle there is (the new ones of earlier changes included).
+  if (in_cavity.size() < dt.tds_.slot_count()) [[unlikely]]
+    in_cavity.resize(std::max(dt.tds_.slot_count(), in_cavity.capacity()), 0);
   in_cavity[t0] = 1;
   cavity_.push_back(t0);
   stack_.push_back({t0, 0, 3});
@@ -269,7 +270,7 @@ void Builder2<C>::hide_swallowed_vertices() {
 #define TESSERA_BUILDER2(C)                                                                    \
   template Builder2<C>::Builder2(detail::Triangulation2&, std::vector<std::uint32_t>);        \
   template Builder2<C>::Builder2(detail::Triangulation2&);                                     \
-  template bool Builder2<C>::in_conflict(std::uint32_t, const double*, std::uint32_t) const;  \
+  template bool Builder2<C>::infinite_conflict(std::uint32_t, const double*, std::uint32_t) const; \
   template std::uint32_t Builder2<C>::locate(const double*, std::uint32_t);                    \
   template std::uint32_t Builder2<C>::new_triangle(std::uint32_t, std::uint32_t, std::uint32_t); \
   template void Builder2<C>::merge_duplicate(std::uint32_t, std::uint32_t, std::uint32_t);     \
