@@ -11,7 +11,6 @@
 // that to one slab worker over all of space. The Delaunay triangulation of the (perturbed)
 // points is unique, so the result is the sequential build's, cell for cell up to the
 // numbering of the slots.
-#include <omp.h>
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -29,6 +28,7 @@
 
 #include "builder.hpp"
 #include "kernel/huge_pages.hpp"
+#include "kernel/workers.hpp"
 
 namespace tessera {
 namespace {
@@ -72,21 +72,6 @@ void populate_in_parallel(const std::vector<T>& v, std::size_t new_size, unsigne
   detail::populate_pages(v.data() + v.size(), (new_size - v.size()) * sizeof(T), threads);
 }
 
-// Cuts between `threads` slabs with equal shares of `count` coordinates (estimated on a
-// sample: the slabs only balance the work, the result does not depend on them).
-template <class Coordinate>
-std::vector<double> slab_cuts(std::size_t count, unsigned threads, Coordinate coordinate) {
-  const std::size_t stride = std::max<std::size_t>(1, count / 4096);
-  std::vector<double> x, cuts;
-  for (std::size_t k = 0; k < count; k += stride) x.push_back(coordinate(k));
-  for (unsigned w = 1; w < threads; ++w) {
-    auto at = x.begin() + static_cast<std::ptrdiff_t>(x.size() * w / threads);
-    std::nth_element(x.begin(), at, x.end());
-    cuts.push_back(*at);
-  }
-  return cuts;
-}
-
 template <class Workers>
 void set_slabs(const Workers& workers, const std::vector<double>& cuts, int axis) {
   for (std::size_t w = 0; w < workers.size(); ++w) {
@@ -94,23 +79,6 @@ void set_slabs(const Workers& workers, const std::vector<double>& cuts, int axis
     workers[w]->slab_lo_ = w == 0 ? -INFINITY : cuts[w - 1];
     workers[w]->slab_hi_ = w + 1 == workers.size() ? INFINITY : cuts[w];
   }
-}
-
-// Runs body(w) on `threads` threads; an exception of any of them is rethrown after.
-template <class Body>
-void run_workers(unsigned threads, Body body) {
-  std::exception_ptr failure;  // (an exception must not leave an OpenMP region)
-#pragma omp parallel num_threads(static_cast<int>(threads))
-  {
-    const auto w = static_cast<unsigned>(omp_get_thread_num());
-    if (w < threads) try {
-        body(w);
-      } catch (...) {
-#pragma omp critical(tessera_delaunay3_failure)
-        failure = std::current_exception();
-      }
-  }
-  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace
@@ -218,7 +186,7 @@ std::vector<std::uint32_t> Builder3<C>::insert_in_slabs(const Ranks& ranks, unsi
   const int axis = how.axis;
   std::atomic<std::size_t> next{used_cells_};
   Workers workers = make_workers(threads, how.owners, next);
-  const std::vector<double> cuts = slab_cuts(count, threads, [&](std::size_t k) { return point(ranks[k])[axis]; });
+  const std::vector<double> cuts = detail::slab_cuts(count, threads, [&](std::size_t k) { return point(ranks[k])[axis]; });
   set_slabs(workers, cuts, axis);
   // Each worker starts from a cell in its slab at one of its points, tried farthest from
   // the cuts first (a walk from a cell among another worker's could fail on every
@@ -263,7 +231,7 @@ std::vector<std::uint32_t> Builder3<C>::insert_in_slabs(const Ranks& ranks, unsi
       b->out_of_cells_ = false;
     }
     std::vector<std::size_t> inserted(threads, 0);
-    run_workers(threads, [&](unsigned w) {
+    detail::run_workers(threads, [&](unsigned w) {
       Builder3& b = *workers[w];
       std::uint32_t h = last[w];
       std::size_t k = resume[w], done = 0;  // (a local count: the entries of `inserted` share a cache line)
