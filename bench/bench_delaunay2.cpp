@@ -60,7 +60,7 @@ void tessera_remove(benchmark::State& state) {
   const auto gone = victims(xy.size() / 2);
   for (auto _ : state) {
     state.PauseTiming();
-    tessera::Delaunay2 dt(xy);
+    tessera::Delaunay2 dt(xy, {.threads = 1});
     state.ResumeTiming();
     for (const std::uint32_t v : gone) dt.remove(v);
     benchmark::DoNotOptimize(dt.triangle_count());
@@ -69,10 +69,10 @@ void tessera_remove(benchmark::State& state) {
 }
 BENCHMARK(tessera_remove)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-void tessera_build(benchmark::State& state, int kind) {
+void tessera_build(benchmark::State& state, int kind, unsigned threads) {
   const auto& xy = input(kind, static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
-    tessera::Delaunay2 dt(xy);
+    tessera::Delaunay2 dt(xy, {.threads = threads});
     benchmark::DoNotOptimize(dt.triangle_count());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
@@ -116,8 +116,9 @@ BENCHMARK(cgal_remove)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(
 BENCHMARK_CAPTURE(cgal_build, uniform, 0)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cgal_build, grid, 1)->Arg(1000000)->Unit(benchmark::kMillisecond);
 #endif
-BENCHMARK_CAPTURE(tessera_build, uniform, 0)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(tessera_build, grid, 1)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tessera_build, uniform, 0, 1)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tessera_build, grid, 1, 1)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tessera_build, uniform_2threads, 0, 2)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

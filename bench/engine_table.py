@@ -24,9 +24,11 @@ import sys
 
 # name, binary, benchmark filter (an exact name), anchor case name or None
 CASES = [
-    ("Delaunay2 build, 10^6 uniform", "bench_delaunay2", "tessera_build/uniform/1000000", "CGAL Delaunay2"),
+    ("Delaunay2 build, 10^6 uniform, 1 thread", "bench_delaunay2", "tessera_build/uniform/1000000", "CGAL Delaunay2"),
     ("CGAL Delaunay2", "bench_delaunay2", "cgal_build/uniform/1000000", None),
-    ("Delaunay2 build, 1000^2 grid", "bench_delaunay2", "tessera_build/grid/1000000", "Delaunay2 build, 10^6 uniform"),
+    ("Delaunay2 build, 10^6 uniform, 2 threads", "bench_delaunay2", "tessera_build/uniform_2threads/1000000/real_time",
+     "Delaunay2 build, 10^6 uniform, 1 thread"),
+    ("Delaunay2 build, 1000^2 grid", "bench_delaunay2", "tessera_build/grid/1000000", "Delaunay2 build, 10^6 uniform, 1 thread"),
     ("Delaunay2 remove 10%", "bench_delaunay2", "tessera_remove/1000000/iterations:1", "CGAL Delaunay2 remove"),
     ("CGAL Delaunay2 remove", "bench_delaunay2", "cgal_remove/1000000/iterations:1", None),
     ("Delaunay3 build, 10^6 uniform, 1 thread", "bench_delaunay3", "tessera_build/uniform/1000000", "CGAL Delaunay3"),

@@ -16,7 +16,7 @@ struct DelaunayOptions {
   OutputOptions output;
   std::string stats;
   std::uint64_t seed = 0;
-  unsigned threads = 0;  // 3D: 0 = one per core
+  unsigned threads = 0;  // 0 = one per core
   std::string algorithm = "incremental";
   bool tin = false;  // x y z input: triangulate by x and y, keep z (a TIN)
 };
@@ -83,7 +83,7 @@ int run_delaunay(const DelaunayOptions& o) {
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const std::vector<double> xy = points.xy();
   const Stopwatch build_clock;
-  const Delaunay2 dt(xy, Delaunay2Options{o.seed, algorithm_named(o.algorithm)});
+  const Delaunay2 dt(xy, Delaunay2Options{.seed = o.seed, .algorithm = algorithm_named(o.algorithm), .threads = o.threads});
   const double build_ms = build_clock.ms();
 
   const Stopwatch write_clock;
@@ -122,7 +122,7 @@ Command add_delaunay(CLI::App& parent) {
   add_stats_option(*app, options->stats);
   app->add_option("--seed", options->seed, "Seed of the randomised insertion order (the result is the same)");
   app->add_option("--threads", options->threads,
-                  "x y z input: threads for the tetrahedralization (default: one per core; the result is the same)")
+                  "threads for the triangulation (default: one per core; the result is the same; 2D: the incremental algorithm)")
       ->check(CLI::Range(1, 63));
   app->add_flag("--tin", options->tin, "x y z input: triangulate by x and y and keep z as heights (a TIN) instead of "
                                        "tetrahedralizing");

@@ -20,7 +20,7 @@ struct VoronoiOptions {
   std::vector<double> box;
   std::string clip;
   std::string cell_format = "%i %v %n";  // 3D: each line of a .txt output (--format is the output format)
-  unsigned threads = 0;                   // 3D: 0 = one per core
+  unsigned threads = 0;                   // 0 = one per core
 };
 
 // The points' bounding box grown on every side by 10% of its larger side, so that the
@@ -140,7 +140,7 @@ int run_voronoi(const VoronoiOptions& o) {
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const std::vector<double> xy = points.xy();
   const Stopwatch build_clock;
-  const Delaunay2 dt(xy);
+  const Delaunay2 dt(xy, Delaunay2Options{.threads = o.threads});
   const double build_ms = build_clock.ms();
 
   progress.stage("clipping the Voronoi cells");
@@ -212,7 +212,7 @@ Command add_voronoi(CLI::App& parent) {
                   ->expected(4, 6)
                   ->allow_extra_args(true);
   app->add_option("--threads", options->threads,
-                  "x y z points: threads for the tetrahedralization and the cells (default: one per core; the "
+                  "threads for the triangulation and, x y z points, the cells (default: one per core; the "
                   "result is the same)")
       ->check(CLI::Range(1, 63));
   app->add_option("--cell-format", options->cell_format,

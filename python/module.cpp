@@ -207,9 +207,9 @@ class Triangulation2 {
 public:
   // The library checks the points (one pass, not two): its InputError is then redone here
   // to name the entry as numpy indexes it.
-  Triangulation2(const Points& points, std::uint64_t seed, const std::string& algorithm) {
+  Triangulation2(const Points& points, std::uint64_t seed, const std::string& algorithm, unsigned threads) {
     const auto xy = xy_of(points, "points", Check::shape);
-    const Delaunay2Options options{.seed = seed, .algorithm = algorithm_of(algorithm)};
+    const Delaunay2Options options{.seed = seed, .algorithm = algorithm_of(algorithm), .threads = threads};
     try {
       locked([&] { dt_ = Delaunay2(xy, options); });
     } catch (const InputError&) {
@@ -1289,8 +1289,8 @@ PYBIND11_MODULE(_tessera, m) {
   m.attr("max_points") = tessera::Delaunay2::kMaxPoints;
   m.attr("max_points3") = tessera::Delaunay3::kMaxPoints;
   py::class_<Triangulation2>(m, "Triangulation2")
-      .def(py::init<const tessera::python::Points&, std::uint64_t, const std::string&>(), py::arg("points"),
-           py::arg("seed") = 0, py::arg("algorithm") = "incremental")
+      .def(py::init<const tessera::python::Points&, std::uint64_t, const std::string&, unsigned>(), py::arg("points"),
+           py::arg("seed") = 0, py::arg("algorithm") = "incremental", py::arg("threads") = 0)
       .def("points", &Triangulation2::points)
       .def("simplices", &Triangulation2::simplices)
       .def("neighbors", &Triangulation2::neighbors)

@@ -15,6 +15,7 @@ add_library(tessera
   delaunay2/locate.cpp
   delaunay2/insert.cpp
   delaunay2/insert_power.cpp
+  delaunay2/parallel.cpp
   delaunay2/lawson_flip.cpp
   delaunay2/lifting_map.cpp
   delaunay2/validate.cpp

@@ -47,6 +47,10 @@ enum class Delaunay2Algorithm {
 struct Delaunay2Options {
   std::uint64_t seed = 0;  // for the biased randomised insertion order
   Delaunay2Algorithm algorithm = Delaunay2Algorithm::incremental;
+  // Threads for the incremental construction; 0: one per core (hardware_concurrency), at
+  // most 63. The triangles are the same whatever the count (the triangulation is unique);
+  // only their order in triangles() may differ.
+  unsigned threads = 0;
 };
 
 // The state (points, triangles, vertex map) is the engine's (triangulation2.hpp), kept
@@ -85,6 +89,10 @@ public:
   // kNone for merged duplicates and in dimension < 2.
   std::vector<std::uint32_t> vertex_triangle() const;
   std::size_t triangle_count() const noexcept { return finite_triangles_; }
+  // Of the construction's insertions, how many several threads did at once (the others
+  // went one by one: small rounds, and points whose change reached beyond a thread's part
+  // of the plane). 0 with one thread.
+  std::size_t parallel_insertions() const noexcept { return parallel_insertions_; }
 
   // ---- Dynamic operations. Ids stay input indices: an inserted point gets the next one.
   // Insertions and removals are exact and keep the triangulation the unique (perturbed)

@@ -34,6 +34,7 @@ struct Triangulation2 {
   std::uint32_t walk_start_ = 0;  // a live triangle slot near the last change
   std::size_t vertex_count_ = 0;  // vertices in triangles (or in the chain)
   std::size_t finite_triangles_ = 0;
+  std::size_t parallel_insertions_ = 0;  // of the construction, by several threads at once
   int dimension_ = -1;
 
   std::size_t input_size() const noexcept { return points_.size() / 2; }

@@ -19,9 +19,9 @@ ids) raises ValueError naming the offending entry.
 
 2D and 3D points: ``Delaunay``, ``Voronoi`` and ``ConvexHull`` take (n, 2) or (n, 3) arrays.
 3D Voronoi gives the cells clipped to a box (volumes, vertices, faces, neighbours), not
-scipy's unbounded diagram. ``threads=`` (Delaunay, Voronoi) sets the threads of the 3D build and
-cells (None or 0: one per core; the result is identical for every count); the 2D build is
-sequential and ignores it.
+scipy's unbounded diagram. ``threads=`` (Delaunay, Voronoi) sets the threads of the build (2D:
+the incremental algorithm) and of the 3D cells (None or 0: one per core; the result is
+identical for every count).
 """
 
 import gc
@@ -64,7 +64,7 @@ def _triangulation(points, who, seed=0, algorithm="incremental", threads=None):
     threads = _threads(threads)
     d = points.shape[1]
     if d == 2:
-        return _TRIANGULATIONS[2](points, seed=seed, algorithm=algorithm)
+        return _TRIANGULATIONS[2](points, seed=seed, algorithm=algorithm, threads=threads)
     if d == 3:
         if algorithm != "incremental":
             if algorithm not in _ALGORITHMS:
@@ -100,9 +100,9 @@ class Delaunay:
         2D: ``"incremental"`` (the fast one), ``"lawson_flip"``, ``"divide_and_conquer"`` or
         ``"lifting_map"``: all give the identical triangulation. 3D: ``"incremental"`` only.
     threads : None or int
-        3D: threads of the build (None or 0: one per core); the triangulation is the same
-        for every count (its simplices may be listed in another order). 2D: accepted and
-        ignored, the 2D build is sequential.
+        Threads of the build (None or 0: one per core; 2D: of the incremental algorithm,
+        the others are sequential); the triangulation is the same for every count (its
+        simplices may be listed in another order).
 
     Attributes
     ----------
@@ -313,8 +313,8 @@ class Voronoi:
         3D: None or (xmin, ymin, zmin, xmax, ymax, zmax); None is the points' bounding box
         grown on every side by a tenth of its largest side (as ``tessera voronoi`` does).
     threads : None or int
-        3D: threads of the Delaunay build and of the cells (None or 0: one per core; the
-        result is identical for every count). 2D: accepted and ignored (sequential).
+        Threads of the Delaunay build and, in 3D, of the cells (None or 0: one per core;
+        the result is identical for every count).
     geometry : bool
         3D: False computes only ``volumes``, ``centroids``, ``neighbors_of`` and the faces'
         neighbours (``faces_of(i)[1]``), which is faster; the cells' vertices and faces then

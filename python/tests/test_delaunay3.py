@@ -427,13 +427,15 @@ def test_errors():
 
 def test_threads_give_the_same_triangulation():
     # The parallel build gives the unique triangulation; its simplices may be listed in
-    # another order. 2D accepts threads= and builds sequentially.
+    # another order (in 2D too, from 4096 points a round).
     p = uniform3(60000, 5)
     one, two = tessera.Delaunay(p, threads=1), tessera.Delaunay(p, threads=2)
     assert canonical(one.simplices) == canonical(two.simplices)
     assert one.validate() == [] and two.validate() == []
-    flat = np.random.default_rng(6).random((500, 2))
-    assert np.array_equal(tessera.Delaunay(flat, threads=2).simplices, tessera.Delaunay(flat).simplices)
+    flat = np.random.default_rng(6).random((30000, 2))
+    one, two = tessera.Delaunay(flat, threads=1), tessera.Delaunay(flat, threads=2)
+    assert canonical(one.simplices) == canonical(two.simplices)
+    assert one.validate() == [] and two.validate() == []
     with pytest.raises(ValueError, match="threads"):
         tessera.Delaunay(p, threads=-2)
     with pytest.raises(TypeError):

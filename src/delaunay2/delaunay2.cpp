@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 #include "algorithms.hpp"
 #include "builder.hpp"
@@ -18,11 +19,11 @@ namespace tessera {
 namespace detail {
 
 template <ConflictTest2 C>
-void build2(Triangulation2& dt, std::vector<std::uint32_t> order) {
+void build2(Triangulation2& dt, std::vector<std::uint32_t> order, unsigned threads) {
   dt.dimension_ = 2;
   {
-    Builder2<C> builder(dt, std::move(order));
-    builder.build();
+    Builder2<C> builder(dt, std::move(order), threads);
+    builder.build(threads);
     dt.hidden_ = std::move(builder.hidden_);
   }
   dt.in_cavity_ = {};  // made again by the first insertion: no memory kept for it
@@ -34,8 +35,8 @@ void build2(Triangulation2& dt, std::vector<std::uint32_t> order) {
     dt.finite_triangles_ += dt.tds_.is_finite(static_cast<std::uint32_t>(t));
 }
 
-template void build2<InCircle2>(Triangulation2&, std::vector<std::uint32_t>);
-template void build2<PowerTest2>(Triangulation2&, std::vector<std::uint32_t>);
+template void build2<InCircle2>(Triangulation2&, std::vector<std::uint32_t>, unsigned);
+template void build2<PowerTest2>(Triangulation2&, std::vector<std::uint32_t>, unsigned);
 
 }  // namespace detail
 
@@ -70,7 +71,11 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
   live_inputs_ = n;
   if (n == 0) return;
 
-  std::vector<std::uint32_t> order = brio_order_2d(points_, options.seed);
+  const unsigned threads =
+      options.algorithm != Delaunay2Algorithm::incremental
+          ? 1u
+          : std::clamp(options.threads != 0 ? options.threads : std::thread::hardware_concurrency(), 1u, 63u);
+  std::vector<std::uint32_t> order = brio_order_2d(points_, options.seed, threads);
   // Dimension: is there a point off the line of the first two distinct points?
   auto point = [&](std::size_t k) { return &points_[2 * std::size_t{order[k]}]; };
   const double* a = point(0);
@@ -81,7 +86,7 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
     while (ic < n && orient2d(a, point(ib), point(ic)) == 0) ++ic;
 
   if (ic < n && options.algorithm == Delaunay2Algorithm::incremental) {
-    detail::build2<InCircle2>(*this, std::move(order));
+    detail::build2<InCircle2>(*this, std::move(order), threads);
     index_vertex_cells();
     return;
   }

@@ -14,9 +14,10 @@ namespace tessera::detail {
 
 // Builds the triangulation of dt.points_ (and dt.weights_, if C has them), inserted in
 // `order` (a permutation of the inputs, spatially sorted), into dt, whose magnitudes are
-// tracked; three of the points are not collinear (dimension 2).
+// tracked; three of the points are not collinear (dimension 2). The large rounds of the
+// order go to `threads` workers (parallel.cpp).
 template <ConflictTest2 C>
-void build2(Triangulation2& dt, std::vector<std::uint32_t> order);
+void build2(Triangulation2& dt, std::vector<std::uint32_t> order, unsigned threads = 1);
 
 // Checks dt exactly (see validate(const Delaunay2&)), with C deciding the local property of
 // every interior edge, and every hidden input in conflict with no triangle: together they

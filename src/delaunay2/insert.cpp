@@ -9,14 +9,17 @@ namespace detail {
 // loads are independent, so they overlap (in place, following the permutation's cycles,
 // each waits for the previous one; this is four times faster at 10^6 points). The peak
 // memory of a build comes later, when the triangles are there and xy is gone.
-std::vector<double> gather_points(std::span<const double> xy, std::span<const std::uint32_t> order,
-                                  int shift) {
+std::vector<double> gather_points(std::span<const double> xy, std::span<const std::uint32_t> order, int shift,
+                                  unsigned threads) {
   std::vector<double> out;
   out.reserve(xy.size());
   detail::advise_huge_pages(out);
+  if (threads > 1) detail::populate_pages(out.data(), xy.size() * sizeof(double), threads);
   out.resize(xy.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const double* p = &xy[2 * std::size_t{order[k]}];
+  const auto n = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const double* p = &xy[2 * std::size_t{order[static_cast<std::size_t>(k)]}];
     // ldexp, not a multiplication by 2^shift: for subnormal data 2^shift overflows.
     out[2 * k] = shift == 0 ? p[0] : std::ldexp(p[0], shift);
     out[2 * k + 1] = shift == 0 ? p[1] : std::ldexp(p[1], shift);
@@ -87,32 +90,7 @@ void scatter_points(std::vector<double>& xy, std::span<const std::uint32_t> orde
 
 std::uint32_t visibility_walk(const Tds2& tds, const double* coords, const double* p, std::uint32_t t,
                               std::uint64_t& random) {
-  auto point = [&](std::uint32_t v) { return coords + 2 * std::size_t{v}; };
-  if (const int i = tds.infinite_index(t); i >= 0) t = tds.neighbor(t, static_cast<std::uint32_t>(i));
-  std::uint32_t previous = kNone;
-  for (;;) {
-    if (tds.is_infinite(t)) return t;
-    const std::uint32_t* c = tds.vertices(t);
-    // Random first edge (stochastic walk, Devillers, Pion and Teillaud): cheap insurance;
-    // the straight visibility walk terminates in a Delaunay triangulation anyway.
-    random ^= random << 13;
-    random ^= random >> 7;
-    random ^= random << 17;
-    const std::uint32_t first = static_cast<std::uint32_t>(random % 3);
-    bool moved = false;
-    for (std::uint32_t k = 0; k < 3; ++k) {
-      const std::uint32_t i = (first + k) % 3;
-      const std::uint32_t n = tds.neighbor(t, i);
-      if (n == previous) continue;  // p is on this side of the edge we came through
-      if (orient2d(point(c[next3(i)]), point(c[prev3(i)]), p) < 0) {
-        previous = t;
-        t = n;
-        moved = true;
-        break;
-      }
-    }
-    if (!moved) return t;
-  }
+  return visibility_walk(tds, coords, p, t, random, [](std::uint32_t) { return true; });
 }
 
 TESSERA_BUILDER2(InCircle2)

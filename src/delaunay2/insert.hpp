@@ -12,13 +12,15 @@
 #include <span>
 
 #include "builder.hpp"
+#include "tessera/spatial_sort.hpp"
 #include "kernel/huge_pages.hpp"
 
 namespace tessera {
 namespace detail {
 
 // Point k of the result is point order[k] of xy, scaled by 2^shift (insert.cpp).
-std::vector<double> gather_points(std::span<const double> xy, std::span<const std::uint32_t> order, int shift);
+std::vector<double> gather_points(std::span<const double> xy, std::span<const std::uint32_t> order, int shift,
+                                  unsigned threads = 1);
 // The inverse, in place: point order[k] becomes point k scaled by 2^-shift.
 void scatter_points(std::vector<double>& xy, std::span<const std::uint32_t> order, int shift);
 
@@ -57,7 +59,7 @@ std::uint32_t Builder2<C>::new_triangle(std::uint32_t a, std::uint32_t b, std::u
 }
 
 template <ConflictTest2 C>
-Builder2<C>::Builder2(detail::Triangulation2& target, std::vector<std::uint32_t> insertion_order)
+Builder2<C>::Builder2(detail::Triangulation2& target, std::vector<std::uint32_t> insertion_order, unsigned threads)
     : dt(target), order_(std::move(insertion_order)), conflict_(nullptr) {
   // Data far from unit scale (1e-200, 1e+200) would defeat the floating-point filters
   // (underflow, overflow) and send every predicate down the exact path. Scaling every
@@ -66,7 +68,7 @@ Builder2<C>::Builder2(detail::Triangulation2& target, std::vector<std::uint32_t>
   double largest = 0.0;
   for (const double x : dt.points_) largest = std::max(largest, std::abs(x));
   shift_ = largest == 0.0 || (largest > 0x1p-100 && largest < 0x1p100) ? 0 : -std::ilogb(largest);
-  dt.points_ = detail::gather_points(dt.points_, order_, shift_);
+  dt.points_ = detail::gather_points(dt.points_, order_, shift_, threads);
   coords_ = dt.points_.data();
   if (!dt.weights_.empty()) {
     // (Weights are squared lengths: scaled by 2^(2 shift), which changes no sign either.)
@@ -109,13 +111,23 @@ void Builder2<C>::merge_duplicate(std::uint32_t v, std::uint32_t w, std::uint32_
 }
 
 template <ConflictTest2 C>
-std::uint32_t Builder2<C>::insert(std::uint32_t v, std::uint32_t hint) {
+template <bool kSlab>
+std::uint32_t Builder2<C>::insert_impl(std::uint32_t v, std::uint32_t hint) {
   const double* p = point(v);
-  const std::uint32_t t0 = locate(p, hint);
+  std::uint32_t t0;
+  if constexpr (kSlab) {
+    t0 = visibility_walk(dt.tds_, coords_, p, hint, walk_random_, [this](std::uint32_t t) { return in_slab(t); });
+    if (t0 == kNone) return kNone;
+  } else {
+    t0 = locate(p, hint);
+  }
   if (!is_infinite(t0)) {
     const std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t0}];
     for (int i = 0; i < 3; ++i)
       if (detail::same_point2(point(c[i]), p) && conflict_.duplicate(v, c[i])) {
+        // (A worker leaves duplicates for later: the merge renames v's star, which may
+        // reach beyond its slab.)
+        if constexpr (kSlab) return kNone;
         merge_duplicate(v, c[i], t0);
         return t0;
       }
@@ -152,6 +164,13 @@ std::uint32_t Builder2<C>::insert(std::uint32_t v, std::uint32_t hint) {
     --f.remaining;
     const HalfEdge h = dt.tds_.twin({t, i});
     const std::uint32_t n = h.cell();
+    if constexpr (kSlab) {
+      // (Checked before n's mark is read: the marks of other slabs are other workers'.)
+      if (!in_slab(n)) {
+        for (const std::uint32_t s : cavity_) in_cavity[s] = 0;
+        return kNone;
+      }
+    }
     if (in_cavity[n]) continue;
     if (in_conflict(n, p, v)) {
       in_cavity[n] = 1;
@@ -163,20 +182,39 @@ std::uint32_t Builder2<C>::insert(std::uint32_t v, std::uint32_t hint) {
     }
   }
 
+  const std::size_t k = boundary_.size();
+  assert(k == cavity_.size() + 2 || C::kHides);  // (a swallowed vertex: two fewer)
+  if constexpr (kSlab) {
+    // Slots for the new triangles before the first write: the cavity's, then the worker's.
+    if (k > cavity_.size() && !take_slots(k - cavity_.size())) {
+      for (const std::uint32_t s : cavity_) in_cavity[s] = 0;
+      return kNone;
+    }
+  }
   if constexpr (C::kHides) hide_swallowed_vertices();
 
   // The fan: one triangle (from, to, v) per boundary edge; cavity slots are reused.
   for (const std::uint32_t t : cavity_) {
     in_cavity[t] = 0;
-    dt.tds_.free_slots.push_back(t);
+    if constexpr (kSlab) own_free_.push_back(t);
+    else dt.tds_.free_slots.push_back(t);
     finite_delta_ -= !is_infinite(t);
   }
-  const std::size_t k = boundary_.size();
-  assert(k == cavity_.size() + 2 || C::kHides);  // (a swallowed vertex: two fewer)
   std::uint32_t first = kNone, previous = kNone;
   for (std::size_t e = 0; e < k; ++e) {
     const BoundaryEdge& b = boundary_[e];
-    const std::uint32_t t = new_triangle(b.from, b.to, v);
+    std::uint32_t t;
+    if constexpr (kSlab) {
+      t = own_free_.back();
+      own_free_.pop_back();
+      std::uint32_t* c = &dt.tds_.tri[3 * std::size_t{t}];
+      c[0] = b.from;
+      c[1] = b.to;
+      c[2] = v;
+      finite_delta_ += b.from != kInfinite && b.to != kInfinite;
+    } else {
+      t = new_triangle(b.from, b.to, v);
+    }
     link(HalfEdge(t, 2), b.outside);
     if (previous != kNone) link(HalfEdge(previous, 0), HalfEdge(t, 1));
     else first = t;
@@ -187,7 +225,7 @@ std::uint32_t Builder2<C>::insert(std::uint32_t v, std::uint32_t hint) {
 }
 
 template <ConflictTest2 C>
-void Builder2<C>::build() {
+void Builder2<C>::build(unsigned threads) {
   // The first triangle: the first point, the first point distinct from it, and the first
   // point not on their line, in insertion order. The caller has handled the case of no
   // such triple (dimension < 2).
@@ -202,9 +240,13 @@ void Builder2<C>::build() {
   if (orient2d(point(a), point(b), point(c)) < 0) std::swap(bb, c);
 
   const std::size_t n = n32;
-  dt.tds_.tri.reserve(6 * n + 12);
-  dt.tds_.adj.reserve(6 * n + 12);
-  dt.in_cavity_.reserve(2 * n + 4);
+  // 2n + 4 triangles at most (fewer on the hull), and the parallel passes' slack (each
+  // pass reserves two runs per worker beyond what its points need; the runs' unused ends
+  // are free slots after it). Capacity that is never written is never resident.
+  const std::size_t most = 2 * n + 4 + (threads > 1 ? 64 * threads * kChunk : 0);
+  dt.tds_.tri.reserve(3 * most);
+  dt.tds_.adj.reserve(3 * most);
+  dt.in_cavity_.reserve(most);
   detail::advise_huge_pages(dt.tds_.tri);
   detail::advise_huge_pages(dt.tds_.adj);
   detail::advise_huge_pages(dt.in_cavity_);
@@ -221,16 +263,30 @@ void Builder2<C>::build() {
   link(HalfEdge(t_ab, 0), HalfEdge(t_ca, 1));
   link(HalfEdge(t_ca, 0), HalfEdge(t_bc, 1));
 
+  // Round by round of the insertion order (brio_round_offsets); the large rounds, after the
+  // first triangle's points, in parallel.
   std::uint32_t hint = t;
-  for (std::uint32_t v = 1; v < n32; ++v)
-    if (v != ib && v != ic) hint = insert(v, hint);
+  const std::vector<std::uint32_t> rounds = brio_round_offsets(n);
+  for (std::size_t r = 0; r + 1 < rounds.size(); ++r) {
+    std::uint32_t begin = std::max<std::uint32_t>(rounds[r], 1);
+    const std::uint32_t end = rounds[r + 1];
+    if (threads > 1 && begin > ic && end - begin >= kParallelRound) {
+      hint = insert_parallel(begin, end, threads, hint);
+      continue;
+    }
+    for (; begin < end; ++begin)
+      if (begin != ib && begin != ic) hint = insert(begin, hint);
+  }
   dt.walk_start_ = hint;
   // Free slots are skipped by the exports; mark them.
   for (const std::uint32_t f : dt.tds_.free_slots) dt.tds_.tri[3 * std::size_t{f}] = kFree;
 
   // Back to input indices and input order.
-  for (std::uint32_t& v : dt.tds_.tri)
-    if (v < kFree) v = order_[v];
+  std::uint32_t* tri = dt.tds_.tri.data();
+  const auto entries = static_cast<std::ptrdiff_t>(dt.tds_.tri.size());
+#pragma omp parallel for num_threads(static_cast<int>(threads)) if (threads > 1) schedule(static)
+  for (std::ptrdiff_t e = 0; e < entries; ++e)
+    if (tri[e] < kFree) tri[e] = order_[tri[e]];
   detail::scatter_points(dt.points_, order_, shift_);
   for (Merge& m : merges_) m = {order_[m.duplicate], order_[m.vertex]};
   for (std::uint32_t& h : hidden_) h = order_[h];
@@ -267,15 +323,16 @@ void Builder2<C>::hide_swallowed_vertices() {
 
 // The members defined here, one by one (an explicit instantiation of the whole class
 // would emit every inline member too).
-#define TESSERA_BUILDER2(C)                                                                    \
-  template Builder2<C>::Builder2(detail::Triangulation2&, std::vector<std::uint32_t>);        \
-  template Builder2<C>::Builder2(detail::Triangulation2&);                                     \
+#define TESSERA_BUILDER2(C)                                                                       \
+  template Builder2<C>::Builder2(detail::Triangulation2&, std::vector<std::uint32_t>, unsigned);  \
+  template Builder2<C>::Builder2(detail::Triangulation2&);                                        \
   template bool Builder2<C>::infinite_conflict(std::uint32_t, const double*, std::uint32_t) const; \
-  template std::uint32_t Builder2<C>::locate(const double*, std::uint32_t);                    \
-  template std::uint32_t Builder2<C>::new_triangle(std::uint32_t, std::uint32_t, std::uint32_t); \
-  template void Builder2<C>::merge_duplicate(std::uint32_t, std::uint32_t, std::uint32_t);     \
-  template std::uint32_t Builder2<C>::insert(std::uint32_t, std::uint32_t);                    \
-  template void Builder2<C>::build();                                                          \
+  template std::uint32_t Builder2<C>::locate(const double*, std::uint32_t);                       \
+  template std::uint32_t Builder2<C>::new_triangle(std::uint32_t, std::uint32_t, std::uint32_t);  \
+  template void Builder2<C>::merge_duplicate(std::uint32_t, std::uint32_t, std::uint32_t);        \
+  template std::uint32_t Builder2<C>::insert_impl<false>(std::uint32_t, std::uint32_t);           \
+  template std::uint32_t Builder2<C>::insert_impl<true>(std::uint32_t, std::uint32_t);            \
+  template void Builder2<C>::build(unsigned);                                                     \
   template void Builder2<C>::hide_swallowed_vertices();
 
 }  // namespace tessera

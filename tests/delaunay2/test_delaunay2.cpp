@@ -126,6 +126,26 @@ TEST(Delaunay2, DuplicatesMergeOntoFirstOccurrence) {
   }
 }
 
+// The parallel build (rounds of at least 4096 points; 20,000 points make two) gives the
+// sequential one's triangles, with more threads than cores, on every standard point set:
+// grids, cocircular lattices, duplicates (which the workers leave for later), 1e+-200.
+TEST(Delaunay2, ParallelBuildIsTheSequentialOne) {
+  for (const auto& set : standard_point_sets_2d(20000, 31)) {
+    const Delaunay2 one(set.xy, {.seed = 0, .threads = 1});
+    const Delaunay2 many(set.xy, {.seed = 0, .threads = 3});
+    EXPECT_EQ(one.parallel_insertions(), 0u) << set.name;
+    if (set.name == "uniform" || set.name == "integer_grid" || set.name == "gaussian_clusters") {
+      EXPECT_GT(many.parallel_insertions(), set.xy.size() / 2 * 50 / 100) << set.name;
+    }
+    expect_valid(many, set.name);
+    EXPECT_EQ(many.vertex_count(), one.vertex_count()) << set.name;
+    EXPECT_TRUE(std::equal(many.vertex_of_input().begin(), many.vertex_of_input().end(),
+                           one.vertex_of_input().begin(), one.vertex_of_input().end()))
+        << set.name;
+    EXPECT_EQ(canonical(many), canonical(one)) << set.name;
+  }
+}
+
 TEST(Delaunay2, HullAndNeighbours) {
   // A square with its centre: 4 triangles, hull = the square counter-clockwise.
   const Delaunay2 dt(std::vector<double>{0, 0, 2, 0, 2, 2, 0, 2, 1, 1});

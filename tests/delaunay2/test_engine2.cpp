@@ -174,6 +174,30 @@ TEST(Engine2, ManyWeightedPointsValidate) {
   EXPECT_TRUE(v.ok()) << problems(v);
 }
 
+TEST(Engine2, ParallelWeightedBuildIsTheSequentialOne) {
+  Random rng(6);
+  std::vector<double> xy, w;
+  for (int i = 0; i < 40000; ++i) {
+    xy.push_back(rng.uniform());
+    xy.push_back(rng.uniform());
+    w.push_back(rng.uniform() * 3e-5);
+  }
+  const detail::Triangulation2 one = weighted(xy, w);
+  detail::Triangulation2 two;
+  two.points_ = xy;
+  detail::track_magnitudes(xy, two.smallest_magnitude_, two.largest_magnitude_);
+  two.weights_ = w;
+  detail::build2<PowerTest2>(two, brio_order_2d(xy, 0), 2);
+  EXPECT_GT(two.parallel_insertions_, 10000u);
+  EXPECT_GT(one.hidden_.size(), 400u);
+  EXPECT_EQ(triangles(two), triangles(one));
+  EXPECT_EQ(std::set<std::uint32_t>(two.hidden_.begin(), two.hidden_.end()),
+            std::set<std::uint32_t>(one.hidden_.begin(), one.hidden_.end()));
+  EXPECT_EQ(two.vertex_count_, one.vertex_count_);
+  const Validation v = detail::validate2<PowerTest2>(two);
+  EXPECT_TRUE(v.ok()) << problems(v);
+}
+
 TEST(Engine2, FinWeightedPoints) {
   // Real data: 206 weighted points of a fin (../shared/data; first line: the count).
   const std::filesystem::path file = std::filesystem::path(TESSERA_SHARED_DATA) / "weighted" / "fin_weighted.xyw";
