@@ -14,6 +14,7 @@
 #include "builder.hpp"
 #include "tessera/spatial_sort.hpp"
 #include "kernel/huge_pages.hpp"
+#include "kernel/workers.hpp"
 
 namespace tessera {
 namespace detail {
@@ -305,20 +306,13 @@ void Builder2<C>::build(unsigned threads) {
 
 template <ConflictTest2 C>
 void Builder2<C>::hide_swallowed_vertices() {
-  // Cavities are small: sorted lists beat a map per vertex.
-  auto sorted = [](std::vector<std::uint32_t>& ids) {
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  };
   swallowed_.clear();
   for (const std::uint32_t t : cavity_)
     for (int i = 0; i < 3; ++i)
       if (dt.tds_.tri[3 * std::size_t{t} + i] != kInfinite) swallowed_.push_back(dt.tds_.tri[3 * std::size_t{t} + i]);
   kept_.clear();
   for (const BoundaryEdge& e : boundary_) kept_.insert(kept_.end(), {e.from, e.to});
-  sorted(swallowed_);
-  sorted(kept_);
-  std::set_difference(swallowed_.begin(), swallowed_.end(), kept_.begin(), kept_.end(), std::back_inserter(hidden_));
+  detail::append_difference(swallowed_, kept_, hidden_);
 }
 
 // The members defined here, one by one (an explicit instantiation of the whole class

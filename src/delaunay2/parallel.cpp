@@ -91,23 +91,10 @@ std::vector<std::uint32_t> Builder2<C>::insert_in_slabs(std::span<const std::uin
     workers[k * threads / dt.tds_.free_slots.size()]->own_free_.push_back(dt.tds_.free_slots[k]);
   dt.tds_.free_slots.clear();
 
-  // Each worker starts from a triangle in its slab at one of its points, tried farthest from
-  // the cuts first (a walk from among another worker's triangles could fail on every
-  // insertion); if none is, it gives back all its points.
-  std::vector<std::uint32_t> last(threads, kNone);
-  for (unsigned w = 0; w < threads; ++w) {
-    const Builder2& b = *workers[w];
-    std::vector<std::pair<double, std::uint32_t>> tries;  // (distance to the slab's ends, rank)
-    for (std::size_t k = 0; k < count; k += std::max<std::size_t>(1, count / (64 * threads))) {
-      const double x = point(ranks[k])[axis];
-      if (b.in_slab(point(ranks[k]))) tries.emplace_back(std::min(x - b.slab_lo_, b.slab_hi_ - x), ranks[k]);
-    }
-    std::sort(tries.rbegin(), tries.rend());
-    for (std::size_t k = 0; k < std::min<std::size_t>(tries.size(), 8) && last[w] == kNone; ++k) {
-      const std::uint32_t t = locate(point(tries[k].second), hint);
-      if (b.in_slab(t)) last[w] = t;
-    }
-  }
+  std::vector<std::uint32_t> last = detail::slab_starts(
+      threads, count, axis, [&](std::size_t k) { return point(ranks[k]); },
+      [&](unsigned w) { return workers[w]->slab_lo_; }, [&](unsigned w) { return workers[w]->slab_hi_; },
+      [&](const double* p) { return locate(p, hint); }, [&](unsigned w, std::uint32_t t) { return workers[w]->in_slab(t); });
 
   std::vector<std::vector<std::uint32_t>> given_back(threads);
   detail::run_workers(threads, [&](unsigned w) {

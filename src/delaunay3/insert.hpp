@@ -16,6 +16,7 @@
 #include "tessera/delaunay3.hpp"
 #include "points3.hpp"
 #include "kernel/huge_pages.hpp"
+#include "kernel/workers.hpp"
 #include "tessera/error.hpp"
 #include "tessera/spatial_sort.hpp"
 
@@ -433,11 +434,6 @@ std::uint32_t Builder3<C>::insert_impl(std::uint32_t v, std::uint32_t hint) {
 
 template <ConflictTest3 C>
 void Builder3<C>::hide_swallowed_vertices() {
-  // Cavities are small (about 20 cells): sorted lists beat a map per vertex.
-  auto sorted = [](std::vector<std::uint32_t>& ids) {
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  };
   swallowed_.clear();
   for (const std::uint32_t t : cavity_)
     for (int i = 0; i < 4; ++i)
@@ -445,9 +441,7 @@ void Builder3<C>::hide_swallowed_vertices() {
   kept_.clear();
   for (const std::uint32_t f : boundary_)
     for (const std::uint8_t x : Tds3::kFacetVertex[f & 3]) kept_.push_back(cell(f >> 2)[x]);
-  sorted(swallowed_);
-  sorted(kept_);
-  std::set_difference(swallowed_.begin(), swallowed_.end(), kept_.begin(), kept_.end(), std::back_inserter(hidden_));
+  detail::append_difference(swallowed_, kept_, hidden_);
 }
 
 template <ConflictTest3 C>

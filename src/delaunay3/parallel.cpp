@@ -188,23 +188,13 @@ std::vector<std::uint32_t> Builder3<C>::insert_in_slabs(const Ranks& ranks, unsi
   Workers workers = make_workers(threads, how.owners, next);
   const std::vector<double> cuts = detail::slab_cuts(count, threads, [&](std::size_t k) { return point(ranks[k])[axis]; });
   set_slabs(workers, cuts, axis);
-  // Each worker starts from a cell in its slab at one of its points, tried farthest from
-  // the cuts first (a walk from a cell among another worker's could fail on every
-  // insertion). kSlab: if none is, it gives back all its points.
-  std::vector<std::uint32_t> last(threads, kNone);
-  for (unsigned w = 0; w < threads; ++w) {
-    const Builder3& b = *workers[w];
-    std::vector<std::pair<double, std::uint32_t>> tries;  // (distance to the slab's ends, rank)
-    for (std::size_t k = 0; k < count; k += std::max<std::size_t>(1, count / (64 * threads))) {
-      const double x = point(ranks[k])[axis];
-      if (b.in_slab(point(ranks[k]))) tries.emplace_back(std::min(x - b.slab_lo_, b.slab_hi_ - x), ranks[k]);
-    }
-    std::sort(tries.rbegin(), tries.rend());
-    for (std::size_t k = 0; k < std::min<std::size_t>(tries.size(), 8) && last[w] == kNone; ++k) {
-      const std::uint32_t t = locate(point(tries[k].second), hint);
-      if (S == Sharing::kOwnerBytes || b.in_slab(cell(t))) last[w] = t;
-    }
-  }
+  // (kOwnerBytes: any start, the owner bytes decide; kSlab: a worker without one in its slab
+  // gives back all its points.)
+  std::vector<std::uint32_t> last = detail::slab_starts(
+      threads, count, axis, [&](std::size_t k) { return point(ranks[k]); },
+      [&](unsigned w) { return workers[w]->slab_lo_; }, [&](unsigned w) { return workers[w]->slab_hi_; },
+      [&](const double* p) { return locate(p, hint); },
+      [&](unsigned w, std::uint32_t t) { return S == Sharing::kOwnerBytes || workers[w]->in_slab(cell(t)); });
 
   // Cells are never allocated by resizing while the workers run: each pass has a reserve
   // [used, limit) that they share. Peak memory is what limits it (its pages are resident
