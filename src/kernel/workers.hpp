@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
+#include <mutex>
+#include <thread>
 #include <utility>
 #include <exception>
 #include <vector>
@@ -21,6 +23,24 @@ namespace tessera::detail {
 template <class Body>
 void run_workers(unsigned threads, Body body) {
   std::exception_ptr failure;  // (an exception must not leave an OpenMP region)
+#if defined(__SANITIZE_THREAD__)
+  // ThreadSanitizer cannot see libgomp's barriers (libgomp is not instrumented), so that
+  // its builds would report every pass as racing with the next: threads it follows instead.
+  std::mutex failed;
+  std::vector<std::thread> team;
+  for (unsigned w = 0; w < threads; ++w)
+    team.emplace_back([&, w] {
+      try {
+        body(w);
+      } catch (...) {
+        const std::lock_guard lock(failed);
+        failure = std::current_exception();
+      }
+    });
+  for (std::thread& t : team) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return;
+#endif
 #pragma omp parallel num_threads(static_cast<int>(threads))
   {
     const auto w = static_cast<unsigned>(omp_get_thread_num());
