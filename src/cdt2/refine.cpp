@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "kernel/xorshift.hpp"
 #include "kernel.hpp"
 #include "tessera/error.hpp"
 #include "tessera/mesh2.hpp"
@@ -426,10 +427,7 @@ struct Cdt2Refiner {
     std::uint32_t previous = kNone;
     for (std::size_t steps = 0; steps < 1000000; ++steps) {
       HalfEdge exit, wall;
-      k.walk_random_ ^= k.walk_random_ << 13;
-      k.walk_random_ ^= k.walk_random_ >> 7;
-      k.walk_random_ ^= k.walk_random_ << 17;
-      const std::uint32_t first = static_cast<std::uint32_t>(k.walk_random_ % 3);
+      const std::uint32_t first = static_cast<std::uint32_t>(detail::xorshift(k.walk_random_) % 3);
       for (std::uint32_t j = 0; j < 3; ++j) {
         const std::uint32_t i = (first + j) % 3;
         const HalfEdge h = HalfEdge(t, i);

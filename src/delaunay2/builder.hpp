@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "kernel/xorshift.hpp"
 #include "conflict.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/triangulation2.hpp"
@@ -54,10 +55,7 @@ std::uint32_t visibility_walk(const Tds2& tds, const double* coords, const doubl
     const std::uint32_t* c = tds.vertices(t);
     // Random first edge (stochastic walk, Devillers, Pion and Teillaud): cheap insurance;
     // the straight visibility walk terminates in a Delaunay triangulation anyway.
-    random ^= random << 13;
-    random ^= random >> 7;
-    random ^= random << 17;
-    const std::uint32_t first = static_cast<std::uint32_t>(random % 3);
+    const std::uint32_t first = static_cast<std::uint32_t>(detail::xorshift(random) % 3);
     bool moved = false;
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t i = (first + k) % 3;

@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "kernel/xorshift.hpp"
 #include "conflict.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/triangulation3.hpp"
@@ -380,10 +381,7 @@ std::uint32_t visibility_walk3(const std::uint32_t* tet, const std::uint32_t* ad
     for (std::uint32_t i = 0; i < 4; ++i) __builtin_prefetch(tet + 4 * std::size_t{adj[4 * std::size_t{t} + i] >> 2});
     const double* q[4] = {point(c[0]), point(c[1]), point(c[2]), point(c[3])};
     // Random first facet (stochastic walk, Devillers, Pion and Teillaud): cheap insurance.
-    random ^= random << 13;
-    random ^= random >> 7;
-    random ^= random << 17;
-    const std::uint32_t first = static_cast<std::uint32_t>(random & 3);
+    const std::uint32_t first = static_cast<std::uint32_t>(detail::xorshift(random) & 3);
     bool moved = false;
     for (std::uint32_t k = 0; k < 4; ++k) {
       const std::uint32_t i = (first + k) & 3;

@@ -12,6 +12,7 @@
 #include <iterator>
 #include <numeric>
 
+#include "kernel/xorshift.hpp"
 #include "builder.hpp"
 #include "tessera/delaunay3.hpp"
 #include "points3.hpp"
@@ -248,10 +249,7 @@ std::uint32_t Builder3<C>::insert_impl(std::uint32_t v, std::uint32_t hint) {
     for (int attempt = 0; !acquire(hint) || cell(hint)[0] == kFree; ++attempt) {
       release_held();
       if (attempt == 32) return kNone;
-      walk_random_ ^= walk_random_ << 13;
-      walk_random_ ^= walk_random_ >> 7;
-      walk_random_ ^= walk_random_ << 17;
-      hint = static_cast<std::uint32_t>(walk_random_ % stable_cells_);
+      hint = static_cast<std::uint32_t>(detail::xorshift(walk_random_) % stable_cells_);
     }
     t0 = visibility_walk3(
         dt.tds_.tet.data(), dt.tds_.adj.data(), [this](std::uint32_t u) { return point(u); }, p, hint, walk_random_,
