@@ -25,7 +25,7 @@ int run_cdt(const CdtOptions& o) {
   const Stopwatch read_clock;
   const Pslg pslg = read_pslg(o.input);
   const double read_ms = read_clock.ms();
-  const DomainRule rule = o.hull ? DomainRule::hull : !o.domain.empty() ? domain_rule_named(o.domain) : default_domain_rule(pslg);
+  const DomainRule rule = o.hull ? DomainRule::hull : !o.domain.empty() ? *parse_domain_rule(o.domain) : default_domain_rule(pslg);
   progress.stage("triangulating " + std::to_string(pslg.size()) + " points, " + std::to_string(pslg.segments.size() / 2) + " segments");
   const Stopwatch build_clock;
   const Cdt2 cdt = build_cdt(pslg, rule, !o.reject_crossings);
@@ -57,7 +57,7 @@ void add_domain_options(CLI::App& app, std::string& domain, bool& hull) {
   app.add_option("--domain", domain,
                  "Which triangles to keep: enclosed (by the segments, default for .poly and .node + .edge), "
                  "even-odd (default for polygons: nested rings alternate), hull (the whole convex hull)")
-      ->check(CLI::IsMember({"hull", "enclosed", "even-odd"}));
+      ->check(CLI::IsMember(strings(domain_rule_names())));
   app.add_flag("--hull", hull, "The same as --domain hull (Triangle's -c)");
 }
 

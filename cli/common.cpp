@@ -17,6 +17,10 @@ const char* const kExitCodeHelp =
     "  4  output error: a file could not be written (no partial file is left)\n"
     "  5  other failure (out of memory, an algorithm that is not available yet)";
 
+std::vector<std::string> strings(const std::vector<std::string_view>& names) {
+  return {names.begin(), names.end()};
+}
+
 void add_input_options(CLI::App& app, InputOptions& input) {
   app.add_option("INPUT", input.path, "Points: .xy .xyz .txt .csv (text), .node (Triangle), .geojson, .wkt")
       ->required();

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -52,6 +53,9 @@ Command add_empty(CLI::App& parent);
 Command add_cdt(CLI::App& parent);
 Command add_mesh(CLI::App& parent);
 Command add_triangle(CLI::App& parent);
+
+// Names as CLI11's IsMember takes them (from the library's *_names()).
+std::vector<std::string> strings(const std::vector<std::string_view>& names);
 
 struct InputOptions {
   std::string path;

@@ -55,13 +55,6 @@ int run_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& for
   return exit_ok;
 }
 
-Delaunay2Algorithm algorithm_named(const std::string& name) {
-  if (name == "lawson_flip") return Delaunay2Algorithm::lawson_flip;
-  if (name == "divide_and_conquer") return Delaunay2Algorithm::divide_and_conquer;
-  if (name == "lifting_map") return Delaunay2Algorithm::lifting_map;
-  return Delaunay2Algorithm::incremental;
-}
-
 int run_delaunay(const DelaunayOptions& o) {
   const std::vector<OutputFormat> formats = output_formats(o.output);
   for (std::size_t k = 0; k < formats.size(); ++k)
@@ -83,7 +76,7 @@ int run_delaunay(const DelaunayOptions& o) {
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const std::vector<double> xy = points.xy();
   const Stopwatch build_clock;
-  const Delaunay2 dt(xy, Delaunay2Options{.seed = o.seed, .algorithm = algorithm_named(o.algorithm), .threads = o.threads});
+  const Delaunay2 dt(xy, Delaunay2Options{.seed = o.seed, .algorithm = *parse_delaunay2_algorithm(o.algorithm), .threads = o.threads});
   const double build_ms = build_clock.ms();
 
   const Stopwatch write_clock;
@@ -129,7 +122,7 @@ Command add_delaunay(CLI::App& parent) {
   app->add_option("--algorithm", options->algorithm,
                   "incremental (default), lawson_flip, divide_and_conquer or lifting_map: all give the same "
                   "triangles")
-      ->check(CLI::IsMember({"incremental", "lawson_flip", "divide_and_conquer", "lifting_map"}));
+      ->check(CLI::IsMember(strings(delaunay2_algorithm_names())));
   app->footer(std::string(
                   "Outputs by extension: .node .ele .neigh .edge (Triangle's files, numbered from 0, or as the "
                   "input .node), .off, .ply (--format ply-binary for binary), .obj, .vtu, .svg (a picture), "

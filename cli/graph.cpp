@@ -20,16 +20,6 @@ struct GraphOptions {
   bool tin = false;  // x y z input: the graph of x and y
 };
 
-template <class Triangulation>
-std::vector<Edge> graph_of(const Triangulation& dt, const GraphOptions& o) {
-  if (o.kind == "delaunay") return delaunay_edges(dt);
-  if (o.kind == "gabriel") return gabriel_graph(dt);
-  if (o.kind == "rng") return relative_neighborhood_graph(dt);
-  if (o.kind == "nng") return nearest_neighbor_graph(dt);
-  if (o.kind == "knn") return k_nearest_neighbor_graph(dt, o.k);
-  return euclidean_mst(dt);
-}
-
 int run_graph(const GraphOptions& o) {
   const std::vector<OutputFormat> formats = output_formats(o.output);
   for (std::size_t k = 0; k < formats.size(); ++k)
@@ -55,7 +45,7 @@ int run_graph(const GraphOptions& o) {
     build_ms = build_clock.ms();
     progress.stage("computing the " + o.kind + " graph");
     const Stopwatch graph_clock;
-    edges = graph_of(dt, o);
+    edges = proximity_graph(dt, *parse_graph_kind(o.kind), o.k);
     graph_ms = graph_clock.ms();
     vertices = dt.vertex_count();
   } else {
@@ -63,7 +53,7 @@ int run_graph(const GraphOptions& o) {
     build_ms = build_clock.ms();
     progress.stage("computing the " + o.kind + " graph");
     const Stopwatch graph_clock;
-    edges = graph_of(dt, o);
+    edges = proximity_graph(dt, *parse_graph_kind(o.kind), o.k);
     graph_ms = graph_clock.ms();
     vertices = dt.vertex_count();
   }
@@ -114,7 +104,7 @@ Command add_graph(CLI::App& parent) {
   app->add_option("--kind", options->kind,
                   "emst (default: Euclidean minimum spanning tree), rng (relative neighbourhood graph), gabriel, "
                   "nng (nearest neighbour), knn (k nearest neighbours), delaunay (all Delaunay edges)")
-      ->check(CLI::IsMember({"emst", "rng", "gabriel", "nng", "knn", "delaunay"}));
+      ->check(CLI::IsMember(strings(graph_kind_names())));
   app->add_option("-k", options->k, "Neighbours per point for --kind knn (default 6)")->check(CLI::Range(1, 1000));
   app->add_flag("--tin", options->tin, "x y z input: the graph of x and y (default: in space)");
   app->footer(std::string("NNG ⊆ EMST ⊆ RNG ⊆ Gabriel ⊆ Delaunay; every decision is exact, equal lengths are "

@@ -33,7 +33,7 @@ int run_mesh(const MeshCliOptions& o) {
   const Stopwatch read_clock;
   const Pslg pslg = read_pslg(o.input);
   const double read_ms = read_clock.ms();
-  const DomainRule rule = o.hull ? DomainRule::hull : !o.domain.empty() ? domain_rule_named(o.domain) : default_domain_rule(pslg);
+  const DomainRule rule = o.hull ? DomainRule::hull : !o.domain.empty() ? *parse_domain_rule(o.domain) : default_domain_rule(pslg);
   progress.stage("triangulating");
   const Stopwatch build_clock;
   Cdt2 cdt = build_cdt(pslg, rule, !o.reject_crossings);
@@ -48,7 +48,7 @@ int run_mesh(const MeshCliOptions& o) {
                                                         : MeshOptions::SegmentSplits::all;
   const Stopwatch refine_clock;
   // --conforming alone (--min-angle 0, no area limit): conforming Delaunay; with a bound: both.
-  const MeshReport report = refine_mesh(cdt, mesh, o.conforming);
+  const MeshReport report = o.conforming ? refine_conforming(cdt, mesh) : refine(cdt, mesh);
   const double refine_ms = refine_clock.ms();
   const Stopwatch write_clock;
   CdtWriteOptions options;

@@ -4,33 +4,9 @@
 #include <cstdio>
 
 namespace tessera::cli {
-namespace {
-std::string point_text(double x, double y) {
-  char text[64];
-  std::snprintf(text, sizeof text, "(%.17g, %.17g)", x, y);
-  return text;
-}
-}  // namespace
-
 DomainRule default_domain_rule(const Pslg& pslg) {
   if (pslg.polygons) return DomainRule::even_odd;
   return pslg.segments.empty() ? DomainRule::hull : DomainRule::enclosed;
-}
-
-DomainRule domain_rule_named(const std::string& name) {
-  if (name == "hull") return DomainRule::hull;
-  if (name == "enclosed") return DomainRule::enclosed;
-  if (name == "even-odd") return DomainRule::even_odd;
-  throw UsageError("--domain must be hull, enclosed or even-odd, not '" + name + "'");
-}
-
-std::string domain_rule_name(DomainRule rule) {
-  switch (rule) {
-    case DomainRule::hull: return "hull";
-    case DomainRule::enclosed: return "enclosed";
-    case DomainRule::even_odd: return "even-odd";
-  }
-  return "?";
 }
 
 Cdt2 build_cdt(const Pslg& pslg, DomainRule rule, bool split_crossings, bool use_holes, bool use_regions,
@@ -41,75 +17,17 @@ Cdt2 build_cdt(const Pslg& pslg, DomainRule rule, bool split_crossings, bool use
   if (use_holes) domain.holes = pslg.holes;
   if (use_regions)
     for (const PslgRegion& r : pslg.regions) domain.regions.push_back({r.x, r.y, r.attribute, region_areas ? r.max_area : -1.0});
-  if (cdt.dimension() < 2) {
-    // Collinear or single points: no triangle holds a seed; the domain is empty anyway.
-    if (!domain.holes.empty() || !domain.regions.empty()) {
-      const Pslg::Location& at = !domain.holes.empty() ? pslg.hole_locations.at(0) : pslg.region_locations.at(0);
-      throw InputError(std::string(!domain.holes.empty() ? "hole" : "region") +
-                           " outside the triangulation (the vertices are collinear: there are no triangles)",
-                       at.file, at.line, at.column);
-    }
-    return cdt;
-  }
   try {
     cdt.set_domain(domain);
-  } catch (const InputError&) {
-    // Name the first seed outside, at its line (only on this error path: one pass per seed).
-    for (std::size_t k = 0; k < domain.holes.size() / 2; ++k) {
-      try {
-        cdt.set_domain({rule, {domain.holes[2 * k], domain.holes[2 * k + 1]}, {}});
-      } catch (const InputError&) {
-        const Pslg::Location& at = pslg.hole_locations.at(k);
-        throw InputError("hole " + std::to_string(k + pslg.first_index) + " at " + point_text(domain.holes[2 * k], domain.holes[2 * k + 1]) +
-                             " lies outside the triangulation", at.file, at.line, at.column);
-      }
-    }
-    for (std::size_t k = 0; k < domain.regions.size(); ++k) {
-      try {
-        cdt.set_domain({rule, {}, {domain.regions[k]}});
-      } catch (const InputError&) {
-        const Pslg::Location& at = pslg.region_locations.at(k);
-        throw InputError("region " + std::to_string(k + pslg.first_index) + " at " + point_text(domain.regions[k].x, domain.regions[k].y) +
-                             " lies outside the triangulation", at.file, at.line, at.column);
-      }
-    }
-    throw;
+  } catch (const SeedError& e) {
+    // The seed's problem belongs to its line of the input.
+    const auto& locations = e.kind() == SeedError::Kind::hole ? pslg.hole_locations : pslg.region_locations;
+    const Pslg::Location& at = locations.at(e.index());
+    throw InputError(std::string(e.kind() == SeedError::Kind::hole ? "hole " : "region ") +
+                         std::to_string(e.index() + pslg.first_index) + e.detail(),
+                     at.file, at.line, at.column);
   }
   return cdt;
-}
-
-MeshReport refine_mesh(Cdt2& cdt, const MeshOptions& options, bool conforming) {
-  if (!conforming) return refine(cdt, options);
-  MeshOptions gabriel;
-  gabriel.conforming = true;
-  gabriel.max_steiner = options.max_steiner;
-  gabriel.segment_splits = options.segment_splits;
-  const bool quality = options.min_angle > 0 || options.max_area > 0 || options.max_area_at ||
-                       std::any_of(cdt.domain().regions.begin(), cdt.domain().regions.end(),
-                                   [](const Region2& r) { return r.max_area > 0; });
-  if (!quality) return refine(cdt, gabriel);
-  MeshReport total;
-  for (int round = 0; round < 4; ++round) {
-    MeshOptions q = options;
-    q.max_steiner = options.max_steiner - std::min(options.max_steiner, total.steiner_points);
-    const MeshReport a = refine(cdt, q);
-    gabriel.max_steiner = options.max_steiner - std::min(options.max_steiner, total.steiner_points + a.steiner_points);
-    const MeshReport b = refine(cdt, gabriel);
-    total.steiner_points += a.steiner_points + b.steiner_points;
-    total.segment_splits += a.segment_splits + b.segment_splits;
-    total.circumcentres += a.circumcentres;
-    total.rejected_circumcentres += a.rejected_circumcentres;
-    total.budget_exhausted = a.budget_exhausted || b.budget_exhausted;
-    total.unsplit_subsegments = b.unsplit_subsegments;
-    total.remaining = a.remaining;
-    total.remaining_count = a.remaining_count;
-    total.quality = b.quality;
-    if (b.steiner_points == 0 || total.budget_exhausted) break;
-  }
-  // The bad triangles are those of the last quality round (a conforming split after it may
-  // have made a few more); the quality figures are the final mesh's.
-  total.quality = mesh_quality(cdt);
-  return total;
 }
 
 void check_cdt_formats(const OutputOptions& output, const std::vector<OutputFormat>& formats) {
@@ -142,7 +60,7 @@ void add_cdt_stats(Stats& stats, const Cdt2& cdt) {
       .add("triangles", cdt.triangle_count()).add("constrained_edges", cdt.constrained_edges().size() / 2)
       .add("crossings", r.crossings.size()).add("merged_segments", r.merged_segments.size())
       .add("degenerate_segments", r.degenerate_segments.size()).add("dimension", cdt.dimension())
-      .add("domain", domain_rule_name(cdt.domain().rule));
+      .add("domain", std::string(domain_rule_name(cdt.domain().rule)));
 }
 
 void add_mesh_stats(Stats& stats, const MeshReport& report) {

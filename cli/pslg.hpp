@@ -19,20 +19,12 @@ void add_domain_options(CLI::App& app, std::string& domain, bool& hull);
 // The default domain rule of an input: even-odd for polygons, enclosed by the segments for a
 // .poly or .node + .edge, the convex hull without segments.
 DomainRule default_domain_rule(const Pslg& pslg);
-// Parses "hull", "enclosed", "even-odd" (UsageError otherwise).
-DomainRule domain_rule_named(const std::string& name);
-std::string domain_rule_name(DomainRule rule);
 
 // The CDT of the PSLG with its domain: holes, and regions (with their area limits when
 // `region_areas`; attributes always). InputError at the hole's or region's own line when its
 // seed lies outside the triangulation.
 Cdt2 build_cdt(const Pslg& pslg, DomainRule rule, bool split_crossings, bool use_holes = true,
                bool use_regions = true, bool region_areas = true);
-
-// Refines, also as conforming Delaunay after quality refinement (Triangle's -q -D): the
-// conforming pass splits the subsegments quality left encroached from outside the domain,
-// and quality runs again on what that changed, a few rounds at most.
-MeshReport refine_mesh(Cdt2& cdt, const MeshOptions& options, bool conforming);
 
 // Rejects formats that hold no constrained triangulation (UsageError).
 void check_cdt_formats(const OutputOptions& output, const std::vector<OutputFormat>& formats);

@@ -165,7 +165,7 @@ int run_triangle(const TriangleArgs& a) {
     mesh.segment_splits = sw.Y == 0   ? MeshOptions::SegmentSplits::all
                           : sw.Y == 1 ? MeshOptions::SegmentSplits::interior_only
                                       : MeshOptions::SegmentSplits::none;
-    report = refine_mesh(cdt, mesh, sw.D);  // -D alone: conforming Delaunay only
+    report = sw.D ? refine_conforming(cdt, mesh) : refine(cdt, mesh);  // -D alone: conforming only
   } else {
     report.quality = mesh_quality(cdt);
   }

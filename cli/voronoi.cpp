@@ -23,32 +23,6 @@ struct VoronoiOptions {
   unsigned threads = 0;                   // 0 = one per core
 };
 
-// The points' bounding box grown on every side by 10% of its larger side, so that the
-// outer cells show some of their unbounded extent, and collinear points still get an area.
-std::array<double, 4> default_box(std::span<const double> xy) {
-  double xmin = xy[0], xmax = xy[0], ymin = xy[1], ymax = xy[1];
-  for (std::size_t i = 0; i < xy.size(); i += 2) {
-    xmin = std::min(xmin, xy[i]), xmax = std::max(xmax, xy[i]);
-    ymin = std::min(ymin, xy[i + 1]), ymax = std::max(ymax, xy[i + 1]);
-  }
-  double margin = 0.1 * std::max(xmax - xmin, ymax - ymin);
-  if (!(margin > 0)) margin = std::max({std::fabs(xmin), std::fabs(ymin), 1.0}) * 0.1;  // a single point
-  if (!std::isfinite(margin)) margin = std::max(xmax - xmin, ymax - ymin);  // spans beyond the double range
-  return {xmin - margin, ymin - margin, xmax + margin, ymax + margin};
-}
-
-// The 3D box: the bounding box grown as default_box does in 2D.
-ClipRegion3 default_box3(std::span<const double> xyz) {
-  double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
-  for (std::size_t i = 0; i < xyz.size(); i += 3)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], xyz[i + a]), hi[a] = std::max(hi[a], xyz[i + a]);
-  double margin = 0.1 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (!(margin > 0)) margin = std::max({std::fabs(lo[0]), std::fabs(lo[1]), std::fabs(lo[2]), 1.0}) * 0.1;
-  if (!std::isfinite(margin)) margin = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  return ClipRegion3::box(lo[0] - margin, lo[1] - margin, lo[2] - margin, hi[0] + margin, hi[1] + margin,
-                          hi[2] + margin);
-}
-
 // x y z points: the 3D cells (Voronoi3) clipped to a box.
 int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& formats, const PointSet& points,
                  double read_ms, Progress& progress) {
@@ -67,7 +41,7 @@ int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& forma
   } catch (const InputError& e) {
     throw UsageError("--cell-format: " + e.reason());
   }
-  const ClipRegion3 box = o.box.empty() ? default_box3(points.coordinates)
+  const ClipRegion3 box = o.box.empty() ? default_clip_region(points.coordinates)
                                         : ClipRegion3::box(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
   progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
   const Stopwatch build_clock;
@@ -155,7 +129,7 @@ int run_voronoi(const VoronoiOptions& o) {
       throw InputError("clip polygon: " + e.reason(), o.clip, 1, 1);
     }
   } else {
-    box = o.box.empty() ? default_box(xy) : std::array<double, 4>{o.box[0], o.box[1], o.box[2], o.box[3]};
+    box = o.box.empty() ? default_clip_box(xy) : std::array<double, 4>{o.box[0], o.box[1], o.box[2], o.box[3]};
     cells = clip_cells(dt, (*box)[0], (*box)[1], (*box)[2], (*box)[3]);
   }
   const double cells_ms = cells_clock.ms();

@@ -19,11 +19,13 @@ add_library(tessera
   delaunay2/lawson_flip.cpp
   delaunay2/lifting_map.cpp
   delaunay2/validate.cpp
+  delaunay2/validate_triangles.cpp
   cdt2/cdt2.cpp
   cdt2/domain.cpp
   cdt2/insert.cpp
   cdt2/insert_segment.cpp
   cdt2/refine.cpp
+  cdt2/refine_conforming.cpp
   cdt2/validate.cpp
   delaunay3/delaunay3.cpp
   delaunay3/insert.cpp
@@ -32,16 +34,21 @@ add_library(tessera
   delaunay3/locate.cpp
   delaunay3/remove.cpp
   delaunay3/validate.cpp
+  arrays/arrays.cpp
+  arrays/arrays2.cpp
+  arrays/arrays3.cpp
   proximity/delaunay_graph.cpp
   proximity/edges.cpp
   proximity/euclidean_mst.cpp
   proximity/gabriel.cpp
+  proximity/graph_kind.cpp
   proximity/nearest_neighbors.cpp
   proximity/proximity3.cpp
   proximity/relative_neighborhood.cpp
   quality/quality.cpp
   voronoi/circumcentre.cpp
   voronoi/clip_cells.cpp
+  voronoi/default_box.cpp
   voronoi/largest_empty_circle.cpp
   voronoi/voronoi2.cpp
   voronoi3/largest_empty_sphere.cpp

@@ -28,8 +28,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tessera/delaunay2.hpp"
@@ -65,6 +67,10 @@ enum class DomainRule {
   even_odd,  // nested polygons: a triangle is inside when the least number of segments crossed
              // on a path from outside the hull to it is odd (holes found automatically)
 };
+// The rules by name: "hull", "enclosed", "even-odd".
+std::optional<DomainRule> parse_domain_rule(std::string_view name);
+std::string_view domain_rule_name(DomainRule rule);
+std::vector<std::string_view> domain_rule_names();
 
 // A regional attribute and area limit, spread from a seed point up to the segments.
 struct Region2 {

@@ -12,7 +12,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "tessera/core.hpp"
@@ -43,6 +45,11 @@ enum class Delaunay2Algorithm {
   divide_and_conquer,  // Guibas and Stolfi
   lifting_map,         // lower convex hull of the points lifted to the paraboloid (seed 000)
 };
+
+// The algorithms by name: "incremental", "lawson_flip", "divide_and_conquer", "lifting_map".
+std::optional<Delaunay2Algorithm> parse_delaunay2_algorithm(std::string_view name);
+std::string_view delaunay2_algorithm_name(Delaunay2Algorithm algorithm);
+std::vector<std::string_view> delaunay2_algorithm_names();
 
 struct Delaunay2Options {
   std::uint64_t seed = 0;  // for the biased randomised insertion order
@@ -174,6 +181,14 @@ private:
 // lemma), a convex hull, the Euler counts f = 2n - 2 - k and e = 3n - 3 - k (seed 000), and
 // that every input point is a vertex or merged onto an identical one.
 Validation validate(const Delaunay2& dt);
+
+// Checks exactly that given triangles (three input indices each; a merged duplicate stands
+// for the point it was merged onto) are a Delaunay triangulation of dt's points: each
+// strictly counter-clockwise, no edge twice in one direction, boundary edges exactly the
+// hull's (collinear hull points included), every distinct point a vertex, and every interior
+// edge locally Delaunay (a cocircular tie may take either diagonal). At most 50 problems.
+// Throws InputError for a count not a multiple of 3 or an index that names no live point.
+Validation validate_triangles(const Delaunay2& dt, std::span<const std::uint32_t> triangles);
 
 // Makes any given triangulation of the points Delaunay by edge flips (Lawson; seed 001).
 // Input: counter-clockwise triangles (vertex indices into xy, interleaved x0, y0, x1, ...)

@@ -135,6 +135,12 @@ public:
   // The k vertices nearest to (x, y, z), nearest first (ties: smaller id first).
   std::vector<std::uint32_t> nearest_vertices(double x, double y, double z, std::size_t k) const;
 
+  // The raw slot where a walk from slot `start` (kNone: near the last query) ends: a cell
+  // containing (x, y, z), closed, or an infinite one whose hull triangle the point is
+  // strictly beyond. Checks the query as locate() does; kNone in dimension < 2 and, in
+  // dimension 2, off the plane.
+  std::uint32_t locate_slot(double x, double y, double z, std::uint32_t start = kNone) const;
+
   // All cells, infinite and free slots included (tds3.hpp), in dimensions 2 and 3. In
   // dimension 2 every finite cell has the extra vertex kApex, a point off the plane
   // (apex()): the planar triangulation is its link (see delaunay3.cpp).
@@ -167,6 +173,8 @@ private:
   // The cells having vertex v (dimensions 2 and 3); makes the vertex-to-cell map.
   std::vector<std::uint32_t> star_of(std::uint32_t v);
   void check_query(const double* p) const;
+  // Dimension 2: whether p lies on the plane of the points.
+  bool on_plane(const double* p) const;
   // A walk for queries from near `hint`: a cell containing p (closed) or an infinite cell
   // whose hull triangle p is strictly beyond.
   std::uint32_t walk(const double* p, std::uint32_t hint) const;

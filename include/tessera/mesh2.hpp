@@ -106,4 +106,13 @@ struct MeshReport {
 // not a number.
 MeshReport refine(Cdt2& cdt, const MeshOptions& options = {});
 
+// Quality and conforming Delaunay both (Triangle's -q -D): quality refinement as refine()
+// with `options` (options.conforming is not read), then the conforming pass, which splits
+// the subsegments that quality left encroached from outside the domain, and quality again
+// on what that changed, four rounds at most. Without any quality bound (min_angle 0, no
+// area limit, no region limit) the conforming pass alone. The report's counts are the
+// rounds' sums; its bad triangles those of the last quality round; its quality the final
+// mesh's.
+MeshReport refine_conforming(Cdt2& cdt, const MeshOptions& options = {});
+
 }  // namespace tessera

@@ -18,7 +18,10 @@
 // take no part. All points collinear is fine (the triangulation is then a chain).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace tessera {
@@ -62,5 +65,14 @@ std::vector<std::uint32_t> nearest_neighbors(const Delaunay3& dt);
 std::vector<Edge> nearest_neighbor_graph(const Delaunay3& dt);
 std::vector<std::uint32_t> k_nearest_neighbors(const Delaunay3& dt, std::size_t k);
 std::vector<Edge> k_nearest_neighbor_graph(const Delaunay3& dt, std::size_t k);
+
+// The graphs by name ("emst", "rng", "gabriel", "nng", "knn", "delaunay"), and one call for
+// any of them: `k` is knn's neighbour count (ignored by the others).
+enum class GraphKind { emst, rng, gabriel, nng, knn, delaunay };
+std::optional<GraphKind> parse_graph_kind(std::string_view name);
+std::string_view graph_kind_name(GraphKind kind);
+std::vector<std::string_view> graph_kind_names();
+std::vector<Edge> proximity_graph(const Delaunay2& dt, GraphKind kind, std::size_t k = 6);
+std::vector<Edge> proximity_graph(const Delaunay3& dt, GraphKind kind, std::size_t k = 6);
 
 }  // namespace tessera

@@ -13,24 +13,20 @@
 #include <span>
 #include <string>
 
+#include "tessera/error.hpp"
+
 namespace tessera {
 
 // Largest allowed log2 of (largest / smallest nonzero magnitude) in dimension d (1..6).
 int max_spread_exponent(int dimension);
-
-struct RangeIssue {
-  enum class Kind { not_finite, spread } kind;
-  bool in_weights;    // the offending value is a weight, not a coordinate
-  std::size_t index;  // its index in the span
-  std::string message;
-};
 
 // The first value that puts the data outside the documented range, if any. `coordinates`
 // holds n * dimension values; `weights` is empty or holds n values.
 std::optional<RangeIssue> find_range_issue(std::span<const double> coordinates, int dimension,
                                            std::span<const double> weights = {});
 
-// Throws InputError (message naming the value and its index) if find_range_issue finds one.
+// Throws RangeError (error.hpp: the issue, and a message naming the value and its index) if
+// find_range_issue finds one.
 void check_range(std::span<const double> coordinates, int dimension,
                  std::span<const double> weights = {});
 

@@ -25,6 +25,7 @@
 // only as fine as the doubles there (an ulp is 1e-10).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -106,6 +107,13 @@ struct ClippedCells2 {
         neighbor_offsets[i], neighbor_offsets[i + 1] - neighbor_offsets[i]);
   }
 };
+
+// The box the cells are clipped to by default, (xmin, ymin, xmax, ymax): the points'
+// bounding box grown on every side by `margin` times its larger side, so that the outer
+// cells show some of their unbounded extent and collinear points still get an area (a
+// single point: margin times its largest coordinate magnitude, at least margin); no points:
+// the unit square.
+std::array<double, 4> default_clip_box(std::span<const double> xy, double margin = 0.1);
 
 // Cells clipped to the box [xmin, xmax] x [ymin, ymax]. Throws InputError unless the bounds
 // are finite with xmin < xmax and ymin < ymax.

@@ -68,6 +68,10 @@ struct ClipRegion3 {
   }
 };
 
+// The default region of the cells: the points' bounding box grown as default_clip_box
+// (voronoi2.hpp) grows it in 2D; no points: the unit cube.
+ClipRegion3 default_clip_region(std::span<const double> xyz, double margin = 0.1);
+
 // Face neighbour ids: a site's vertex id (>= 0), or a negative id naming the region's side
 // the face lies on, as voro++ numbers its walls: -1 x = xmin, -2 x = xmax, -3 y = ymin,
 // -4 y = ymax, -5 z = zmin, -6 z = zmax, and -7 - k for half-space k.

@@ -358,7 +358,7 @@ class Voronoi:
         self._cells = None
         self._cache = {}
         if self.ndim == 3:
-            self.clip = _default_box3(points) if clip is None else _as_array(clip, "clip")
+            self.clip = _tessera.default_clip_box(points) if clip is None else _as_array(clip, "clip")
             self._cells = self._core.voronoi_cells(self.clip, _threads(threads), bool(geometry))
         elif not geometry:
             raise ValueError("tessera.Voronoi: geometry=False is for 3D points")
@@ -515,22 +515,6 @@ class Voronoi:
 
     def __repr__(self):
         return f"<tessera.Voronoi: {self.npoints} points{', clipped' if self.clip is not None else ''}>"
-
-
-def _default_box3(points):
-    """The points' bounding box grown on every side by a tenth of its largest side (a single
-    point: by a tenth of its largest coordinate magnitude, at least 0.1), as the CLI does."""
-    if len(points) == 0:
-        return np.array([0.0, 0.0, 0.0, 1.0, 1.0, 1.0])
-    lo, hi = points.min(axis=0), points.max(axis=0)
-    with np.errstate(over="ignore", invalid="ignore"):
-        side = float(np.max(hi - lo))
-        margin = 0.1 * side
-        if not margin > 0:
-            margin = 0.1 * max(float(np.max(np.abs(lo))), 1.0)
-        if not np.isfinite(margin):
-            margin = side
-    return np.concatenate([lo - margin, hi + margin])
 
 
 class _DelaunayView(Delaunay):

@@ -402,7 +402,7 @@ def test_errors():
     tri = tessera.Delaunay(uniform3(100, 3))
     with pytest.raises(ValueError, match=r"xi\[2, 1\].*not a finite"):
         tri.find_simplex([[0.5, 0.5, 0.5], [0.1, 0.1, 0.1], [0.2, np.nan, 0.2]])
-    with pytest.raises(ValueError, match=r"xi\[1\]"):
+    with pytest.raises(ValueError, match=r"xi\[1, 0\]"):
         tri.find_simplex([[0.5, 0.5, 0.5], [1e300, 0.5, 0.5]])
     with pytest.raises(ValueError, match="shape"):
         tri.find_simplex(np.zeros((4, 2)))

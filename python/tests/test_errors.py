@@ -49,11 +49,11 @@ def test_queries():
     tri = tessera.Delaunay(uniform(100, 3))
     with pytest.raises(ValueError, match=r"xi\[2, 0\].*not a finite"):
         tri.find_simplex([[0.5, 0.5], [0.1, 0.1], [np.nan, 0.2]])
-    with pytest.raises(ValueError, match=r"xi\[1\].*with the triangulation's points"):
+    with pytest.raises(ValueError, match=r"xi\[1, 0\].*with the triangulation's points"):
         tri.find_simplex([[0.5, 0.5], [1e300, 0.5]])
     with pytest.raises(ValueError, match=r"shape"):
         tri.find_simplex(np.zeros((4, 3)))
-    with pytest.raises(ValueError, match=r"xi\[0\]"):
+    with pytest.raises(ValueError, match=r"xi\[0, 0\]"):
         tri.nearest_vertex([[1e300, 0.5]])
     with pytest.raises(ValueError, match=r"xi\[0, 1\]"):
         tri.nearest_vertex([0.5, np.inf])

@@ -23,7 +23,7 @@ Cdt2::Cdt2(std::span<const double> xy, std::span<const std::uint32_t> segments, 
   const std::size_t n = xy.size() / 2;
   for (std::size_t k = 0; k < segments.size(); ++k)
     if (segments[k] >= n)
-      throw InputError("segment " + std::to_string(k / 2) + ": endpoint " + std::to_string(segments[k]) +
+      throw SegmentError(k / 2, "segment " + std::to_string(k / 2) + ": endpoint " + std::to_string(segments[k]) +
                        " does not exist (there are " + std::to_string(n) + " points)");
   if (!segment_markers.empty() && segment_markers.size() != segments.size() / 2)
     throw InputError("segment markers: " + std::to_string(segment_markers.size()) + " for " +

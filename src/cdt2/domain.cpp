@@ -4,10 +4,20 @@
 #include <deque>
 #include <string>
 
+#include "kernel/names.hpp"
 #include "kernel.hpp"
 #include "tessera/error.hpp"
 
 namespace tessera {
+
+namespace {
+constexpr detail::Named<DomainRule> kRules[] = {
+    {DomainRule::hull, "hull"}, {DomainRule::enclosed, "enclosed"}, {DomainRule::even_odd, "even-odd"}};
+}  // namespace
+
+std::optional<DomainRule> parse_domain_rule(std::string_view name) { return detail::parse_named(kRules, name); }
+std::string_view domain_rule_name(DomainRule rule) { return detail::name_of(kRules, rule); }
+std::vector<std::string_view> domain_rule_names() { return detail::names_of(kRules); }
 namespace {
 
 std::string where(double x, double y) {
@@ -21,11 +31,18 @@ std::string where(double x, double y) {
 void Cdt2::set_domain(const Domain2& domain) {
   for (std::size_t k = 0; k < domain.holes.size() / 2; ++k)
     if (!in_range(domain.holes[2 * k], domain.holes[2 * k + 1]))
-      throw InputError("hole " + std::to_string(k) + ": the seed point is not finite or outside the kernel's range");
+      throw SeedError(SeedError::Kind::hole, k, ": the seed point is not finite or outside the kernel's range");
   for (std::size_t k = 0; k < domain.regions.size(); ++k)
     if (!in_range(domain.regions[k].x, domain.regions[k].y) || !std::isfinite(domain.regions[k].attribute) ||
         std::isnan(domain.regions[k].max_area))
-      throw InputError("region " + std::to_string(k) + ": a value is not finite or outside the kernel's range");
+      throw SeedError(SeedError::Kind::region, k, ": a value is not finite or outside the kernel's range");
+  if (dimension_ < 2 && (!domain.holes.empty() || !domain.regions.empty())) {
+    // Collinear or single points: there is no triangle to hold a seed.
+    const bool hole = !domain.holes.empty();
+    const double x = hole ? domain.holes[0] : domain.regions[0].x, y = hole ? domain.holes[1] : domain.regions[0].y;
+    throw SeedError(hole ? SeedError::Kind::hole : SeedError::Kind::region, 0,
+                    " at " + where(x, y) + " lies outside the triangulation (the vertices are collinear: there are no triangles)");
+  }
   domain_ = domain;
   if (dimension_ < 2) return;
   const std::size_t slots = region_.size();
@@ -91,7 +108,8 @@ void Cdt2::set_domain(const Domain2& domain) {
   for (std::size_t k = 0; k < domain.holes.size() / 2; ++k) {
     const double p[2] = {domain.holes[2 * k], domain.holes[2 * k + 1]};
     const std::uint32_t t = kernel.locate(p, last_slot_);
-    if (!finite(t)) throw InputError("hole " + std::to_string(k) + " at " + where(p[0], p[1]) + " lies outside the triangulation");
+    if (!finite(t))
+      throw SeedError(SeedError::Kind::hole, k, " at " + where(p[0], p[1]) + " lies outside the triangulation");
     if (region_[t] >= 0) flood(t, -1, [](std::uint32_t) { return true; });
   }
   std::vector<std::uint32_t> stamp(slots, kNone);
@@ -99,7 +117,7 @@ void Cdt2::set_domain(const Domain2& domain) {
     const double p[2] = {domain.regions[k].x, domain.regions[k].y};
     const std::uint32_t t = kernel.locate(p, last_slot_);
     if (!finite(t))
-      throw InputError("region " + std::to_string(k) + " at " + where(p[0], p[1]) + " lies outside the triangulation");
+      throw SeedError(SeedError::Kind::region, k, " at " + where(p[0], p[1]) + " lies outside the triangulation");
     if (region_[t] < 0) continue;  // in a hole: nothing to attribute
     // Stamps, not values, mark the visit: a region may meet triangles already carrying its id.
     const std::int32_t value = static_cast<std::int32_t>(k + 1);

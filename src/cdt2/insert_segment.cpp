@@ -122,8 +122,8 @@ void Cdt2Kernel::insert_segment(std::uint32_t a0, std::uint32_t b0, std::uint32_
       const std::uint32_t x = tail(h), y = head(h);
       const std::uint32_t other = c.constraint_[h.slot()];
       if (!split_crossings_)
-        throw InputError("constraint segments " + std::to_string(piece.id) + " and " + std::to_string(other) +
-                         " cross (near vertices " + std::to_string(x) + " and " + std::to_string(y) + ")");
+        throw CrossingSegmentsError(piece.id, other, "constraint segments " + std::to_string(piece.id) + " and " +
+                                                         std::to_string(other) + " cross (near vertices " + std::to_string(x) + " and " + std::to_string(y) + ")");
       if (crossing_budget_ == 0) throw Error("Cdt2: crossing segments keep splitting (budget exhausted)");
       --crossing_budget_;
       double p[2];

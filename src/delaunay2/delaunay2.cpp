@@ -1,5 +1,6 @@
 // Delaunay2: construction entry points (input check, insertion order, degenerate
 // dimensions) and the flat arrays of finite triangles.
+#include "kernel/names.hpp"
 #include "tessera/delaunay2.hpp"
 
 #include <algorithm>
@@ -16,6 +17,20 @@
 #include "tessera/spatial_sort.hpp"
 
 namespace tessera {
+namespace {
+constexpr detail::Named<Delaunay2Algorithm> kAlgorithms[] = {
+    {Delaunay2Algorithm::incremental, "incremental"},
+    {Delaunay2Algorithm::lawson_flip, "lawson_flip"},
+    {Delaunay2Algorithm::divide_and_conquer, "divide_and_conquer"},
+    {Delaunay2Algorithm::lifting_map, "lifting_map"},
+};
+}  // namespace
+
+std::optional<Delaunay2Algorithm> parse_delaunay2_algorithm(std::string_view name) {
+  return detail::parse_named(kAlgorithms, name);
+}
+std::string_view delaunay2_algorithm_name(Delaunay2Algorithm algorithm) { return detail::name_of(kAlgorithms, algorithm); }
+std::vector<std::string_view> delaunay2_algorithm_names() { return detail::names_of(kAlgorithms); }
 namespace detail {
 
 template <ConflictTest2 C>

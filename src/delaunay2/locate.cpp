@@ -1,6 +1,7 @@
 // Queries on a Delaunay2: point location, nearest and k nearest vertices, all decided by
 // exact predicates (orient2d, compare_distance2d).
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <queue>
 #include <unordered_set>
@@ -63,8 +64,10 @@ void Delaunay2::check_query(double x, double y) const {
   std::size_t count = 2;
   if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
   if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
-  if (auto issue = find_range_issue(std::span<const double>(probe, count), 2))
-    throw InputError("query point: " + issue->message);
+  if (auto issue = find_range_issue(std::span<const double>(probe, count), 2)) {
+    if (issue->index >= 2) issue->index = std::abs(y) > std::abs(x) ? 1 : 0;  // the query is the one too far
+    throw RangeError(*issue, 2, "query point: " + issue->message);
+  }
 }
 
 std::uint32_t Delaunay2::locate_slot(double x, double y, std::uint32_t start) const {

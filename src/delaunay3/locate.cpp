@@ -1,6 +1,7 @@
 // Queries on a Delaunay3: point location, nearest and k nearest vertices, all decided by
 // exact predicates (orient3d, orient2d on the plane's projection, compare_distance3d).
 #include <algorithm>
+#include <cmath>
 #include <queue>
 #include <unordered_set>
 
@@ -58,8 +59,36 @@ void Delaunay3::check_query(const double* p) const {
   std::size_t count = 3;
   if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
   if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
-  if (auto issue = find_range_issue(std::span<const double>(probe, count), 3))
-    throw InputError("query point: " + issue->message);
+  if (auto issue = find_range_issue(std::span<const double>(probe, count), 3)) {
+    if (issue->index >= 3) {  // the query is the one too far from the points
+      issue->index = 0;
+      for (std::size_t k = 1; k < 3; ++k)
+        if (std::abs(p[k]) > std::abs(p[issue->index])) issue->index = k;
+    }
+    throw RangeError(*issue, 3, "query point: " + issue->message);
+  }
+}
+
+bool Delaunay3::on_plane(const double* p) const {
+  std::size_t t = 0;
+  while (tds_.tet[4 * t] == kFree || std::find(&tds_.tet[4 * t], &tds_.tet[4 * t] + 4, kInfinite) != &tds_.tet[4 * t] + 4) ++t;
+  const double* q[3];
+  int m = 0;
+  for (int i = 0; i < 4; ++i)
+    if (tds_.tet[4 * t + i] != kApex) q[m++] = point(tds_.tet[4 * t + i]);
+  return orient3d(q[0], q[1], q[2], p) == 0;
+}
+
+std::uint32_t Delaunay3::locate_slot(double x, double y, double z, std::uint32_t start) const {
+  const double p[3] = {x, y, z};
+  check_query(p);
+  if (dimension_ < 2 || (dimension_ == 2 && !on_plane(p))) return kNone;
+  if (start >= tds_.tet.size() / 4 || tds_.tet[4 * std::size_t{start}] == kFree) return walk(p, kNone);
+  std::uint64_t random = 0x9e3779b97f4a7c15ull;
+  const std::uint32_t end = visibility_walk3(
+      tds_.tet.data(), tds_.adj.data(), [this](std::uint32_t v) { return point(v); }, p, start, random);
+  last_query_.cell.store(end, std::memory_order_relaxed);
+  return end;
 }
 
 std::uint32_t Delaunay3::cell_of(std::uint32_t v) const {
@@ -122,17 +151,9 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
     out.vertices[1] = chain_.back();
     return out;
   }
-  if (dimension_ == 2) {
-    std::size_t t = 0;
-    while (tds_.tet[4 * t] == kFree || std::find(&tds_.tet[4 * t], &tds_.tet[4 * t] + 4, kInfinite) != &tds_.tet[4 * t] + 4) ++t;
-    const double* q[3];
-    int m = 0;
-    for (int i = 0; i < 4; ++i)
-      if (tds_.tet[4 * t + i] != kApex) q[m++] = point(tds_.tet[4 * t + i]);
-    if (orient3d(q[0], q[1], q[2], p) != 0) {
-      out.kind = Location3Kind::outside_hull;  // off the plane
-      return out;
-    }
+  if (dimension_ == 2 && !on_plane(p)) {
+    out.kind = Location3Kind::outside_hull;
+    return out;
   }
   const std::uint32_t t = walk(p, hint);
   const std::uint32_t* c = &tds_.tet[4 * std::size_t{t}];

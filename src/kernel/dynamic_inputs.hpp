@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,16 +17,35 @@
 
 namespace tessera::detail {
 
-// Throws InputError if the new coordinates (dim per point) leave the kernel's range together
-// with the smallest and largest nonzero magnitudes so far.
-inline void check_new_points(std::span<const double> coords, int dim, double smallest, double largest) {
+// The range issue of new coordinates (dim per point) next to the smallest and largest
+// nonzero magnitudes so far, with its index among the new values: where the lowest
+// magnitude is an old one, the value too far from it is the new largest.
+inline std::optional<RangeIssue> new_points_issue(std::span<const double> coords, int dim, double smallest,
+                                                  double largest) {
   std::vector<double> probe(coords.begin(), coords.end());
   if (smallest != 0.0) probe.push_back(smallest);
   if (largest != 0.0) probe.push_back(largest);
-  if (auto issue = find_range_issue(probe, dim)) {
-    if (issue->index < coords.size())
-      throw InputError(issue->message + " (new point " + std::to_string(issue->index / static_cast<std::size_t>(dim)) + ")");
-    throw InputError(issue->message + " (new points against the existing ones)");
+  auto issue = find_range_issue(probe, dim);
+  if (issue && issue->index >= coords.size()) {
+    std::size_t at = 0;
+    for (std::size_t k = 1; k < coords.size(); ++k)
+      if (std::abs(coords[k]) > std::abs(coords[at])) at = k;
+    issue->index = at;
+  }
+  return issue;
+}
+
+// Throws RangeError if the new coordinates leave the kernel's range together with the old
+// ones; `what` names them ("new point", "query point").
+inline void check_new_points(std::span<const double> coords, int dim, double smallest, double largest,
+                             const char* what = "new point") {
+  if (auto issue = new_points_issue(coords, dim, smallest, largest)) {
+    const std::size_t point = issue->index / static_cast<std::size_t>(dim);
+    std::string message = issue->message;
+    message.append(" (").append(what);
+    if (coords.size() > static_cast<std::size_t>(dim)) message.append(" ").append(std::to_string(point));
+    message.append(issue->kind == RangeIssue::Kind::spread ? ", next to the existing points)" : ")");
+    throw RangeError(std::move(*issue), dim, message);
   }
 }
 

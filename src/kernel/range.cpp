@@ -72,8 +72,8 @@ std::optional<RangeIssue> find_range_issue(std::span<const double> coordinates, 
 void check_range(std::span<const double> coordinates, int dimension,
                  std::span<const double> weights) {
   if (auto issue = find_range_issue(coordinates, dimension, weights))
-    throw InputError(issue->message + " (" + (issue->in_weights ? "weight" : "value") +
-                     " index " + std::to_string(issue->index) + ")");
+    throw RangeError(*issue, dimension, issue->message + " (" + (issue->in_weights ? "weight" : "value") +
+                                            " index " + std::to_string(issue->index) + ")");
 }
 
 }  // namespace tessera
