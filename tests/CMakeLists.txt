@@ -51,6 +51,7 @@ endforeach()
 tessera_test(test_cdt2 cdt2/test_cdt2.cpp)
 tessera_test(test_refine cdt2/test_refine.cpp)
 
+tessera_test(test_arrays arrays/test_arrays.cpp)
 tessera_test(test_proximity proximity/test_proximity.cpp)
 tessera_test(test_interpolate interp/test_interpolate.cpp)
 tessera_test(test_quality quality/test_quality.cpp)
