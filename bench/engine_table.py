@@ -48,19 +48,40 @@ MEMORY = [
 ]
 
 
+def benchmark_command(build, binary, name):
+    """The command line that runs the one benchmark called `name` (an exact name) of `binary`."""
+    return [os.path.join(build, "bench", binary), "--benchmark_filter=^" + re.escape(name) + "$",
+            "--benchmark_format=json"]
+
+
+def run_benchmark(build, binary, name):
+    """Google Benchmark's JSON output (context and benchmarks) of one case, in its own process."""
+    out = subprocess.run(benchmark_command(build, binary, name), check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def milliseconds(bench, field="real_time"):
+    """A time of one Google Benchmark result in ms."""
+    return bench[field] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[bench["time_unit"]]
+
+
 def run_case(build, binary, name):
-    exe = os.path.join(build, "bench", binary)
-    out = subprocess.run([exe, "--benchmark_filter=^" + re.escape(name) + "$", "--benchmark_format=json"],
-                         check=True, capture_output=True, text=True).stdout
-    bench = json.loads(out)["benchmarks"][0]
-    scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[bench["time_unit"]]
-    return bench["real_time"] * scale
+    return milliseconds(run_benchmark(build, binary, name)["benchmarks"][0])
+
+
+def memory_output(build, argv):
+    """The output of a memory_delaunay* program: its lines, each ending in '= X bytes per point'."""
+    return subprocess.run([os.path.join(build, "bench", argv[0])] + argv[1:], check=True, capture_output=True,
+                          text=True).stdout
+
+
+def bytes_per_point(output):
+    """Every 'X bytes per point' figure of a memory_delaunay* output, in order."""
+    return [float(v) for v in re.findall(r"= ([0-9.]+) bytes per point", output)]
 
 
 def run_memory(build, argv):
-    out = subprocess.run([os.path.join(build, "bench", argv[0])] + argv[1:], check=True, capture_output=True,
-                         text=True).stdout
-    return float(re.search(r"= ([0-9.]+) bytes per point", out).group(1))
+    return bytes_per_point(memory_output(build, argv))[0]
 
 
 def measure(builds, runs, fn, *args):

@@ -2,10 +2,11 @@
 """tessera's Python module against scipy.spatial (Qhull), same points, one run each.
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_vs_scipy.py \
-        [--n 1000000] [--n3 1000000] [--nv3 100000] [--grid 50] [--dims 2,3]
+        [--n 1000000] [--n3 1000000] [--nv3 100000] [--grid 50] [--dims 2,3] [--json]
 
-Prints a markdown table. Each time is the whole call as a user sees it, including the
-numpy results:
+Prints a markdown table (with --json, one JSON object instead: the rows, the counts compared
+and the versions; scripts/bench stores and renders it). Each time is the whole call as a user
+sees it, including the numpy results:
 - Delaunay: the constructor, then .simplices and .neighbors (scipy computes both in its
   constructor; tessera makes them on first access); 2D (--n points in the unit square) and
   3D (--n3 points in the unit cube; scipy takes about 45 s at 10^6).
@@ -13,13 +14,15 @@ numpy results:
   against scipy's unclipped Voronoi (vertices, ridges, regions: it computes no cells or
   areas).
 - Voronoi (3D, --nv3 points in the unit cube): tessera's cells clipped to the cube and
-  .volumes, against scipy's unclipped Voronoi (vertices, ridges, regions; no volumes).
+  .volumes, against scipy's unclipped Voronoi (vertices, ridges, regions; no volumes); and
+  tessera's geometry=False (volumes, centroids, neighbours only) against its full cells.
 - The --grid^3 integer grid in 3D: both times, and the number of zero-volume tetrahedra in
   each result (exact: integer determinants).
 scipy is used here and in python/tests only, as the reference.
 """
 
 import argparse
+import json
 import platform
 import time
 
@@ -53,7 +56,7 @@ def zero_volume_count(points, simplices):
     return int(np.count_nonzero(det == 0))
 
 
-def rows_2d(args, notes):
+def rows_2d(args, notes, facts):
     points = np.random.default_rng(args.seed).random((args.n, 2))
 
     def tessera_delaunay():
@@ -74,18 +77,21 @@ def rows_2d(args, notes):
     rows = []
     t_ours, (simplices, _) = timed(tessera_delaunay)
     t_scipy, (scipy_simplices, _) = timed(scipy_delaunay)
-    rows.append((f"Delaunay, {args.n:,} uniform points (+ .simplices, .neighbors)", t_ours, t_scipy, ">= 15x"))
+    rows.append(("delaunay2", f"Delaunay, {args.n:,} uniform points (+ .simplices, .neighbors)", t_ours, t_scipy,
+                 ">= 15x"))
     same = np.array_equal(canonical(simplices), canonical(scipy_simplices))
     t_ours_v, areas = timed(tessera_voronoi)
     t_scipy_v, _ = timed(scipy_voronoi)
-    rows.append((f"Voronoi, {args.n:,} points: tessera clipped cells + .areas, scipy unclipped",
+    rows.append(("voronoi2", f"Voronoi, {args.n:,} points: tessera clipped cells + .areas, scipy unclipped",
                  t_ours_v, t_scipy_v, "faster"))
     notes.append(f"2D: {len(simplices):,} triangles, scipy {len(scipy_simplices):,}: "
                  f"{'the same triangles' if same else 'DIFFERENT triangles'}; cell areas sum to {areas.sum():.15g}")
+    facts.update(n=args.n, triangles=len(simplices), scipy_triangles=len(scipy_simplices), same_triangles=bool(same),
+                 area_sum=float(areas.sum()))
     return rows
 
 
-def rows_3d(args, notes):
+def rows_3d(args, notes, facts):
     points = np.random.default_rng(args.seed).random((args.n3, 3))
 
     def delaunay(module, p):
@@ -97,10 +103,13 @@ def rows_3d(args, notes):
     rows = []
     t_ours, (simplices, _) = timed(delaunay(tessera, points))
     t_scipy, (scipy_simplices, _) = timed(delaunay(scipy.spatial, points))
-    rows.append((f"Delaunay, {args.n3:,} uniform 3D points (+ .simplices, .neighbors)", t_ours, t_scipy, ">= 10x"))
+    rows.append(("delaunay3", f"Delaunay, {args.n3:,} uniform 3D points (+ .simplices, .neighbors)", t_ours, t_scipy,
+                 ">= 10x"))
     same = np.array_equal(canonical(simplices), canonical(scipy_simplices))
     notes.append(f"3D: {len(simplices):,} tetrahedra, scipy {len(scipy_simplices):,}: "
                  f"{'the same tetrahedra' if same else 'DIFFERENT tetrahedra'}")
+    facts.update(n3=args.n3, tetrahedra=len(simplices), scipy_tetrahedra=len(scipy_simplices),
+                 same_tetrahedra=bool(same))
     del simplices, scipy_simplices
 
     cloud = np.random.default_rng(args.seed + 1).random((args.nv3, 3))
@@ -111,9 +120,13 @@ def rows_3d(args, notes):
 
     t_ours_v, volumes = timed(lambda: tessera.Voronoi(cloud, clip=(0, 0, 0, 1, 1, 1)).volumes)
     t_scipy_v, _ = timed(scipy_voronoi3)
-    rows.append((f"Voronoi, {args.nv3:,} 3D points: tessera clipped cells + .volumes, scipy unclipped",
+    rows.append(("voronoi3", f"Voronoi, {args.nv3:,} 3D points: tessera clipped cells + .volumes, scipy unclipped",
                  t_ours_v, t_scipy_v, "faster"))
-    notes.append(f"3D cell volumes sum to {volumes.sum():.15g}")
+    t_lean, lean = timed(lambda: tessera.Voronoi(cloud, clip=(0, 0, 0, 1, 1, 1), geometry=False).volumes)
+    notes.append(f"3D cell volumes sum to {volumes.sum():.15g}; geometry=False (volumes, centroids, neighbours only) "
+                 f"{t_lean:.2f} s against {t_ours_v:.2f} s with the cells' vertices and faces")
+    facts.update(nv3=args.nv3, volume_sum=float(volumes.sum()), volumes_only_s=t_lean,
+                 volumes_only_same=bool(np.allclose(lean, volumes, rtol=1e-12, atol=0)))
 
     k = args.grid
     x, y, z = np.meshgrid(*(np.arange(k, dtype=float),) * 3, indexing="ij")
@@ -121,9 +134,11 @@ def rows_3d(args, notes):
     t_ours, (simplices, _) = timed(delaunay(tessera, grid))
     t_scipy, (scipy_simplices, _) = timed(delaunay(scipy.spatial, grid))
     flat_ours, flat_scipy = zero_volume_count(grid, simplices), zero_volume_count(grid, scipy_simplices)
-    rows.append((f"Delaunay, {k} x {k} x {k} grid: zero-volume tetrahedra tessera {flat_ours:,} of "
+    rows.append(("grid3", f"Delaunay, {k} x {k} x {k} grid: zero-volume tetrahedra tessera {flat_ours:,} of "
                  f"{len(simplices):,}, scipy {flat_scipy:,} of {len(scipy_simplices):,}",
                  t_ours, t_scipy, "0 flat, faster"))
+    facts.update(grid=k, grid_tetrahedra=len(simplices), grid_flat=flat_ours, scipy_grid_tetrahedra=len(scipy_simplices),
+                 scipy_grid_flat=flat_scipy)
     return rows
 
 
@@ -135,20 +150,29 @@ def main():
     parser.add_argument("--grid", type=int, default=50, help="side of the 3D integer grid (default 50)")
     parser.add_argument("--dims", default="2,3", help="which rows: 2, 3 or 2,3 (default)")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
     args = parser.parse_args()
     dims = {int(d) for d in args.dims.split(",")}
 
-    rows, notes = [], []
+    rows, notes, facts = [], [], {}
     if 2 in dims:
-        rows += rows_2d(args, notes)
+        rows += rows_2d(args, notes, facts)
     if 3 in dims:
-        rows += rows_3d(args, notes)
+        rows += rows_3d(args, notes, facts)
+
+    if args.json:
+        versions = {"python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,
+                    "tessera": tessera.__version__}
+        print(json.dumps({"versions": versions, "notes": notes, "facts": facts,
+                          "rows": [{"id": i, "name": name, "tessera_s": ours, "scipy_s": theirs, "target": target}
+                                   for i, name, ours, theirs, target in rows]}, indent=1))
+        return
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
           f"tessera {tessera.__version__}; " + "; ".join(notes) + "\n")
     print("| call | tessera | scipy | speed-up | target |")
     print("|---|---:|---:|---:|---|")
-    for name, ours, theirs, target in rows:
+    for _, name, ours, theirs, target in rows:
         print(f"| {name} | {ours:.2f} s | {theirs:.2f} s | {theirs / ours:.1f}x | {target} |")
 
 
