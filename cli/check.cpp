@@ -18,6 +18,7 @@ struct CheckOptions {
   InputOptions input;
   std::string triangles;
   bool tin = false;
+  unsigned threads = 0;
 };
 
 int run_check(const CheckOptions& o) {
@@ -27,7 +28,7 @@ int run_check(const CheckOptions& o) {
   if (points.dimension == 3 && !o.tin) {
     if (!o.triangles.empty()) throw UsageError("--triangles checks 2D triangles (x y input, or --tin)");
     progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
-    const Delaunay3 dt3(points.coordinates);
+    const Delaunay3 dt3(points.coordinates, Delaunay3Options{.threads = o.threads});
     progress.stage("validating");
     const std::vector<std::string> problems = validate(dt3).problems;
     const std::string what = std::to_string(points.size()) + " points (" + std::to_string(dt3.vertex_count()) +
@@ -41,7 +42,7 @@ int run_check(const CheckOptions& o) {
     return exit_invalid;
   }
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
-  const Delaunay2 dt(points.xy());
+  const Delaunay2 dt(points.xy(), Delaunay2Options{.threads = o.threads});
 
   std::vector<std::string> problems;
   std::string what;
@@ -78,6 +79,7 @@ Command add_check(CLI::App& parent) {
   app->add_option("--triangles", options->triangles,
                   "Check the triangles of this Triangle .ele file (node numbers from the file's first "
                   "triangle number) instead of Tessera's own triangulation");
+  add_threads_option(*app, options->threads);
   app->add_flag("--tin", options->tin, "x y z input: check the triangulation by x and y instead of the tetrahedralization");
   app->footer(std::string("Prints OK, or INVALID and the problems found (orientation, overlaps, holes, "
                           "unused points, empty circles; for x y z input empty spheres).\n\n") +

@@ -21,6 +21,11 @@ std::vector<std::string> strings(const std::vector<std::string_view>& names) {
   return {names.begin(), names.end()};
 }
 
+void add_threads_option(CLI::App& app, unsigned& threads, const std::string& what) {
+  app.add_option("--threads", threads, "Threads for " + what + " (default: one per core; the result is the same)")
+      ->check(CLI::Range(1, 63));
+}
+
 void add_input_options(CLI::App& app, InputOptions& input) {
   app.add_option("INPUT", input.path, "Points: .xy .xyz .txt .csv (text), .node (Triangle), .geojson, .wkt")
       ->required();

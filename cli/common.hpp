@@ -57,6 +57,9 @@ Command add_triangle(CLI::App& parent);
 // Names as CLI11's IsMember takes them (from the library's *_names()).
 std::vector<std::string> strings(const std::vector<std::string_view>& names);
 
+// --threads for the commands that build a triangulation (0, the default: one per core).
+void add_threads_option(CLI::App& app, unsigned& threads, const std::string& what = "the triangulation");
+
 struct InputOptions {
   std::string path;
   std::string format = "auto";

@@ -114,9 +114,7 @@ Command add_delaunay(CLI::App& parent) {
   add_output_options(*app, options->output, "the triangulation");
   add_stats_option(*app, options->stats);
   app->add_option("--seed", options->seed, "Seed of the randomised insertion order (the result is the same)");
-  app->add_option("--threads", options->threads,
-                  "threads for the triangulation (default: one per core; the result is the same; 2D: the incremental algorithm)")
-      ->check(CLI::Range(1, 63));
+  add_threads_option(*app, options->threads, "the triangulation (2D: the incremental algorithm)");
   app->add_flag("--tin", options->tin, "x y z input: triangulate by x and y and keep z as heights (a TIN) instead of "
                                        "tetrahedralizing");
   app->add_option("--algorithm", options->algorithm,

@@ -15,6 +15,7 @@ struct EmptyOptions {
   InputOptions input;
   std::string stats;
   bool tin = false;
+  unsigned threads = 0;
 };
 
 int run_empty(const EmptyOptions& o) {
@@ -31,14 +32,14 @@ int run_empty(const EmptyOptions& o) {
       if (ids[k] != kNone) sites.push_back(double(ids[k]) + points.first_index);
   };
   if (space) {
-    const Delaunay3 dt(points.coordinates);
+    const Delaunay3 dt(points.coordinates, Delaunay3Options{.threads = o.threads});
     progress.stage("searching the Voronoi diagram");
     const EmptySphere s = largest_empty_sphere(dt);
     centre.assign(s.centre, s.centre + 3);
     radius = s.radius;
     add_sites(s.sites, 4);
   } else {
-    const Delaunay2 dt(points.xy());
+    const Delaunay2 dt(points.xy(), Delaunay2Options{.threads = o.threads});
     progress.stage("searching the Voronoi diagram");
     const EmptyCircle c = largest_empty_circle(dt);
     centre.assign(c.centre, c.centre + 2);
@@ -61,6 +62,7 @@ Command add_empty(CLI::App& parent) {
       "empty", "The largest empty circle (2D) or sphere (x y z input) centred in the convex hull of INPUT's points");
   add_input_options(*app, options->input);
   add_stats_option(*app, options->stats);
+  add_threads_option(*app, options->threads);
   app->add_flag("--tin", options->tin, "x y z input: the largest empty circle of x and y (default: a sphere in space)");
   app->footer(std::string("Prints the centre, the radius and the input points on the circle or sphere (numbered as in "
                           "the input). Which Voronoi vertices lie in the hull is decided exactly.\n\n") +

@@ -18,6 +18,7 @@ struct GraphOptions {
   std::string kind = "emst";
   std::size_t k = 6;
   bool tin = false;  // x y z input: the graph of x and y
+  unsigned threads = 0;
 };
 
 int run_graph(const GraphOptions& o) {
@@ -41,7 +42,7 @@ int run_graph(const GraphOptions& o) {
   double build_ms = 0.0, graph_ms = 0.0;
   std::size_t vertices = 0;
   if (space) {
-    const Delaunay3 dt(points.coordinates);
+    const Delaunay3 dt(points.coordinates, Delaunay3Options{.threads = o.threads});
     build_ms = build_clock.ms();
     progress.stage("computing the " + o.kind + " graph");
     const Stopwatch graph_clock;
@@ -49,7 +50,7 @@ int run_graph(const GraphOptions& o) {
     graph_ms = graph_clock.ms();
     vertices = dt.vertex_count();
   } else {
-    const Delaunay2 dt(points.xy());
+    const Delaunay2 dt(points.xy(), Delaunay2Options{.threads = o.threads});
     build_ms = build_clock.ms();
     progress.stage("computing the " + o.kind + " graph");
     const Stopwatch graph_clock;
@@ -106,6 +107,7 @@ Command add_graph(CLI::App& parent) {
                   "nng (nearest neighbour), knn (k nearest neighbours), delaunay (all Delaunay edges)")
       ->check(CLI::IsMember(strings(graph_kind_names())));
   app->add_option("-k", options->k, "Neighbours per point for --kind knn (default 6)")->check(CLI::Range(1, 1000));
+  add_threads_option(*app, options->threads);
   app->add_flag("--tin", options->tin, "x y z input: the graph of x and y (default: in space)");
   app->footer(std::string("NNG ⊆ EMST ⊆ RNG ⊆ Gabriel ⊆ Delaunay; every decision is exact, equal lengths are "
                           "ordered by the smaller point index.\nOutputs by extension: .txt (\"a b\" per edge, "

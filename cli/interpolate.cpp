@@ -18,7 +18,8 @@ struct InterpolateOptions {
   std::string at;                 // query points file
   std::size_t columns = 512;      // raster width in cells (unless --cell)
   double cell = 0.0;              // raster cell size
-  std::vector<double> bounds;     // xmin ymin xmax ymax of the raster
+  std::vector<double> box;        // xmin ymin xmax ymax of the raster
+  unsigned threads = 0;
 };
 
 int run_interpolate(const InterpolateOptions& o) {
@@ -29,8 +30,8 @@ int run_interpolate(const InterpolateOptions& o) {
       throw UsageError(o.output.paths[k] + ": " + (o.at.empty() ? "a raster is written as .asc or .png"
                                                                   : "values at --at points are written as .txt"));
   }
-  if (!o.bounds.empty() && (o.bounds.size() != 4 || !(o.bounds[0] < o.bounds[2]) || !(o.bounds[1] < o.bounds[3])))
-    throw UsageError("--bounds needs XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX");
+  if (!o.box.empty() && (o.box.size() != 4 || !(o.box[0] < o.box[2]) || !(o.box[1] < o.box[3])))
+    throw UsageError("--box needs XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX");
   if (o.cell < 0 || !std::isfinite(o.cell)) throw UsageError("--cell must be a positive size");
 
   Progress progress("tessera interpolate");
@@ -41,7 +42,7 @@ int run_interpolate(const InterpolateOptions& o) {
   const std::vector<double> values = points.z();
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const Stopwatch build_clock;
-  const Delaunay2 dt(points.xy());
+  const Delaunay2 dt(points.xy(), Delaunay2Options{.threads = o.threads});
   const double build_ms = build_clock.ms();
   const auto method = o.method == "linear" ? InterpolationMethod::linear : InterpolationMethod::natural_neighbor;
 
@@ -53,17 +54,17 @@ int run_interpolate(const InterpolateOptions& o) {
     q.dimension = 2;
     queries = read_input(q).xy();
   } else {
-    // The raster: the data's bounding box unless --bounds, cells of --cell or a width of
+    // The raster: the data's bounding box unless --box, cells of --cell or a width of
     // --columns cells, rows to cover the height.
     double xmin = INFINITY, ymin = INFINITY, xmax = -INFINITY, ymax = -INFINITY;
-    if (o.bounds.size() == 4) {
-      xmin = o.bounds[0], ymin = o.bounds[1], xmax = o.bounds[2], ymax = o.bounds[3];
+    if (o.box.size() == 4) {
+      xmin = o.box[0], ymin = o.box[1], xmax = o.box[2], ymax = o.box[3];
     } else {
       const auto xy = dt.points();
       for (std::size_t i = 0; i + 1 < xy.size(); i += 2)
         xmin = std::min(xmin, xy[i]), xmax = std::max(xmax, xy[i]), ymin = std::min(ymin, xy[i + 1]), ymax = std::max(ymax, xy[i + 1]);
     }
-    if (!(xmax > xmin) || !(ymax > ymin)) throw UsageError("the raster's bounds have no area (give --bounds)");
+    if (!(xmax > xmin) || !(ymax > ymin)) throw UsageError("the raster's bounds have no area (give --box)");
     raster.cell = o.cell > 0 ? o.cell : (xmax - xmin) / static_cast<double>(o.columns);
     raster.ncols = static_cast<std::size_t>(std::ceil((xmax - xmin) / raster.cell));
     raster.nrows = static_cast<std::size_t>(std::ceil((ymax - ymin) / raster.cell));
@@ -118,12 +119,13 @@ Command add_interpolate(CLI::App& parent) {
   add_input_options(*app, options->input);
   add_output_options(*app, options->output, "the values");
   add_stats_option(*app, options->stats);
+  add_threads_option(*app, options->threads);
   app->add_option("--method", options->method, "natural (natural neighbour, Sibson: default) or linear (the triangles' planes)")
       ->check(CLI::IsMember({"natural", "linear"}));
   app->add_option("--at", options->at, "Interpolate at the points of this file (written as .txt: x y value dx dy)");
   app->add_option("--columns", options->columns, "Raster width in cells (default 512)")->check(CLI::Range(1, 100000));
   app->add_option("--cell", options->cell, "Raster cell size (instead of --columns)");
-  app->add_option("--bounds", options->bounds, "Raster extent XMIN YMIN XMAX YMAX (default: the data's bounding box)")
+  app->add_option("--box", options->box, "Raster extent XMIN YMIN XMAX YMAX (default: the data's bounding box)")
       ->expected(4);
   app->footer(std::string("INPUT lines hold x y value (the third column is the value). Outside the convex hull of the "
                           "data the value is NaN: -9999 (NODATA) in .asc grids, transparent in .png pictures, 'nan' in "

@@ -14,6 +14,7 @@ struct QualityOptions {
   InputOptions input;
   std::string triangles;
   std::string stats = "text";
+  unsigned threads = 0;
 };
 
 // Counts per bin of width `width` from 0 (the last bin takes everything above).
@@ -28,7 +29,7 @@ int run_quality(const QualityOptions& o) {
   const std::vector<double> xy = points.xy();
   std::vector<std::uint32_t> triangles;
   if (o.triangles.empty()) {
-    triangles = Delaunay2(xy).triangles();
+    triangles = Delaunay2(xy, Delaunay2Options{.threads = o.threads}).triangles();
   } else {
     triangles = read_ele(o.triangles, points.size()).triangles;
   }
@@ -60,8 +61,8 @@ Command add_quality(CLI::App& parent) {
   app->add_option("--triangles", options->triangles,
                   "Measure these triangles (Triangle's .ele, counter-clockwise) instead of tessera's Delaunay "
                   "triangulation");
-  app->add_option("--stats", options->stats, "Print as json or text (default)")->check(CLI::IsMember({"json", "text"}));
-  app->add_flag_callback("--json", [o = options.get()] { o->stats = "json"; }, "The same as --stats json");
+  add_stats_option(*app, options->stats);
+  add_threads_option(*app, options->threads);
   app->footer(std::string("Prints the minimum and maximum angle, the angle and radius-edge histograms, and the "
                           "functionals the Delaunay triangulation optimises (seed 003): sums of circumradii and "
                           "inradii, harmonic index, Rajan's weighted squared edge lengths, Voronoi and D functionals, "

@@ -185,10 +185,7 @@ Command add_voronoi(CLI::App& parent) {
                               "(default: the points' bounding box grown by 10% of its larger side on every side)")
                   ->expected(4, 6)
                   ->allow_extra_args(true);
-  app->add_option("--threads", options->threads,
-                  "threads for the triangulation and, x y z points, the cells (default: one per core; the "
-                  "result is the same)")
-      ->check(CLI::Range(1, 63));
+  add_threads_option(*app, options->threads, "the triangulation and, x y z points, the cells");
   app->add_option("--cell-format", options->cell_format,
                   "x y z points, .txt outputs: one line per point from this voro++-style format (default "
                   "\"%i %v %n\"): %i id, %x %y %z %q position, %v volume, %F area, %c %C centroid (relative, "

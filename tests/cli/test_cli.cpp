@@ -326,7 +326,7 @@ TEST_F(Cli, InterpolateRastersAndPoints) {
   // Usage: a raster only as .asc/.png, values at points only as .txt; inputs need values.
   EXPECT_EQ(run("interpolate " + input + " -o " + path("out/p.txt")), 2);
   EXPECT_EQ(run("interpolate " + input + " --at " + queries + " -o " + path("out/p.png")), 2);
-  EXPECT_EQ(run("interpolate " + input + " --bounds 1 0 0 1 -o " + path("out/p.asc")), 2);
+  EXPECT_EQ(run("interpolate " + input + " --box 1 0 0 1 -o " + path("out/p.asc")), 2);
   EXPECT_EQ(run("interpolate " + kStair + " -o " + path("out/s.asc")), 3);  // x y only: no values
   EXPECT_EQ(outputs(), (std::vector<std::string>{"p.asc", "p.png", "v.txt"}));
 }
@@ -343,7 +343,7 @@ TEST_F(Cli, QualityOfOursAndOfGivenTriangles) {
   // Four points of a rectangle, slightly off so that one diagonal is Delaunay.
   const std::string rect = write("rect.xy", "0 0\n3 0\n3 1\n0 1.1\n");
   const std::string other = write("rect.ele", "2 3 0\n0 0 1 2\n1 0 2 3\n");
-  ASSERT_EQ(run("quality " + rect + " --json"), 0);
+  ASSERT_EQ(run("quality " + rect + " --stats json"), 0);
   EXPECT_NE(out_.find("\"triangles\": 2"), std::string::npos);
   ASSERT_EQ(run("quality " + rect + " --triangles " + other + " --stats text"), 0) << err_;
   EXPECT_NE(out_.find("min_angle_degrees:"), std::string::npos);
