@@ -366,92 +366,37 @@ public:
     return adopt(std::move(facets), {ssize(facets.size() / width), ssize(width)});
   }
 
-  // ---- the Voronoi cells clipped to a box (xmin, ymin, zmin, xmax, ymax, zmax), per input
-  // point (a merged duplicate repeats its representative's cell): vertices (total, 3) with
-  // cell i in rows vertex_offsets[i]:vertex_offsets[i+1]; its faces face_offsets[i]:...[i+1],
-  // face f a loop loops[loop_offsets[f]:loop_offsets[f+1]] of indices into the cell's own
-  // vertices (counter-clockwise from outside) with the id across it in face_neighbors
-  // (negative: a wall, as Voronoi3 numbers them); neighbors: the sites across faces, walls
-  // left out, ascending. Offsets are int64 (10^8 cells have more than 2^31 vertices).
-  // Without geometry: volumes, centroids, face neighbours and neighbours only (no
-  // "vertices", "vertex_offsets", "loops", "loop_offsets").
+  // ---- the Voronoi cells clipped to a box (xmin, ymin, zmin, xmax, ymax, zmax): the
+  // arrays of CellArrays3 (arrays.hpp), shared; without geometry no "vertices",
+  // "vertex_offsets", "loops", "loop_offsets".
   py::dict voronoi_cells(const Points& box, unsigned threads, bool geometry) {
     if (box.ndim() != 1 || box.shape(0) != 6)
       throw py::value_error("clip must be a box (xmin, ymin, zmin, xmax, ymax, zmax), got shape " + shape_text(box));
     const double* b = box.data();
     const ClipRegion3 region = ClipRegion3::box(b[0], b[1], b[2], b[3], b[4], b[5]);
-    std::vector<double> vertices, volumes, centroids;
-    std::vector<std::int64_t> vertex_offsets, face_offsets, loop_offsets, neighbor_offsets;
-    std::vector<std::int32_t> loops, face_neighbors, neighbors;
-    std::vector<Index> representative;
+    auto cells = std::make_shared<CellArrays3>();
     locked([&] {
       Voronoi3Options options;
       options.threads = threads;
       options.geometry = geometry;
-      const Voronoi3 cells(dt_, region, options);
-      const std::size_t n = cells.size();
-      volumes.assign(cells.volumes().begin(), cells.volumes().end());
-      representative.assign(cells.representative().begin(), cells.representative().end());
-      centroids.resize(3 * n);
-      vertex_offsets.assign(1, 0);
-      face_offsets.assign(1, 0);
-      loop_offsets.assign(1, 0);
-      neighbor_offsets.assign(1, 0);
-      std::size_t total_vertices = 0, total_faces = 0, total_loop = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        total_faces += cells.neighbors(i).size();
-        if (!geometry) continue;
-        const Cell3 c = cells.cell(i);
-        total_vertices += c.vertices.size();
-        total_loop += c.loop.size();
-      }
-      vertices.reserve(total_vertices);
-      face_neighbors.reserve(total_faces);
-      loops.reserve(total_loop);
-      std::vector<std::int32_t> across;
-      for (std::size_t i = 0; i < n; ++i) {
-        const auto face_neighbor = cells.neighbors(i);
-        if (geometry) {
-          const Cell3 c = cells.cell(i);
-          vertices.insert(vertices.end(), c.vertices.begin(), c.vertices.end());
-          vertex_offsets.push_back(static_cast<std::int64_t>(vertices.size() / 3));
-          for (std::size_t f = 0; f < c.face_count(); ++f) {
-            const auto loop = c.face(f);
-            loops.insert(loops.end(), loop.begin(), loop.end());
-            loop_offsets.push_back(static_cast<std::int64_t>(loops.size()));
-          }
-        }
-        face_neighbors.insert(face_neighbors.end(), face_neighbor.begin(), face_neighbor.end());
-        face_offsets.push_back(static_cast<std::int64_t>(face_neighbors.size()));
-        across.clear();
-        for (const std::int32_t j : face_neighbor)
-          if (j >= 0) across.push_back(j);
-        std::sort(across.begin(), across.end());
-        // A neighbour across two faces (only where rounding split one) counts once.
-        across.erase(std::unique(across.begin(), across.end()), across.end());
-        neighbors.insert(neighbors.end(), across.begin(), across.end());
-        neighbor_offsets.push_back(static_cast<std::int64_t>(neighbors.size()));
-        const auto g = cells.centroid(i);
-        std::copy(g.begin(), g.end(), &centroids[3 * i]);
-      }
+      *cells = cell_arrays(Voronoi3(dt_, region, options));
     });
-    const auto n = ssize(volumes.size());
+    const CellArrays3& a = *cells;
+    const auto n = ssize(a.volumes.size()), faces = ssize(a.face_neighbors.size());
     py::dict out;
     if (geometry) {
-      const auto faces = ssize(face_neighbors.size());
-      out["vertices"] = adopt(std::move(vertices), {ssize(vertices.size() / 3), 3});
-      out["vertex_offsets"] = adopt(std::move(vertex_offsets), {n + 1});
-      out["loop_offsets"] = adopt(std::move(loop_offsets), {faces + 1});
-      out["loops"] = adopt(std::move(loops), {ssize(loops.size())});
+      out["vertices"] = share(cells, a.vertices, {ssize(a.vertices.size() / 3), 3});
+      out["vertex_offsets"] = share(cells, a.vertex_offsets, {n + 1});
+      out["loop_offsets"] = share(cells, a.loop_offsets, {faces + 1});
+      out["loops"] = share(cells, a.loops, {ssize(a.loops.size())});
     }
-    out["volumes"] = adopt(std::move(volumes), {n});
-    out["centroids"] = adopt(std::move(centroids), {n, 3});
-    const auto faces = ssize(face_neighbors.size());
-    out["face_offsets"] = adopt(std::move(face_offsets), {n + 1});
-    out["face_neighbors"] = adopt(std::move(face_neighbors), {faces});
-    out["neighbor_offsets"] = adopt(std::move(neighbor_offsets), {n + 1});
-    out["neighbors"] = adopt(std::move(neighbors), {ssize(neighbors.size())});
-    out["representative"] = adopt(std::move(representative), {n});
+    out["volumes"] = share(cells, a.volumes, {n});
+    out["centroids"] = share(cells, a.centroids, {n, 3});
+    out["face_offsets"] = share(cells, a.face_offsets, {n + 1});
+    out["face_neighbors"] = share(cells, a.face_neighbors, {faces});
+    out["neighbor_offsets"] = share(cells, a.neighbor_offsets, {n + 1});
+    out["neighbors"] = share(cells, a.neighbors, {ssize(a.neighbors.size())});
+    out["representative"] = share(cells, a.representative, {n});
     return out;
   }
 
@@ -555,6 +500,7 @@ PYBIND11_MODULE(_tessera, m) {
   m.def("proximity_graph", &tessera::python::proximity_graph, py::arg("points"), py::arg("kind"), py::arg("k"));
   m.def("largest_empty_circle", &tessera::python::largest_empty_circle, py::arg("points"));
   m.def("default_clip_box", &tessera::python::default_clip_box, py::arg("points"));
+  m.attr("__version__") = TESSERA_VERSION;
   m.attr("max_points") = tessera::Delaunay2::kMaxPoints;
   m.attr("max_points3") = tessera::Delaunay3::kMaxPoints;
   py::class_<Triangulation2>(m, "Triangulation2")

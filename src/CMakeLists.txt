@@ -37,6 +37,7 @@ add_library(tessera
   arrays/arrays.cpp
   arrays/arrays2.cpp
   arrays/arrays3.cpp
+  arrays/cells3.cpp
   proximity/delaunay_graph.cpp
   proximity/edges.cpp
   proximity/euclidean_mst.cpp

@@ -19,6 +19,7 @@ namespace tessera {
 
 class Delaunay2;
 class Delaunay3;
+class Voronoi3;
 
 // An allocator whose value-initialisation leaves the elements uninitialised: the arrays
 // below are written once, and zeroing them first would touch 50 MB more at 10^6 points.
@@ -121,5 +122,22 @@ std::vector<std::uint32_t> hull_facets(const Delaunay3& dt, const Simplices& s, 
 // was merged onto, that vertex), three ids per row.
 std::vector<std::uint32_t> duplicate_rows(std::span<const std::uint32_t> vertex_of_input,
                                           std::span<const std::uint32_t> vertex_to_simplex);
+
+// A Voronoi3's cells as flat arrays, per input point (a merged duplicate repeats its
+// representative's cell): cell i's vertices are rows vertex_offsets[i] .. vertex_offsets[i+1]
+// of `vertices` (3 values each); its faces face_offsets[i] .. face_offsets[i+1], face f the
+// loop loops[loop_offsets[f] .. loop_offsets[f+1]) of indices into the cell's own vertices
+// (counter-clockwise seen from outside), with the id across it in face_neighbors (negative:
+// a wall, voronoi3.hpp's kWall*); `neighbors` (neighbor_offsets) the sites across faces,
+// walls left out, ascending, each once. Offsets are 64-bit: 10^8 cells have more than 2^31
+// vertices. Without the cells' geometry (Voronoi3Options::geometry false) the vertices,
+// loops and their offsets are left empty but for a leading 0.
+struct CellArrays3 {
+  std::vector<double> vertices, volumes, centroids;
+  std::vector<std::int64_t> vertex_offsets, face_offsets, loop_offsets, neighbor_offsets;
+  std::vector<std::int32_t> loops, face_neighbors, neighbors;
+  std::vector<std::uint32_t> representative;
+};
+CellArrays3 cell_arrays(const Voronoi3& cells);
 
 }  // namespace tessera

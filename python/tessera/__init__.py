@@ -32,7 +32,7 @@ import numpy as np
 from . import _tessera
 
 __all__ = ["Delaunay", "Voronoi", "ConvexHull", "proximity_graph", "largest_empty_circle"]
-__version__ = "0.1.0"
+__version__ = _tessera.__version__
 
 # The C++ triangulation class per dimension of the points; every class below dispatches
 # through this table.

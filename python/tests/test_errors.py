@@ -102,3 +102,11 @@ def test_options():
         tessera.Delaunay(uniform(5, 7), furthest_site=True)
     # Accepted for scipy's signature, and without effect.
     assert tessera.Delaunay(uniform(5, 7), incremental=True, qhull_options="Qbb Qc Qz").validate() == []
+
+
+def test_version_is_the_projects():
+    # One version: CMakeLists.txt's project() gives it to the extension.
+    import pathlib
+    import re
+    cmake = (pathlib.Path(__file__).resolve().parents[2] / "CMakeLists.txt").read_text()
+    assert tessera.__version__ == re.search(r"project\(Tessera VERSION ([0-9.]+)", cmake).group(1)
