@@ -136,7 +136,7 @@ std::vector<Named> measured_inputs() {
 }
 
 // Every input at every bound ends by itself (the budgets are far above what is used) with a
-// valid mesh; the printed counts are the README's table
+// valid mesh; the printed counts are the table of docs/cpp.md
 // (test_refine --gtest_filter='*EveryBoundEndsByItself*'; TESSERA_COUNT_BOUNDS="20.7 33"
 // picks the bounds).
 TEST(Refine, EveryBoundEndsByItself) {
