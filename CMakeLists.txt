@@ -48,11 +48,12 @@ if(TESSERA_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
-# Installation as a CMake package: find_package(Tessera) gives Tessera::tessera.
+# Installation as a CMake package: find_package(Tessera) gives Tessera::kernel,
+# Tessera::tessera and Tessera::io (src/CMakeLists.txt).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/tessera DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS tessera EXPORT TesseraTargets
+install(TARGETS tessera_kernel tessera tessera_io EXPORT TesseraTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,10 +1,34 @@
-add_library(tessera
+# Three libraries, by layer, so that a user links what they use:
+#   Tessera::kernel   exact predicates, range check, spatial sort: no dependency
+#   Tessera::tessera  the structures and algorithms (OpenMP for the parallel builds)
+#   Tessera::io       readers and writers (libpng for the rasters)
+# Private headers are included as "kernel/...", "delaunay2/...", relative to src/.
+function(tessera_library target export_name)
+  add_library(${target} ${ARGN})
+  add_library(Tessera::${export_name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:tessera_options>)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${export_name})
+endfunction()
+
+tessera_library(tessera_kernel kernel
   kernel/error.cpp
   kernel/expansion.cpp
   kernel/predicates.cpp
   kernel/predicates_d.cpp
   kernel/range.cpp
   kernel/spatial_sort.cpp
+)
+# Expansion arithmetic relies on every a*b+c being rounded twice: a fused multiply-add
+# would silently break two_sum / two_product (DESIGN.md, "The exact kernel").
+set_source_files_properties(kernel/expansion.cpp kernel/predicates.cpp kernel/predicates_d.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+
+tessera_library(tessera tessera
   tds2/tds2.cpp
   tds2/vertex_stars.cpp
   tds3/tds3.cpp
@@ -57,6 +81,13 @@ add_library(tessera
   voronoi3/format_cell.cpp
   interp/interpolate.cpp
   interp/natural_neighbor.cpp
+)
+target_link_libraries(tessera PUBLIC tessera_kernel)
+# OpenMP (GCC's libgomp) runs the parallel rounds of the builds (delaunay2/3 parallel.cpp).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(tessera PRIVATE OpenMP::OpenMP_CXX)
+
+tessera_library(tessera_io io
   io/atomic_file.cpp
   io/read_geojson.cpp
   io/read_node.cpp
@@ -74,22 +105,7 @@ add_library(tessera
   io/write_cells3.cpp
   io/write_cdt.cpp
 )
-add_library(Tessera::tessera ALIAS tessera)
-target_include_directories(tessera PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# Private headers are included as "kernel/...", "delaunay2/...", relative to src/.
-target_include_directories(tessera PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(tessera PUBLIC cxx_std_20)
-target_link_libraries(tessera PRIVATE $<BUILD_INTERFACE:tessera_options>)
+target_link_libraries(tessera_io PUBLIC tessera)
 # libpng (Debian libpng-dev) writes the raster pictures (io/write_raster.cpp).
 find_package(PNG REQUIRED)
-target_link_libraries(tessera PRIVATE PNG::PNG)
-# OpenMP (GCC's libgomp) runs the parallel rounds of the 3D build (delaunay3/parallel.cpp).
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-target_link_libraries(tessera PRIVATE OpenMP::OpenMP_CXX)
-set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# Expansion arithmetic relies on every a*b+c being rounded twice: a fused multiply-add
-# would silently break two_sum / two_product (DESIGN.md, "The exact kernel").
-set_source_files_properties(kernel/expansion.cpp kernel/predicates.cpp kernel/predicates_d.cpp
-  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+target_link_libraries(tessera_io PRIVATE PNG::PNG)

@@ -8,7 +8,7 @@ include(GoogleTest)
 add_library(tessera_test_support INTERFACE)
 target_include_directories(tessera_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support
                            ${PROJECT_SOURCE_DIR}/src ${GMP_INCLUDE_DIR})
-target_link_libraries(tessera_test_support INTERFACE tessera tessera_options
+target_link_libraries(tessera_test_support INTERFACE tessera_io tessera_options
                       GTest::gtest GTest::gtest_main ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 
 # One test executable per source file under tests/<capability>/.

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <thread>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -44,13 +46,23 @@ inline void populate_pages(const void* data, std::size_t bytes, unsigned threads
   const auto to = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
   if (to <= from) return;
   const std::uintptr_t base = from & ~(kChunk - 1);
-  const auto chunks = static_cast<std::ptrdiff_t>((to - base + kChunk - 1) / kChunk);
-#pragma omp parallel for num_threads(static_cast<int>(threads)) schedule(static)
-  for (std::ptrdiff_t k = 0; k < chunks; ++k) {
-    const std::uintptr_t a = std::max(from, base + static_cast<std::uintptr_t>(k) * kChunk);
-    const std::uintptr_t b = std::min(to, base + static_cast<std::uintptr_t>(k + 1) * kChunk);
-    if (a < b) madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
+  const std::uintptr_t chunks = (to - base + kChunk - 1) / kChunk;
+  // std::thread, not OpenMP: the kernel (spatial sort) calls this too, and has no dependency.
+  auto populate = [=](std::uintptr_t first) {
+    for (std::uintptr_t k = first; k < chunks; k += threads) {
+      const std::uintptr_t a = std::max(from, base + k * kChunk), b = std::min(to, base + (k + 1) * kChunk);
+      if (a < b) madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
+    }
+  };
+  std::vector<std::thread> team;
+  try {
+    for (unsigned w = 1; w < threads && w < chunks; ++w) team.emplace_back(populate, w);
+  } catch (...) {  // no thread to be had: the advice is optional
   }
+  // The chunks of threads that could not start are this thread's too.
+  for (std::uintptr_t w = team.size() + 1; w < threads; ++w) populate(w);
+  populate(0);
+  for (std::thread& t : team) t.join();
 #else
   (void)data;
   (void)bytes;

@@ -13,15 +13,18 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "kernel/huge_pages.hpp"
@@ -544,20 +547,26 @@ std::vector<std::uint32_t> brio_order(std::span<const double> coordinates, std::
     for (std::ptrdiff_t r = rounds; r-- > 0;) sort_round(r, entries, scratch);
     return shuffled;
   }
-  std::exception_ptr failure;  // (an exception must not leave an OpenMP region)
-#pragma omp parallel num_threads(static_cast<int>(threads))
-  {
-    Buffer entries;
-    Buffer scratch;
-#pragma omp for schedule(dynamic, 1)
-    for (std::ptrdiff_t k = 0; k < rounds; ++k) {
-      try {
-        sort_round(rounds - 1 - k, entries, scratch);
-      } catch (...) {
-#pragma omp critical(tessera_brio_failure)
-        failure = std::current_exception();
-      }
+  // Rounds are handed out one at a time, largest first, to std::threads (the kernel has no
+  // dependency: no OpenMP here). An exception of any comes back after all have finished.
+  std::atomic<std::ptrdiff_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failed;
+  auto work = [&] {
+    try {
+      Buffer entries;
+      Buffer scratch;
+      for (std::ptrdiff_t k; (k = next.fetch_add(1)) < rounds;) sort_round(rounds - 1 - k, entries, scratch);
+    } catch (...) {
+      const std::lock_guard lock(failed);
+      failure = std::current_exception();
+      next.store(rounds);
     }
+  };
+  {
+    std::vector<std::jthread> team;
+    for (unsigned w = 1; w < threads; ++w) team.emplace_back(work);
+    work();
   }
   if (failure) std::rethrow_exception(failure);
   return shuffled;
