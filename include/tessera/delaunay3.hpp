@@ -60,6 +60,10 @@ public:
   // Builds the triangulation of interleaved coordinates x0, y0, z0, x1, ...
   // Throws InputError if a coordinate is not finite or the data leave the kernel's range.
   explicit Delaunay3(std::span<const double> xyz, const Delaunay3Options& options = {});
+  // The same, taking the vector: it is emptied (its memory freed) once the build holds the
+  // points, and left as it was on an InputError. (The build keeps its own copy in insertion
+  // order either way, so the peak is the span constructor's; as Delaunay2's.)
+  explicit Delaunay3(std::vector<double>&& xyz, const Delaunay3Options& options = {});
 
   // Number of input points, and of distinct ones (the vertices).
   std::size_t input_size() const noexcept { return points_.size() / 3; }

@@ -151,6 +151,10 @@ private:
   bool geometry_ = false;
 };
 
+// The cells clipped to a region, beside voronoi2.hpp's clip_cells: the same as constructing
+// the Voronoi3.
+Voronoi3 clip_cells(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options = {});
+
 // A line of text per cell from a voro++-style format string, with voro++'s meanings:
 //   %i id   %x %y %z %q position ("%x %y %z")   %v volume   %F surface area
 //   %c centroid relative to the site, %C in global coordinates ("x y z")

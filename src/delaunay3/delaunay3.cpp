@@ -57,6 +57,11 @@ Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& option
   detail::build3<InSphere3>(*this, xyz, options.seed, threads);
 }
 
+Delaunay3::Delaunay3(std::vector<double>&& xyz, const Delaunay3Options& options)
+    : Delaunay3(std::span<const double>(xyz), options) {
+  std::vector<double>().swap(xyz);
+}
+
 namespace detail {
 
 template <ConflictTest3 C>

@@ -634,4 +634,8 @@ Cell3 Voronoi3::cell(std::size_t i) const {
   return c;
 }
 
+Voronoi3 clip_cells(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options) {
+  return Voronoi3(dt, region, options);
+}
+
 }  // namespace tessera

@@ -369,6 +369,25 @@ TEST(FrontEndHelpers, CdtErrorsNameTheirParts) {
   EXPECT_THROW(line.set_domain({DomainRule::hull, {}, {Region2{1, 1, 3, -1}}}), SeedError);
 }
 
+TEST(FrontEndHelpers, SymmetricThreeDimensionalCalls) {
+  Random rng(5);
+  std::vector<double> xyz;
+  for (int k = 0; k < 300; ++k) xyz.insert(xyz.end(), {rng.uniform(), rng.uniform(), rng.uniform()});
+  const Delaunay3 copied(xyz);
+  std::vector<double> moved = xyz;
+  const Delaunay3 taken(std::move(moved));
+  EXPECT_TRUE(moved.empty());
+  EXPECT_EQ(taken.tetrahedra(), copied.tetrahedra());
+  std::vector<double> bad = {0, 0, 0, 1, std::numeric_limits<double>::quiet_NaN(), 0};
+  EXPECT_THROW(Delaunay3(std::move(bad)), RangeError);
+  EXPECT_EQ(bad.size(), 6u);  // left as it was
+  const ClipRegion3 box = default_clip_region(xyz);
+  const Voronoi3 cells = clip_cells(copied, box);
+  const Voronoi3 direct(copied, box);
+  ASSERT_EQ(cells.size(), direct.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) EXPECT_EQ(cells.volume(i), direct.volume(i));
+}
+
 TEST(FrontEndHelpers, DefaultClipBox) {
   const auto box = default_clip_box(std::vector<double>{0, 0, 10, 5});
   EXPECT_EQ(box, (std::array<double, 4>{-1, -1, 11, 6}));
