@@ -15,7 +15,9 @@ option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(TESSERA_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(TESSERA_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(TESSERA_BUILD_PYTHON "Build the tessera Python module (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
-option(TESSERA_NATIVE "Compile for this machine's processor (-march=native: AVX2 predicates)" ON)
+# Off by default: the library then runs on any x86-64 and still takes the AVX2 in-sphere
+# filter where the processor has it (a runtime choice, src/kernel/filters.hpp).
+option(TESSERA_NATIVE "Compile for this machine's processor only (-march=native)" OFF)
 
 # Warnings and sanitizers apply to our own targets only, through this interface target.
 add_library(tessera_options INTERFACE)
@@ -26,9 +28,9 @@ if(TESSERA_SANITIZE)
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(tessera_options INTERFACE -fsanitize=address,undefined)
 endif()
-# Every target links tessera_options, so all that include predicates.hpp (inline filters)
-# agree on the instruction set; -march=native enables FMA, which would contract the filters'
-# and the expansions' a*b+c (DESIGN.md, "The exact kernel").
+# -march=native enables FMA, which would contract the filters' and the expansions' a*b+c
+# (DESIGN.md, "The exact kernel"): -ffp-contract=off with it (the library's targets have it
+# anyway, src/CMakeLists.txt).
 if(TESSERA_NATIVE)
   target_compile_options(tessera_options INTERFACE -march=native -ffp-contract=off)
 endif()

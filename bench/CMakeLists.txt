@@ -17,6 +17,10 @@ else()
   message(STATUS "bench_predicates: CGAL not found, benchmarking tessera only")
 endif()
 target_link_libraries(bench_predicates PRIVATE tessera_options)
+# It measures the filters as the library's own code runs them: inline (kernel/filters.hpp).
+target_compile_definitions(bench_predicates PRIVATE TESSERA_INLINE_PREDICATES)
+target_include_directories(bench_predicates PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(bench_predicates PRIVATE -ffp-contract=off)
 
 add_executable(bench_delaunay2 bench_delaunay2.cpp)
 target_link_libraries(bench_delaunay2 PRIVATE tessera benchmark::benchmark tessera_options)

@@ -23,8 +23,6 @@ set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/tessera)
 # built without it) and makes the linker warn about serial LTRANS jobs.
 pybind11_add_module(_tessera NO_EXTRAS module.cpp)
 target_link_libraries(_tessera PRIVATE tessera tessera_options)
-# predicates.hpp's inline filters are compiled here: no fused multiply-adds (src/CMakeLists.txt).
-target_compile_options(_tessera PRIVATE -ffp-contract=off)
 # tessera.__version__ is the project's (CMakeLists.txt's project()).
 target_compile_definitions(_tessera PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 set_target_properties(_tessera PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})

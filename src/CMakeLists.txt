@@ -12,11 +12,17 @@ function(tessera_library target export_name)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:tessera_options>)
+  # The library's own code inlines the predicates' filters (kernel/filters.hpp).
+  # Their error bounds assume every a*b+c rounded twice: no fused multiply-add anywhere they
+  # are inlined (DESIGN.md, "The exact kernel").
+  target_compile_definitions(${target} PRIVATE TESSERA_INLINE_PREDICATES)
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${export_name})
 endfunction()
 
 tessera_library(tessera_kernel kernel
   kernel/error.cpp
+  kernel/exported_predicates.cpp
   kernel/expansion.cpp
   kernel/predicates.cpp
   kernel/predicates_d.cpp
@@ -26,7 +32,7 @@ tessera_library(tessera_kernel kernel
 # Expansion arithmetic relies on every a*b+c being rounded twice: a fused multiply-add
 # would silently break two_sum / two_product (DESIGN.md, "The exact kernel").
 set_source_files_properties(kernel/expansion.cpp kernel/predicates.cpp kernel/predicates_d.cpp
-  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  kernel/exported_predicates.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 tessera_library(tessera tessera
   tds2/tds2.cpp

@@ -8,6 +8,9 @@ include(GoogleTest)
 add_library(tessera_test_support INTERFACE)
 target_include_directories(tessera_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support
                            ${PROJECT_SOURCE_DIR}/src ${GMP_INCLUDE_DIR})
+# The tests see the library's inline filters, as its own code does (kernel/filters.hpp).
+target_compile_definitions(tessera_test_support INTERFACE TESSERA_INLINE_PREDICATES)
+target_compile_options(tessera_test_support INTERFACE -ffp-contract=off)
 target_link_libraries(tessera_test_support INTERFACE tessera_io tessera_options
                       GTest::gtest GTest::gtest_main ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 

@@ -267,8 +267,9 @@ TEST(Predicates, InsphereIntegerStageExtremes) {
 // 1e-150 and 1e+150 (products underflow or overflow: never decided) and 1e+-60.
 TEST(Predicates, InsphereAvx2FilterIsExact) {
 #if !TESSERA_PREDICATES_AVX2
-  GTEST_SKIP() << "built without AVX2 (TESSERA_NATIVE=OFF or no AVX2 here)";
+  GTEST_SKIP() << "built without the AVX2 filter (TESSERA_SCALAR_PREDICATES, or not x86)";
 #else
+  if (!filters::kAvx2) GTEST_SKIP() << "this processor has no AVX2";
   Random rng(15);
   const auto& sphere = lattice_sphere(3);
   struct Count {
@@ -338,17 +339,17 @@ TEST(Predicates, InsphereAvx2FilterIsExact) {
     ASSERT_FALSE(find_range_issue(flat, 3).has_value()) << t;
     const double* p[] = {q[0], q[1], q[2], q[3], q[4]};
     const int expected = oracle_lifted(p, 3);
-    const int filtered = detail::insphere_avx2_filter(q[0], q[1], q[2], q[3], q[4]);
+    const int filtered = filters::insphere_avx2_filter(q[0], q[1], q[2], q[3], q[4]);
     Count& count = counts[std::abs(scale) > 1e100 || std::abs(scale) < 1e-100 ? 7 : family];
     ++count.cases;
     count.zeros += expected == 0;
-    if (filtered != detail::kUncertain) {
+    if (filtered != filters::kUncertain) {
       ++count.decided;
       ASSERT_EQ(filtered, expected) << "family " << family << " case " << t;
     }
-    ASSERT_EQ(detail::insphere_avx2(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
+    ASSERT_EQ(filters::insphere_avx2(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
     ASSERT_EQ(insphere(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
-    ASSERT_EQ(detail::insphere_scalar(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
+    ASSERT_EQ(filters::insphere_scalar(q[0], q[1], q[2], q[3], q[4]), expected) << "family " << family << " case " << t;
   }
   // Each family tests what it is meant to: the filter decides nearly all uniform cases, both
   // ways on the ulp sweep, never a 1-ulp or exactly cospherical case.
@@ -373,8 +374,9 @@ TEST(Predicates, InsphereAvx2FilterIsExact) {
 // a contraction into fused multiply-adds.
 TEST(Predicates, InsphereAvx2TermsAreTheScalarArithmetic) {
 #if !TESSERA_PREDICATES_AVX2
-  GTEST_SKIP() << "built without AVX2 (TESSERA_NATIVE=OFF or no AVX2 here)";
+  GTEST_SKIP() << "built without the AVX2 filter (TESSERA_SCALAR_PREDICATES, or not x86)";
 #else
+  if (!filters::kAvx2) GTEST_SKIP() << "this processor has no AVX2";
   Random rng(17);
   for (int t = 0; t < 200000; ++t) {
     const int exponent = rng.integer(-100, 100);
@@ -402,8 +404,8 @@ TEST(Predicates, InsphereAvx2TermsAreTheScalarArithmetic) {
     const double my = std::max({std::abs(aey), std::abs(bey), std::abs(cey), std::abs(dey)});
     const double mz = std::max({std::abs(aez), std::abs(bez), std::abs(cez), std::abs(dez)});
     const double lifts = (alift + blift) + (clift + dlift);
-    const double bound = detail::kInsphereLiftSumBound * ((mx * mz) * (my * lifts)) + detail::kUnderflowGuard;
-    const auto terms = detail::insphere_avx2_terms(a, b, c, d, e);
+    const double bound = filters::kInsphereLiftSumBound * ((mx * mz) * (my * lifts)) + detail::kUnderflowGuard;
+    const auto terms = filters::insphere_avx2_terms(a, b, c, d, e);
     ASSERT_EQ(terms.det, det) << t;
     ASSERT_EQ(terms.bound, bound) << t;
   }
@@ -414,8 +416,9 @@ TEST(Predicates, InsphereAvx2TermsAreTheScalarArithmetic) {
 // sphere (the exact stage), permuted so that each point visits each lane.
 TEST(Predicates, InsphereAvx2MatchesScalar) {
 #if !TESSERA_PREDICATES_AVX2
-  GTEST_SKIP() << "built without AVX2 (TESSERA_NATIVE=OFF or no AVX2 here)";
+  GTEST_SKIP() << "built without the AVX2 filter (TESSERA_SCALAR_PREDICATES, or not x86)";
 #else
+  if (!filters::kAvx2) GTEST_SKIP() << "this processor has no AVX2";
   Random rng(16);
   const auto& sphere = lattice_sphere(3);
   int disagreements = 0, zeros = 0;
@@ -435,8 +438,8 @@ TEST(Predicates, InsphereAvx2MatchesScalar) {
         for (int k = 0; k < 3; ++k) q[i][k] = 0.25 * sphere[(static_cast<std::size_t>(t) / 100 + 5 * i) % sphere.size()][k];
     const int r = t % 5;  // rotate the arguments
     const double* p[5] = {q[r], q[(r + 1) % 5], q[(r + 2) % 5], q[(r + 3) % 5], q[(r + 4) % 5]};
-    const int vector = detail::insphere_avx2(p[0], p[1], p[2], p[3], p[4]);
-    const int scalar = detail::insphere_scalar(p[0], p[1], p[2], p[3], p[4]);
+    const int vector = filters::insphere_avx2(p[0], p[1], p[2], p[3], p[4]);
+    const int scalar = filters::insphere_scalar(p[0], p[1], p[2], p[3], p[4]);
     disagreements += vector != scalar;
     zeros += scalar == 0;
   }
