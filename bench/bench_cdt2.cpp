@@ -27,7 +27,7 @@
 
 namespace {
 
-// The unit square with a circular hole of 1000 segments (centre (0.5, 0.5), radius 0.25).
+// The unit square with a circular hole of 1000 segments (center (0.5, 0.5), radius 0.25).
 struct SquareWithHole {
   std::vector<double> xy;
   std::vector<std::uint32_t> segments;

@@ -1,5 +1,5 @@
 // tessera empty INPUT : the largest empty circle (x y input, or --tin) or sphere (x y z)
-// centred in the convex hull of the points (voronoi2.hpp, voronoi3.hpp).
+// centerd in the convex hull of the points (voronoi2.hpp, voronoi3.hpp).
 #include <memory>
 
 #include "common.hpp"
@@ -25,7 +25,7 @@ int run_empty(const EmptyOptions& o) {
   const bool space = points.dimension == 3 && !o.tin;
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const Stopwatch clock;
-  std::vector<double> centre, sites;
+  std::vector<double> center, sites;
   double radius = 0.0;
   auto add_sites = [&](const std::uint32_t* ids, int count) {
     for (int k = 0; k < count; ++k)
@@ -35,20 +35,20 @@ int run_empty(const EmptyOptions& o) {
     const Delaunay3 dt(points.coordinates, Delaunay3Options{.threads = o.threads});
     progress.stage("searching the Voronoi diagram");
     const EmptySphere s = largest_empty_sphere(dt);
-    centre.assign(s.centre, s.centre + 3);
+    center.assign(s.center, s.center + 3);
     radius = s.radius;
     add_sites(s.sites, 4);
   } else {
     const Delaunay2 dt(points.xy(), Delaunay2Options{.threads = o.threads});
     progress.stage("searching the Voronoi diagram");
     const EmptyCircle c = largest_empty_circle(dt);
-    centre.assign(c.centre, c.centre + 2);
+    center.assign(c.center, c.center + 2);
     radius = c.radius;
     add_sites(c.sites, 3);
   }
   Stats stats;
   stats.add("command", "empty").add("input", o.input.path).add("input_points", points.size())
-      .add("dimension", space ? 3 : 2).add("centre", centre).add("radius", radius).add("sites", sites)
+      .add("dimension", space ? 3 : 2).add("center", center).add("radius", radius).add("sites", sites)
       .add_ms("time_ms", clock.ms());
   stats.print(o.stats.empty() ? "text" : o.stats, {});
   return exit_ok;
@@ -59,12 +59,12 @@ int run_empty(const EmptyOptions& o) {
 Command add_empty(CLI::App& parent) {
   auto options = std::make_shared<EmptyOptions>();
   CLI::App* app = parent.add_subcommand(
-      "empty", "The largest empty circle (2D) or sphere (x y z input) centred in the convex hull of INPUT's points");
+      "empty", "The largest empty circle (2D) or sphere (x y z input) centerd in the convex hull of INPUT's points");
   add_input_options(*app, options->input);
   add_stats_option(*app, options->stats);
   add_threads_option(*app, options->threads);
   app->add_flag("--tin", options->tin, "x y z input: the largest empty circle of x and y (default: a sphere in space)");
-  app->footer(std::string("Prints the centre, the radius and the input points on the circle or sphere (numbered as in "
+  app->footer(std::string("Prints the center, the radius and the input points on the circle or sphere (numbered as in "
                           "the input). Which Voronoi vertices lie in the hull is decided exactly.\n\n") +
               kExitCodeHelp);
   return {app, [options] { return run_empty(*options); }};

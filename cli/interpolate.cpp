@@ -72,7 +72,7 @@ int run_interpolate(const InterpolateOptions& o) {
     raster.x = xmin;
     raster.y = ymin;
     queries.reserve(2 * raster.ncols * raster.nrows);
-    for (std::size_t r = 0; r < raster.nrows; ++r)  // from the top row, cell centres
+    for (std::size_t r = 0; r < raster.nrows; ++r)  // from the top row, cell centers
       for (std::size_t c = 0; c < raster.ncols; ++c) {
         queries.push_back(raster.x + (static_cast<double>(c) + 0.5) * raster.cell);
         queries.push_back(raster.y + (static_cast<double>(raster.nrows - r) - 0.5) * raster.cell);

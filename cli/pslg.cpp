@@ -68,7 +68,7 @@ void add_mesh_stats(Stats& stats, const MeshReport& report) {
   std::vector<double> angles(q.angle_histogram.begin(), q.angle_histogram.end());
   std::vector<double> ratios(q.radius_edge_histogram.begin(), q.radius_edge_histogram.end());
   stats.add("steiner_points", report.steiner_points).add("segment_splits", report.segment_splits)
-      .add("circumcentres", report.circumcentres).add("rejected_circumcentres", report.rejected_circumcentres)
+      .add("circumcenters", report.circumcenters).add("rejected_circumcenters", report.rejected_circumcenters)
       .add("budget_exhausted", report.budget_exhausted ? "yes" : "no").add("min_angle", q.min_angle)
       .add("max_angle", q.max_angle).add("max_radius_edge", q.max_radius_edge).add("area", q.area)
       .add("angle_histogram_10deg", angles).add("radius_edge_histogram", ratios)

@@ -286,7 +286,7 @@ public:
   }
 
   // ---- the Voronoi diagram
-  // vertices (f, 2): the circumcentre of simplex t is row t; ridge_points, ridge_vertices
+  // vertices (f, 2): the circumcenter of simplex t is row t; ridge_points, ridge_vertices
   // (e, 2) and ridge_directions (e, 2, unit vectors of rays and lines) are strided views of
   // the library's edge records.
   py::dict voronoi() {
@@ -451,14 +451,14 @@ py::array default_clip_box(const Points& points) {
   return adopt(std::move(box), {ssize(2 * static_cast<std::size_t>(d))});
 }
 
-// The largest empty circle (or sphere) centred in the hull of (n, 2) (or (n, 3)) points:
-// (centre, radius, sites).
+// The largest empty circle (or sphere) centerd in the hull of (n, 2) (or (n, 3)) points:
+// (center, radius, sites).
 py::tuple largest_empty_circle(const Points& points) {
   const auto [xyz, d] = points_2d_or_3d(points);
-  py::list centre, sites;
+  py::list center, sites;
   double radius = 0.0;
   auto result = [&](const double* c, double r, const Index* ids, int count) {
-    for (int k = 0; k < d; ++k) centre.append(c[k]);
+    for (int k = 0; k < d; ++k) center.append(c[k]);
     radius = r;
     for (int k = 0; k < count; ++k)
       if (ids[k] != kNone) sites.append(ids[k]);
@@ -469,16 +469,16 @@ py::tuple largest_empty_circle(const Points& points) {
       py::gil_scoped_release release;
       c = naming("points", [&, xyz = xyz] { return tessera::largest_empty_circle(Delaunay2(xyz)); });
     }
-    result(c.centre, c.radius, c.sites, 3);
+    result(c.center, c.radius, c.sites, 3);
   } else {
     EmptySphere s;
     {
       py::gil_scoped_release release;
       s = naming("points", [&, xyz = xyz] { return tessera::largest_empty_sphere(Delaunay3(xyz)); });
     }
-    result(s.centre, s.radius, s.sites, 4);
+    result(s.center, s.radius, s.sites, 4);
   }
-  return py::make_tuple(py::tuple(centre), radius, sites);
+  return py::make_tuple(py::tuple(center), radius, sites);
 }
 
 }  // namespace tessera::python

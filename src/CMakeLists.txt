@@ -77,11 +77,11 @@ tessera_library(tessera tessera
   proximity/proximity3.cpp
   proximity/relative_neighborhood.cpp
   quality/quality.cpp
-  voronoi/circumcentre.cpp
-  voronoi/clip_cells.cpp
-  voronoi/default_box.cpp
-  voronoi/largest_empty_circle.cpp
-  voronoi/voronoi2.cpp
+  voronoi2/circumcenter.cpp
+  voronoi2/clip_cells.cpp
+  voronoi2/default_box.cpp
+  voronoi2/largest_empty_circle.cpp
+  voronoi2/voronoi2.cpp
   voronoi3/largest_empty_sphere.cpp
   voronoi3/voronoi3.cpp
   voronoi3/format_cell.cpp

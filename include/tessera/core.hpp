@@ -20,6 +20,17 @@ inline constexpr std::uint32_t kFree = 0xFFFFFFFDu;
 // whose link is the planar triangulation (delaunay3.hpp).
 inline constexpr std::uint32_t kApex = 0xFFFFFFFCu;
 
+// Where a query point lies (Delaunay2::locate, Delaunay3::locate), one list for both.
+enum class LocationKind {
+  none,                   // the triangulation has no vertex
+  on_vertex,              // vertices[0] is the vertex at the point
+  on_edge,                // on the open edge vertices[0] - vertices[1]
+  in_triangle,            // inside the triangle vertices[0..2]
+  on_facet = in_triangle, // the same seen in 3D: inside a facet (or a planar Delaunay3's triangle)
+  in_cell,                // inside the tetrahedron vertices[0..3]
+  outside_hull,           // beyond the hull (delaunay2.hpp, delaunay3.hpp say where)
+};
+
 // A side of a cell with `Sides` sides (3: an edge of a triangle, 4: a facet of a
 // tetrahedron), packed as (cell << 2) | index: the form in which the adjacency arrays store
 // the neighbour across a side together with the neighbour's index of that side, so that a

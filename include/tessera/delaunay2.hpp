@@ -23,14 +23,9 @@
 
 namespace tessera {
 
-// Where a query point lies (Delaunay2::locate).
-enum class LocationKind {
-  none,          // the triangulation has no vertex
-  on_vertex,     // vertices[0] is the vertex at the point
-  on_edge,       // on the open edge vertices[0] - vertices[1]
-  in_triangle,   // inside the triangle vertices[0..2], counter-clockwise
-  outside_hull,  // beyond the hull edge vertices[0] -> vertices[1] (counter-clockwise on the hull)
-};
+// Where a query point lies (Delaunay2::locate): LocationKind (core.hpp), in_triangle being
+// inside the triangle vertices[0..2], counter-clockwise, and outside_hull beyond the hull
+// edge vertices[0] -> vertices[1] (counter-clockwise on the hull).
 struct Location2 {
   LocationKind kind = LocationKind::none;
   std::uint32_t vertices[3] = {kNone, kNone, kNone};

@@ -30,19 +30,14 @@
 
 namespace tessera {
 
-// Where a query point lies (Delaunay3::locate).
-enum class Location3Kind {
-  none,          // the triangulation has no vertex
-  on_vertex,     // vertices[0] is the vertex at the point
-  on_edge,       // on the open edge vertices[0] - vertices[1]
-  on_facet,      // inside the triangle vertices[0..2] (dimension 3: a facet; 2: a triangle)
-  in_cell,       // inside the tetrahedron vertices[0..3], positively oriented
-  outside_hull,  // dimension 3: strictly beyond the hull triangle vertices[0..2] (outward
-                 // oriented); lower dimensions: off the plane, line or point, or beyond the
-                 // planar hull edge vertices[0] -> vertices[1] / the chain's ends
-};
+// Where a query point lies (Delaunay3::locate): LocationKind (core.hpp), on_facet being
+// inside the triangle vertices[0..2] (dimension 3: a facet; 2: a planar triangle), in_cell
+// inside the tetrahedron vertices[0..3], positively oriented, and outside_hull, in
+// dimension 3, strictly beyond the hull triangle vertices[0..2] (outward oriented); in lower
+// dimensions off the plane, line or point, or beyond the planar hull edge vertices[0] ->
+// vertices[1] / the chain's ends.
 struct Location3 {
-  Location3Kind kind = Location3Kind::none;
+  LocationKind kind = LocationKind::none;
   std::uint32_t vertices[4] = {kNone, kNone, kNone, kNone};
 };
 

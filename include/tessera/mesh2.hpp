@@ -7,7 +7,7 @@
 //      vertex before refinement, at the power-of-two distance from it nearest to half its
 //      length (concentric shells, which keep small input angles from cascading);
 //   2. a bad triangle (smallest angle below the bound, or area above the limit that applies)
-//      gets its circumcentre inserted, or, for a small angle, Üngör's off-centre when that is
+//      gets its circumcenter inserted, or, for a small angle, Üngör's off-center when that is
 //      nearer its shortest edge, unless the point encroaches a subsegment: then those
 //      subsegments are split instead (rule 1). Bad triangles are taken shortest edge first
 //      (Triangle's order).
@@ -19,12 +19,12 @@
 // two segments that meet at a small input angle, on the same concentric shell around the
 // apex.
 // The refinement floor makes it terminate for every angle bound in [0, 60] and every input,
-// with no budget: no point (circumcentre, off-centre, split point) goes in nearer to a vertex
+// with no budget: no point (circumcenter, off-center, split point) goes in nearer to a vertex
 // than a fraction of a local size field that is bounded below by a positive 1-Lipschitz
 // function, so the vertices pack and their number is bounded (Ruppert's and Shewchuk's
 // insertion-radius argument, with lfs replaced by that size field). Area-driven points are
 // exempt (a triangle of area above A has a circumradius of at least 0.877 sqrt(A)).
-// Constructions (circumcentres, split points) are computed in double; whether to insert them
+// Constructions (circumcenters, split points) are computed in double; whether to insert them
 // and where is decided by exact predicates (orient2d, incircle_sos, dot_sign2d).
 // The angle bound: up to 34 degrees, one pass; the size field is the input's local feature
 // size estimate (shortest edge and smallest altitude at each input vertex of the CDT) and
@@ -59,7 +59,7 @@ struct MeshOptions {
   // Steiner point budget; not needed for termination (the refinement floor above).
   std::size_t max_steiner = std::numeric_limits<std::size_t>::max();
   // Which subsegments may be split (Triangle's -Y and -YY): all; none on the boundary (a
-  // constrained edge with the domain on one side only); none. A circumcentre that encroaches
+  // constrained edge with the domain on one side only); none. A circumcenter that encroaches
   // only subsegments that may not be split is inserted anyway (as Triangle does); one beyond
   // such a subsegment leaves its triangle bad, reported.
   enum class SegmentSplits { all, interior_only, none };
@@ -92,7 +92,7 @@ struct BadTriangle {
 
 struct MeshReport {
   std::size_t steiner_points = 0;     // vertices added
-  std::size_t segment_splits = 0, circumcentres = 0, rejected_circumcentres = 0;
+  std::size_t segment_splits = 0, circumcenters = 0, rejected_circumcenters = 0;
   std::size_t below_floor = 0;        // points not inserted: nearer a vertex than the floor allows
   bool budget_exhausted = false;
   std::vector<BadTriangle> remaining;  // at most 1000 listed; remaining_count counts all

@@ -143,22 +143,22 @@ int dot_sign3d(const double* a, const double* b, const double* c) noexcept;
 int dot_sign2d(const double* a, const double* b, const double* c, const double* d) noexcept;
 
 // For the largest empty circle (voronoi2.hpp), exact although they speak of constructions:
-// the sign of orient2d(p, q, circumcentre of a, b, c) for a counter-clockwise triangle
+// the sign of orient2d(p, q, circumcenter of a, b, c) for a counter-clockwise triangle
 // a, b, c; and, on the line from p to q, which of the bisectors of (s, u) and (s, w) it
 // crosses first: the sign of t_u - t_w, where p + t_x (q - p) is equidistant from s and x,
 // for u and w with (q - p) . (x - s) > 0.
-int orient2d_circumcentre(const double* p, const double* q, const double* a, const double* b,
+int orient2d_circumcenter(const double* p, const double* q, const double* a, const double* b,
                           const double* c) noexcept;
 int compare_bisector_crossings(const double* p, const double* q, const double* s, const double* u,
                                const double* w) noexcept;
-// For the largest empty sphere: the sign of orient3d(a, b, c, circumcentre of p, q, r, s);
-// 0 also when p, q, r, s are coplanar (no circumcentre).
-int orient3d_circumcentre(const double* a, const double* b, const double* c, const double* p, const double* q,
+// For the largest empty sphere: the sign of orient3d(a, b, c, circumcenter of p, q, r, s);
+// 0 also when p, q, r, s are coplanar (no circumcenter).
+int orient3d_circumcenter(const double* a, const double* b, const double* c, const double* p, const double* q,
                           const double* r, const double* s) noexcept;
 // The same for many planes and one tetrahedron, whose part of the expression is kept.
-class CircumcentreSide3 {
+class CircumcenterSide3 {
 public:
-  CircumcentreSide3(const double* p, const double* q, const double* r, const double* s) noexcept;
+  CircumcenterSide3(const double* p, const double* q, const double* r, const double* s) noexcept;
   int operator()(const double* a, const double* b, const double* c) const noexcept;
 
 private:

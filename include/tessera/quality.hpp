@@ -12,7 +12,7 @@
 //             around them); the CircumRadii-Area functional sum R^alpha * Area for alpha = 1
 //             and 2 (conjectured for all alpha >= 1, false below 1); the largest smallest
 //             enclosing circle of a triangle (seed 001)
-//   smallest, conjectured (Musin): the D functional sum |centroid - circumcentre|^2 * Area
+//   smallest, conjectured (Musin): the D functional sum |centroid - circumcenter|^2 * Area
 // and Rippa's roughness sum Area * |grad f|^2 of the linear interpolant of given heights,
 // smallest at the Delaunay triangulation whatever the heights.
 //

@@ -204,8 +204,8 @@ public:
   bool around(std::uint32_t v, std::vector<Corner>& star, std::vector<Corner>& scratch) const;
 
   // Hints the cache to fetch what around(v) and a reader of the triangles' vertices and of
-  // `centres` (two per slot) will load: called a few vertices ahead.
-  void prefetch(std::uint32_t v, const double* centres) const noexcept;
+  // `centers` (two per slot) will load: called a few vertices ahead.
+  void prefetch(std::uint32_t v, const double* centers) const noexcept;
 
 private:
   const Tds2& tds_;

@@ -1,9 +1,9 @@
 // The Voronoi diagram of points in the plane, the dual of their Delaunay triangulation, and
 // its cells clipped to a box or a convex polygon.
 //
-// Duality (seed 000): every finite Delaunay triangle gives a Voronoi vertex, its circumcentre;
+// Duality (seed 000): every finite Delaunay triangle gives a Voronoi vertex, its circumcenter;
 // every Delaunay edge (a, b) gives the Voronoi edge shared by the cells of a and b, the part of
-// their perpendicular bisector between the circumcentres of the edge's two triangles: a
+// their perpendicular bisector between the circumcenters of the edge's two triangles: a
 // segment, or a ray beyond a hull edge. In dimension 1 (all points collinear) the edges are
 // whole lines, the bisectors of consecutive points, and the cells are slabs between them.
 //
@@ -17,9 +17,9 @@
 //                  vertex[0]          on its left.
 //
 // Constructions are in double precision and never decide anything combinatorial: each
-// circumcentre is computed relative to a vertex of its triangle (exactly, then rounded, when
+// circumcenter is computed relative to a vertex of its triangle (exactly, then rounded, when
 // the triangle is too flat for plain doubles). Triangles with exactly the same circumcircle
-// (cocircular points, decided by the exact in-circle test) get bit-identical circumcentres,
+// (cocircular points, decided by the exact in-circle test) get bit-identical circumcenters,
 // so the Voronoi edge between them has length zero and the sites do not count as Voronoi
 // neighbours. Coordinates are rounded to doubles in absolute terms: near 1e6 the diagram is
 // only as fine as the doubles there (an ulp is 1e-10).
@@ -51,7 +51,7 @@ public:
   Voronoi2() = default;
   explicit Voronoi2(const Delaunay2& dt);
 
-  // Two coordinates per finite triangle of dt.triangles(), in that order: its circumcentre.
+  // Two coordinates per finite triangle of dt.triangles(), in that order: its circumcenter.
   // Empty in dimension < 2.
   std::span<const double> vertices() const noexcept { return vertices_; }
   // One per Delaunay edge, in the order of dt.triangles() (edge i of triangle t, each edge
@@ -70,7 +70,7 @@ private:
 // cut it at the region's sides at the same points. On a box those points lie exactly on the
 // sides; on a slanted side of a polygon they are rounded to doubles, so the outline that
 // the cells tile may differ from the polygon by an ulp of the coordinates. Cell vertices
-// are circumcentres computed in floating point: around nearly cocircular points they may
+// are circumcenters computed in floating point: around nearly cocircular points they may
 // zigzag by their rounding error, so a cell is convex only up to that.
 // A duplicate input point gets a copy of the cell of the vertex it was merged onto
 // (representative[i] != i), so it is counted twice in a sum over all inputs. A point outside
@@ -124,15 +124,15 @@ ClippedCells2 clip_cells(const Delaunay2& dt, double xmin, double ymin, double x
 // collinear vertices are refused too).
 ClippedCells2 clip_cells(const Delaunay2& dt, std::span<const double> convex_polygon_xy);
 
-// The largest empty circle: the largest circle with no point inside whose centre lies in the
-// convex hull (seed 000). Its centre is a Voronoi vertex inside the hull, or a point where a
+// The largest empty circle: the largest circle with no point inside whose center lies in the
+// convex hull (seed 000). Its center is a Voronoi vertex inside the hull, or a point where a
 // Voronoi edge crosses the hull boundary. Which Voronoi vertices lie inside the hull, and in
-// which order the bisectors cross a hull edge, are decided exactly (orient2d_circumcentre,
-// compare_bisector_crossings); the centres and radii are computed in double and the largest
+// which order the bisectors cross a hull edge, are decided exactly (orient2d_circumcenter,
+// compare_bisector_crossings); the centers and radii are computed in double and the largest
 // radius wins. On a line (dimension 1): the middle of the largest gap. `sites` are the
 // points on the circle that define it: three, or two on the hull boundary.
 struct EmptyCircle {
-  double centre[2] = {0.0, 0.0};
+  double center[2] = {0.0, 0.0};
   double radius = 0.0;
   std::uint32_t sites[3] = {kNone, kNone, kNone};
 };

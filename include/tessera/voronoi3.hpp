@@ -22,7 +22,7 @@
 // relative in the tests), and a Voronoi face whose clipped area is at the level of rounding
 // may appear in one of its two cells only. Without geometry (Voronoi3Options), the cells of
 // interior points (all their Voronoi vertices strictly inside the region) are assembled from
-// the circumcentres of their tetrahedra instead of cut: the same cells up to rounding.
+// the circumcenters of their tetrahedra instead of cut: the same cells up to rounding.
 //
 // Coordinates are taken relative to each site and scaled by a power of two near the region's
 // size, so cells of points near 1e6 and regions of size 1e-200 or 1e200 are as accurate as
@@ -170,17 +170,17 @@ void check_cell_format(std::string_view format, bool geometry);
 // Whether a format uses per-vertex or per-face entries (needs Voronoi3Options::geometry).
 bool cell_format_needs_geometry(std::string_view format);
 
-// The largest sphere with no point inside whose centre lies in the convex hull. Its centre is
+// The largest sphere with no point inside whose center lies in the convex hull. Its center is
 // a Voronoi vertex inside the hull, a point where a Voronoi edge crosses a hull triangle, or
 // where a Voronoi face crosses a hull edge. Which Voronoi vertices lie inside the hull is
-// decided exactly (orient3d_circumcentre); the crossings with the hull boundary are the
+// decided exactly (orient3d_circumcenter); the crossings with the hull boundary are the
 // vertices of the Voronoi cells restricted to each hull triangle, clipped in double; the
 // largest radius wins. Coplanar points (dimension 2): the same restricted cells in each
 // triangle of the plane; collinear: the middle of the largest gap. `sites` are the points on
-// the sphere that define the centre: four inside, three or two on the boundary (the rest
+// the sphere that define the center: four inside, three or two on the boundary (the rest
 // kNone).
 struct EmptySphere {
-  double centre[3] = {0.0, 0.0, 0.0};
+  double center[3] = {0.0, 0.0, 0.0};
   double radius = 0.0;
   std::uint32_t sites[4] = {kNone, kNone, kNone, kNone};
 };

@@ -334,7 +334,7 @@ class Voronoi:
 
     Attributes (as scipy's, computed on first use)
     ----------
-    vertices : (nvertices, 2) float64, the circumcentre of each Delaunay triangle
+    vertices : (nvertices, 2) float64, the circumcenter of each Delaunay triangle
         (``vertices[t]`` is that of ``delaunay.simplices[t]``; cocircular points give
         coincident vertices, where scipy gives one).
     ridge_points : (nridges, 2) int32, the two points whose cells share each ridge.
@@ -664,9 +664,9 @@ def proximity_graph(points, kind="emst", k=6):
 
 
 def largest_empty_circle(points):
-    """The largest circle with no point inside whose centre lies in the convex hull of (n, 2)
-    points: (centre, radius, sites), sites being the indices of the points on the circle that
-    define it (three, or two when the centre is on the hull boundary). For (n, 3) points, the
-    largest empty sphere centred in the hull (four sites inside, two or three on the boundary)."""
-    centre, radius, sites = _tessera.largest_empty_circle(np.ascontiguousarray(points, dtype=np.float64))
-    return np.array(centre), radius, list(sites)
+    """The largest circle with no point inside whose center lies in the convex hull of (n, 2)
+    points: (center, radius, sites), sites being the indices of the points on the circle that
+    define it (three, or two when the center is on the hull boundary). For (n, 3) points, the
+    largest empty sphere centerd in the hull (four sites inside, two or three on the boundary)."""
+    center, radius, sites = _tessera.largest_empty_circle(np.ascontiguousarray(points, dtype=np.float64))
+    return np.array(center), radius, list(sites)

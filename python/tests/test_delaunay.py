@@ -158,7 +158,7 @@ def check_valid(tri, n):
     np.vstack([uniform(300, 1), uniform(300, 1)]),     # every point twice
     np.vstack([grid(6), grid(6)[::-1]]),
 ], ids=["grid", "grid-1e-200", "grid-1e200", "grid-near-1e6", "circle", "lattice-circle",
-        "lattice-circle-centre", "duplicated", "grid-duplicated"])
+        "lattice-circle-center", "duplicated", "grid-duplicated"])
 def test_degenerate_inputs_are_valid(points):
     tri = check_valid(tessera.Delaunay(points), len(points))
     distinct = len(np.unique(points, axis=0))

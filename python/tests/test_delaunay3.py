@@ -178,7 +178,7 @@ def test_grid_20():
     grid3(6) + 1e6,
     np.vstack([uniform3(300, 11), uniform3(300, 11)]),
     np.vstack([grid3(4), grid3(4)[::-1]]),
-], ids=["lattice-sphere", "lattice-sphere-centre", "sphere-1e-150", "grid-1e150", "grid-near-1e6",
+], ids=["lattice-sphere", "lattice-sphere-center", "sphere-1e-150", "grid-1e150", "grid-near-1e6",
         "duplicated", "grid-duplicated"])
 def test_degenerate_inputs_are_valid(points):
     tri = check_valid(tessera.Delaunay(points), len(points))
@@ -309,7 +309,7 @@ def test_nearest_vertex_matches_brute_force():
     assert tri.nearest_vertices(q[0], 3).tolist() == np.argsort(d[0], kind="stable")[:3].tolist()
     small = tessera.Delaunay(p[:4])
     assert small.nearest_vertices(q[:2], 6)[:, 4:].tolist() == [[-1, -1], [-1, -1]]
-    # Ties: the smallest id (the cube's centre is equidistant from its 8 corners).
+    # Ties: the smallest id (the cube's center is equidistant from its 8 corners).
     assert tessera.Delaunay(grid3(3)).nearest_vertex([0.5, 0.5, 0.5]) == 0
 
 

@@ -32,25 +32,25 @@ def test_grid_ties_and_largest_empty_circle():
     mst = tessera.proximity_graph(grid, "emst")
     assert len(mst) == 99
     assert np.allclose(np.linalg.norm(grid[mst[:, 0]] - grid[mst[:, 1]], axis=1), 1.0)
-    centre, radius, sites = tessera.largest_empty_circle(grid)
+    center, radius, sites = tessera.largest_empty_circle(grid)
     assert radius == pytest.approx(np.sqrt(0.5), rel=1e-14)
     assert len(sites) == 3
     # An obtuse triangle: on the long side, where the bisector of (0, 0) and (5, 1) meets it.
-    centre, radius, sites = tessera.largest_empty_circle([[0, 0], [10, 0], [5, 1]])
-    assert radius == pytest.approx(2.6, rel=1e-14) and centre[1] == pytest.approx(0.0, abs=1e-15)
+    center, radius, sites = tessera.largest_empty_circle([[0, 0], [10, 0], [5, 1]])
+    assert radius == pytest.approx(2.6, rel=1e-14) and center[1] == pytest.approx(0.0, abs=1e-15)
     assert len(sites) == 2
 
 
 def test_largest_empty_sphere():
-    # The cube's corners: the sphere through all eight, centred in the middle.
+    # The cube's corners: the sphere through all eight, centerd in the middle.
     cube = np.array([(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=float)
-    centre, radius, sites = tessera.largest_empty_circle(cube)
-    assert np.allclose(centre, 0.5, atol=1e-15) and radius == pytest.approx(np.sqrt(0.75), rel=1e-14)
+    center, radius, sites = tessera.largest_empty_circle(cube)
+    assert np.allclose(center, 0.5, atol=1e-15) and radius == pytest.approx(np.sqrt(0.75), rel=1e-14)
     assert len(sites) == 4
     rng = np.random.default_rng(3)
     points = rng.random((500, 3))
-    centre, radius, sites = tessera.largest_empty_circle(points)
-    distances = np.linalg.norm(points - centre, axis=1)
+    center, radius, sites = tessera.largest_empty_circle(points)
+    distances = np.linalg.norm(points - center, axis=1)
     assert distances.min() == pytest.approx(radius, rel=1e-12)
     assert np.allclose(distances[sites], radius, rtol=1e-9)
     with pytest.raises(ValueError, match="shape"):

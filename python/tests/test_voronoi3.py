@@ -154,7 +154,7 @@ def test_without_geometry_the_same_volumes_and_neighbours():
     p = np.random.default_rng(44).random((3000, 3))
     full = tessera.Voronoi(p, clip=(0, 0, 0, 1, 1, 1))
     lean = tessera.Voronoi(p, clip=(0, 0, 0, 1, 1, 1), geometry=False)
-    # Without geometry the cells are assembled from circumcentres instead of cut: the same up
+    # Without geometry the cells are assembled from circumcenters instead of cut: the same up
     # to rounding.
     assert np.allclose(full.volumes, lean.volumes, rtol=1e-9, atol=0)
     assert np.allclose(full.centroids, lean.centroids, rtol=0, atol=1e-12)

@@ -56,7 +56,7 @@ struct Cdt2Refiner {
   MeshReport report;
   std::uint32_t n0 = 0;      // vertices before refinement: the apexes of concentric shells
   double sin2 = 0.0;         // sin^2 of the angle bound
-  double off_constant = 0.0;  // off-centre height over the shortest edge, in its lengths
+  double off_constant = 0.0;  // off-center height over the shortest edge, in its lengths
   double floor2 = 0.0;       // squared length below which nothing is split
   // The refinement floor (mesh2.hpp). size[v] is a local length at vertex v, never below
   // g(v) = min over seed vertices u of (seed size(u) + |u - v|), a positive 1-Lipschitz
@@ -341,14 +341,14 @@ struct Cdt2Refiner {
     }
     return false;
   }
-  bool cavity_worsens(const double* centre) const {
+  bool cavity_worsens(const double* center) const {
     if (!beyond_guarantee) return false;
     for (const std::uint32_t s : cavity)
       for (std::uint32_t i = 0; i < 3; ++i) {
         const HalfEdge h = HalfEdge(s, i);
         const std::uint32_t u = k.twin(h).cell();
         if (!k.constrained(h) && stamp[u] == stamp_value) continue;  // inside the cavity
-        if (cdt.region_[s] >= 0 && worse(P(k.tail(h)), P(k.head(h)), centre)) return true;
+        if (cdt.region_[s] >= 0 && worse(P(k.tail(h)), P(k.head(h)), center)) return true;
       }
     return false;
   }
@@ -458,18 +458,18 @@ struct Cdt2Refiner {
   }
 
   // The point that improves bad triangle t (why: badness); false if it cannot be computed.
-  bool insertion_point(std::uint32_t t, int why, double* centre) const {
+  bool insertion_point(std::uint32_t t, int why, double* center) const {
     const double* a = P(k.vertex(t, 0));
     const double* b = P(k.vertex(t, 1));
     const double* cc = P(k.vertex(t, 2));
     const double bx = b[0] - a[0], by = b[1] - a[1], cx = cc[0] - a[0], cy = cc[1] - a[1];
     const double d = 2 * (bx * cy - by * cx);
     const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    centre[0] = a[0] + (cy * b2 - by * c2) / d;
-    centre[1] = a[1] + (bx * c2 - cx * b2) / d;
-    // Skinny triangles take Üngör's off-centre instead when it is nearer their shortest edge:
+    center[0] = a[0] + (cy * b2 - by * c2) / d;
+    center[1] = a[1] + (bx * c2 - cx * b2) / d;
+    // Skinny triangles take Üngör's off-center instead when it is nearer their shortest edge:
     // the point on that edge's bisector that makes a triangle just meeting the bound with it
-    // (Triangle's constant 0.475 cot(angle / 2)). Fewer points than circumcentres: 9181
+    // (Triangle's constant 0.475 cot(angle / 2)). Fewer points than circumcenters: 9181
     // instead of 22625 triangles for the square with a circular hole at 33 degrees.
     if (why == 1) {
       const std::uint32_t v[3] = {k.vertex(t, 0), k.vertex(t, 1), k.vertex(t, 2)};
@@ -479,39 +479,39 @@ struct Cdt2Refiner {
       const double* q = P(v[(s + 2) % 3]);
       const double m[2] = {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])};
       const double off[2] = {m[0] - off_constant * (q[1] - p[1]), m[1] + off_constant * (q[0] - p[0])};
-      if (dist2(off, m) < dist2(centre, m)) {
-        centre[0] = off[0];
-        centre[1] = off[1];
+      if (dist2(off, m) < dist2(center, m)) {
+        center[0] = off[0];
+        center[1] = off[1];
       }
     }
-    return std::isfinite(centre[0]) && std::isfinite(centre[1]) && cdt.in_range(centre[0], centre[1]);
+    return std::isfinite(center[0]) && std::isfinite(center[1]) && cdt.in_range(center[0], center[1]);
   }
 
   // For a triangle left bad: the subsegment that may not be split between it and its
   // insertion point, if that is why.
   std::string beyond_kept_subsegment(std::uint32_t t, int why) {
-    double centre[2];
+    double center[2];
     HalfEdge blocked;
-    if (!insertion_point(t, why, centre) || walk_to(t, centre, blocked) != kNone || !blocked.valid() || may_split(blocked))
+    if (!insertion_point(t, why, center) || walk_to(t, center, blocked) != kNone || !blocked.valid() || may_split(blocked))
       return {};
-    return "its circumcentre lies beyond subsegment " + std::to_string(k.tail(blocked)) + "-" +
+    return "its circumcenter lies beyond subsegment " + std::to_string(k.tail(blocked)) + "-" +
            std::to_string(k.head(blocked)) + " of segment " + segment_name(cdt.constraint_[blocked.slot()]) +
            ", which may not be split (no Steiner points on " +
            (opt.segment_splits == MeshOptions::SegmentSplits::none ? "segments)" : "the boundary)");
   }
 
-  // The triangle holding centre (kNone if a constrained edge is in the way), and, in
+  // The triangle holding center (kNone if a constrained edge is in the way), and, in
   // `encroached`, the subsegments it encroaches (or the one in the way); in `cavity`, the
   // triangles it would replace.
-  std::uint32_t locate_candidate(std::uint32_t t, const double* centre) {
+  std::uint32_t locate_candidate(std::uint32_t t, const double* center) {
     HalfEdge blocked;
-    const std::uint32_t at = walk_to(t, centre, blocked);
+    const std::uint32_t at = walk_to(t, center, blocked);
     encroached.clear();
     cavity.clear();
     if (at == kNone) {
       if (blocked.valid()) encroached.push_back(blocked);
     } else {
-      // The cavity the circumcentre would open; subsegments on its boundary that it encroaches.
+      // The cavity the circumcenter would open; subsegments on its boundary that it encroaches.
       if (++stamp_value == 0) {
         std::fill(stamp.begin(), stamp.end(), 0);
         stamp_value = 1;
@@ -524,12 +524,12 @@ struct Cdt2Refiner {
         for (std::uint32_t i = 0; i < 3; ++i) {
           const HalfEdge h = HalfEdge(s, i);
           if (k.constrained(h)) {
-            if (dot_sign2d(P(k.tail(h)), P(k.head(h)), centre) < 0) encroached.push_back(h);
+            if (dot_sign2d(P(k.tail(h)), P(k.head(h)), center) < 0) encroached.push_back(h);
             continue;
           }
           const std::uint32_t u = k.twin(h).cell();
           if (stamp[u] == stamp_value || k.is_infinite(u)) continue;
-          if (incircle_sos(P(k.vertex(u, 0)), P(k.vertex(u, 1)), P(k.vertex(u, 2)), centre) > 0) {
+          if (incircle_sos(P(k.vertex(u, 0)), P(k.vertex(u, 1)), P(k.vertex(u, 2)), center) > 0) {
             stamp[u] = stamp_value;
             cavity.push_back(u);
           }
@@ -540,19 +540,19 @@ struct Cdt2Refiner {
   }
 
   // The candidate's reach over the cavity's vertices (its nearest visible vertices).
-  Reach candidate_reach(const double* centre) const {
+  Reach candidate_reach(const double* center) const {
     Reach r;
     for (const std::uint32_t s : cavity)
-      for (std::uint32_t i = 0; i < 3; ++i) reach_add(r, centre, k.vertex(s, i));
+      for (std::uint32_t i = 0; i < 3; ++i) reach_add(r, center, k.vertex(s, i));
     return r;
   }
 
   // For a triangle left bad: its insertion point, or the split point of a subsegment it
   // encroaches, lies below the refinement floor, if that is why.
   std::string below_floor_reason(std::uint32_t t, int why) {
-    double centre[2];
-    if (floor_factor == 0.0 || why != 1 || !insertion_point(t, why, centre)) return {};
-    const std::uint32_t at = locate_candidate(t, centre);
+    double center[2];
+    if (floor_factor == 0.0 || why != 1 || !insertion_point(t, why, center)) return {};
+    const std::uint32_t at = locate_candidate(t, center);
     const std::string beyond = beyond_guarantee ? " (the angle bound " + format_angle(opt.min_angle) +
                                                       " deg is beyond what refinement can guarantee, " +
                                                       format_angle(kGuaranteedAngle) + ")"
@@ -564,10 +564,10 @@ struct Cdt2Refiner {
       return std::string(text);
     };
     if (at != kNone) {
-      const Reach r = candidate_reach(centre);
-      if (r.below(floor_factor)) return "its circumcentre would lie " + describe(r) + beyond;
-      if (cavity_worsens(centre))
-        return "its circumcentre would make a triangle with an angle below " + format_angle(kGuaranteedAngle) +
+      const Reach r = candidate_reach(center);
+      if (r.below(floor_factor)) return "its circumcenter would lie " + describe(r) + beyond;
+      if (cavity_worsens(center))
+        return "its circumcenter would make a triangle with an angle below " + format_angle(kGuaranteedAngle) +
                " deg" + beyond;
     }
     for (const HalfEdge h : encroached) {
@@ -576,7 +576,7 @@ struct Cdt2Refiner {
       double p[2];
       split_point(s, p);
       const Reach r = split_reach(s, p);
-      return "its circumcentre encroaches subsegment " + std::to_string(s.a) + "-" + std::to_string(s.b) +
+      return "its circumcenter encroaches subsegment " + std::to_string(s.a) + "-" + std::to_string(s.b) +
              ", whose split point would " +
              (r.below(floor_factor) ? "lie " + describe(r)
                                     : "make a triangle with an angle below " + format_angle(kGuaranteedAngle) + " deg") +
@@ -592,15 +592,15 @@ struct Cdt2Refiner {
     const int why = badness(t);
     if (why == 0) return;
     if (why == 1 && !unsplittable(t).empty()) return;
-    double centre[2];
-    if (!insertion_point(t, why, centre)) return;
-    const std::uint32_t at = locate_candidate(t, centre);
+    double center[2];
+    if (!insertion_point(t, why, center)) return;
+    const std::uint32_t at = locate_candidate(t, center);
     Reach reach;
     if (at != kNone) {
-      reach = candidate_reach(centre);
+      reach = candidate_reach(center);
       // Area-driven points are exempt: a triangle larger than A has a circumradius of at
       // least 0.877 sqrt(A), which bounds them below by itself; their size is their radius.
-      if (why == 1 && (reach.below(floor_factor) || cavity_worsens(centre))) {
+      if (why == 1 && (reach.below(floor_factor) || cavity_worsens(center))) {
         ++report.below_floor;
         return;
       }
@@ -617,21 +617,21 @@ struct Cdt2Refiner {
       }
     }
     if (any || stuck) {
-      ++report.rejected_circumcentres;
+      ++report.rejected_circumcenters;
       if (any) push_bad(t, why);  // retried once the subsegments are split
       return;
     }
     for (std::uint32_t i = 0; i < 3; ++i) {  // exactly on a subsegment that may not be split
       const HalfEdge h = HalfEdge(at, i);
-      if (k.constrained(h) && !may_split(h) && orient2d(P(k.tail(h)), P(k.head(h)), centre) == 0) {
-        ++report.rejected_circumcentres;
+      if (k.constrained(h) && !may_split(h) && orient2d(P(k.tail(h)), P(k.head(h)), center) == 0) {
+        ++report.rejected_circumcenters;
         return;
       }
     }
     const std::size_t before = cdt.point_count();
-    const std::uint32_t w = k.insert_in(k.add_point(centre), at);
-    if (cdt.point_count() == before) return;  // the centre rounded onto a vertex
-    ++report.circumcentres;
+    const std::uint32_t w = k.insert_in(k.add_point(center), at);
+    if (cdt.point_count() == before) return;  // the center rounded onto a vertex
+    ++report.circumcenters;
     ++report.steiner_points;
     set_size(w, why == 2 ? std::min(reach.size, reach.radius) : reach.size);
     check_around(w);
@@ -761,7 +761,7 @@ struct Cdt2Refiner {
       if (b.reason.empty())
         b.reason = report.budget_exhausted ? "Steiner point budget exhausted"
                    : why == 2               ? "area above the limit: the split points are too close to vertices"
-                                            : "its circumcentre encroaches subsegments too short to split";
+                                            : "its circumcenter encroaches subsegments too short to split";
       report.remaining.push_back(std::move(b));
     }
     report.quality = mesh_quality(cdt);

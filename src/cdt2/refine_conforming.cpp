@@ -26,8 +26,8 @@ MeshReport refine_conforming(Cdt2& cdt, const MeshOptions& options) {
     const MeshReport b = refine(cdt, gabriel);
     total.steiner_points += a.steiner_points + b.steiner_points;
     total.segment_splits += a.segment_splits + b.segment_splits;
-    total.circumcentres += a.circumcentres;
-    total.rejected_circumcentres += a.rejected_circumcentres;
+    total.circumcenters += a.circumcenters;
+    total.rejected_circumcenters += a.rejected_circumcenters;
     total.budget_exhausted = a.budget_exhausted || b.budget_exhausted;
     total.unsplit_subsegments = b.unsplit_subsegments;
     total.remaining = a.remaining;

@@ -125,7 +125,7 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
     for (std::size_t k = 0; k < chain_.size(); ++k) {
       const double* a = point(chain_[k]);
       if (same_point(a, p)) {
-        out.kind = Location3Kind::on_vertex;
+        out.kind = LocationKind::on_vertex;
         out.vertices[0] = chain_[k];
         return out;
       }
@@ -139,20 +139,20 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
         }
         const int axis = a[0] != b[0] ? 0 : a[1] != b[1] ? 1 : 2;
         if (on_line && (a[axis] < p[axis]) == (p[axis] < b[axis])) {
-          out.kind = Location3Kind::on_edge;
+          out.kind = LocationKind::on_edge;
           out.vertices[0] = chain_[k];
           out.vertices[1] = chain_[k + 1];
           return out;
         }
       }
     }
-    out.kind = Location3Kind::outside_hull;
+    out.kind = LocationKind::outside_hull;
     out.vertices[0] = chain_.front();
     out.vertices[1] = chain_.back();
     return out;
   }
   if (dimension_ == 2 && !on_plane(p)) {
-    out.kind = Location3Kind::outside_hull;
+    out.kind = LocationKind::outside_hull;
     return out;
   }
   const std::uint32_t t = walk(p, hint);
@@ -161,7 +161,7 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
   if (inf >= 0) {
     // The hull triangle as the finite cell across lists it: outward.
     const Facet h = tds_.mirror({t, static_cast<std::uint32_t>(inf)});
-    out.kind = Location3Kind::outside_hull;
+    out.kind = LocationKind::outside_hull;
     if (dimension_ == 3) {
       for (int k = 0; k < 3; ++k) out.vertices[k] = tds_.facet_vertex(h, k);
       return out;
@@ -203,14 +203,14 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
       }
     }
     if (zero == 2) {
-      out.kind = Location3Kind::on_vertex;
+      out.kind = LocationKind::on_vertex;
       out.vertices[0] = tri[nonzero_at];
     } else if (zero == 1) {
-      out.kind = Location3Kind::on_edge;
+      out.kind = LocationKind::on_edge;
       out.vertices[0] = tri[(zero_at + 1) % 3];
       out.vertices[1] = tri[(zero_at + 2) % 3];
     } else {
-      out.kind = Location3Kind::on_facet;
+      out.kind = LocationKind::on_facet;
       std::copy(tri, tri + 3, out.vertices);
     }
     return out;
@@ -223,18 +223,18 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
     else nonzeros[nonzero++] = i;
   }
   if (zero == 3) {
-    out.kind = Location3Kind::on_vertex;  // on three facet planes: their common vertex
+    out.kind = LocationKind::on_vertex;  // on three facet planes: their common vertex
     out.vertices[0] = c[nonzeros[0]];
   } else if (zero == 2) {
-    out.kind = Location3Kind::on_edge;  // on two facet planes: their common edge
+    out.kind = LocationKind::on_edge;  // on two facet planes: their common edge
     out.vertices[0] = c[nonzeros[0]];
     out.vertices[1] = c[nonzeros[1]];
   } else if (zero == 1) {
-    out.kind = Location3Kind::on_facet;
+    out.kind = LocationKind::on_facet;
     const std::uint8_t* f = Tds3::kFacetVertex[zeros[0]];
     for (int k = 0; k < 3; ++k) out.vertices[k] = c[f[k]];
   } else {
-    out.kind = Location3Kind::in_cell;
+    out.kind = LocationKind::in_cell;
     std::copy(c, c + 4, out.vertices);
   }
   return out;

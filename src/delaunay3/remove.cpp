@@ -323,7 +323,7 @@ void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
   }
   // An equal vertex with a larger id gives way to this one: the smallest id represents.
   const Location3 at = locate(x, y, z);
-  if (at.kind == Location3Kind::on_vertex) {
+  if (at.kind == LocationKind::on_vertex) {
     const std::uint32_t w = at.vertices[0];
     if (w > id) rename_vertex(w, id);
     else vertex_of_input_[id] = w;

@@ -6,8 +6,8 @@
 //     g(u, v), g(v, w), c(T_1), ..., c(T_m)
 //
 // where u -> v -> w are consecutive on the cavity boundary (counter-clockwise), g(a, b) is
-// the circumcentre of the new triangle (a, b, q), and T_1 ... T_m are the cavity triangles
-// around v from the one on edge v -> w to the one on edge u -> v (their circumcentres are the
+// the circumcenter of the new triangle (a, b, q), and T_1 ... T_m are the cavity triangles
+// around v from the one on edge v -> w to the one on edge u -> v (their circumcenters are the
 // old Voronoi vertices of v inside the new cell). Everything is computed relative to q.
 #include "natural_neighbor.hpp"
 
@@ -20,8 +20,8 @@
 namespace tessera::detail {
 namespace {
 
-// Circumcentre of the triangle (0, a, b), counter-clockwise.
-void centre_from_origin(const double* a, const double* b, double* out) {
+// Circumcenter of the triangle (0, a, b), counter-clockwise.
+void center_from_origin(const double* a, const double* b, double* out) {
   const double d = 2.0 * (a[0] * b[1] - a[1] * b[0]);
   const double a2 = a[0] * a[0] + a[1] * a[1], b2 = b[0] * b[0] + b[1] * b[1];
   out[0] = (b[1] * a2 - a[1] * b2) / d;
@@ -102,36 +102,36 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
     out[0] = std::ldexp(point(v)[0] - x, shift);
     out[1] = std::ldexp(point(v)[1] - y, shift);
   };
-  // Old circumcentres (of the cavity triangles) and new ones (of (from, to, q)).
-  centres_.resize(2 * cavity_.size());
+  // Old circumcenters (of the cavity triangles) and new ones (of (from, to, q)).
+  centers_.resize(2 * cavity_.size());
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
     const std::uint32_t* d = tds.vertices(cavity_[k]);
     double a[2], b[2], e[2];
     rel(d[0], a);
     rel(d[1], b);
     rel(d[2], e);
-    // Circumcentre of (a, b, e) = a + circumcentre of (0, b - a, e - a).
+    // Circumcenter of (a, b, e) = a + circumcenter of (0, b - a, e - a).
     const double ba[2] = {b[0] - a[0], b[1] - a[1]}, ea[2] = {e[0] - a[0], e[1] - a[1]};
-    centre_from_origin(ba, ea, &centres_[2 * k]);
-    centres_[2 * k] += a[0];
-    centres_[2 * k + 1] += a[1];
+    center_from_origin(ba, ea, &centers_[2 * k]);
+    centers_[2 * k] += a[0];
+    centers_[2 * k + 1] += a[1];
   }
-  auto old_centre = [&](std::uint32_t t) {
+  auto old_center = [&](std::uint32_t t) {
     const auto k = static_cast<std::size_t>(std::find(cavity_.begin(), cavity_.end(), t) - cavity_.begin());
-    return &centres_[2 * k];
+    return &centers_[2 * k];
   };
   const std::size_t m = boundary_.size();
-  std::vector<double>& g = polygon_;  // new circumcentres first, 2 per boundary edge
+  std::vector<double>& g = polygon_;  // new circumcenters first, 2 per boundary edge
   g.resize(2 * m);
   for (std::size_t k = 0; k < m; ++k) {
     double a[2], b[2];
     rel(boundary_[k].from, a);
     rel(boundary_[k].to, b);
-    centre_from_origin(a, b, &g[2 * k]);
+    center_from_origin(a, b, &g[2 * k]);
   }
 
   // Per neighbour v = to of edge k = from of edge k + 1: the area taken (shoelace over the
-  // polygon g_k, g_k+1, old centres around v), and its derivative in q.
+  // polygon g_k, g_k+1, old centers around v), and its derivative in q.
   double total = 0.0, total_dx = 0.0, total_dy = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t next = (k + 1) % m;
@@ -149,7 +149,7 @@ NaturalNeighborQuery::Where NaturalNeighborQuery::evaluate(double x, double y, b
     // Around v from the cavity triangle of edge next (v -> w) to that of edge k (u -> v).
     std::uint32_t t = boundary_[next].inside;
     for (std::size_t guard = 0; guard <= cavity_.size(); ++guard) {
-      add(old_centre(t));
+      add(old_center(t));
       if (t == boundary_[k].inside) break;
       t = tds.rotate_ccw(tds.edge_from(t, v)).cell();
     }

@@ -37,7 +37,7 @@ private:
   std::vector<std::uint32_t> cavity_;
   std::vector<BoundaryEdge> boundary_;
   std::vector<Frame> stack_;
-  std::vector<double> centres_;  // per cavity triangle (cavity_ order): circumcentre - q
+  std::vector<double> centers_;  // per cavity triangle (cavity_ order): circumcenter - q
   std::vector<double> polygon_;
   std::vector<NaturalNeighbor> neighbors_;
   std::vector<double> gradients_;

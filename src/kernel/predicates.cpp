@@ -394,16 +394,16 @@ int dot_sign(const double* a, const double* b, const double* c) noexcept {
   return sum.sign();
 }
 
-// The circumcentre predicates of the largest empty circle, written over the coordinates
+// The circumcenter predicates of the largest empty circle, written over the coordinates
 // relative to one point. A filter with a generous rounding bound (the expressions have
 // rounding depth at most 7: 2 L u with L = 10), then expansions after the exact rescaling.
 using detail::Expansion;
 
-// Sign of orient2d(p, q, circumcentre(a, b, c)) times orient2d(a, b, c): with b, c, p, q
+// Sign of orient2d(p, q, circumcenter(a, b, c)) times orient2d(a, b, c): with b, c, p, q
 // relative to a and D = 2 (b x c), N = (c.y |b|^2 - b.y |c|^2, b.x |c|^2 - c.x |b|^2), the
-// circumcentre is a + N / D and the sign is that of (q - p) x (N - D p).
+// circumcenter is a + N / D and the sign is that of (q - p) x (N - D p).
 template <class Number, class Scaled>
-Number circumcentre_side(const double* p, const double* q, const double* a, const double* b, const double* c,
+Number circumcenter_side(const double* p, const double* q, const double* a, const double* b, const double* c,
                          Scaled&& diff) {
   const Number bx = diff(b[0], a[0]), by = diff(b[1], a[1]), cx = diff(c[0], a[0]), cy = diff(c[1], a[1]);
   const Number px = diff(p[0], a[0]), py = diff(p[1], a[1]);
@@ -416,11 +416,11 @@ Number circumcentre_side(const double* p, const double* q, const double* a, cons
 
 }  // namespace
 
-int orient2d_circumcentre(const double* p, const double* q, const double* a, const double* b,
+int orient2d_circumcenter(const double* p, const double* q, const double* a, const double* b,
                           const double* c) noexcept {
   // Magnitudes for the filter: the same expression over absolute values.
   const auto plain = [](double x, double y) { return x - y; };
-  const double value = circumcentre_side<double>(p, q, a, b, c, plain);
+  const double value = circumcenter_side<double>(p, q, a, b, c, plain);
   const auto absolute = [](double x, double y) { return std::abs(x - y); };
   const double bx = absolute(b[0], a[0]), by = absolute(b[1], a[1]), cx = absolute(c[0], a[0]), cy = absolute(c[1], a[1]);
   const double px = absolute(p[0], a[0]), py = absolute(p[1], a[1]), ux = absolute(q[0], p[0]), uy = absolute(q[1], p[1]);
@@ -431,7 +431,7 @@ int orient2d_circumcentre(const double* p, const double* q, const double* a, con
   const double* pts[] = {p, q, a, b, c};
   const int shift = detail::scaling_exponent(pts, 5, 2, nullptr, 4);
   const auto exact = [shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); };
-  return circumcentre_side<Expansion>(p, q, a, b, c, exact).sign();
+  return circumcenter_side<Expansion>(p, q, a, b, c, exact).sign();
 }
 
 int compare_bisector_crossings(const double* p, const double* q, const double* s, const double* u,
@@ -467,11 +467,11 @@ int compare_bisector_crossings(const double* p, const double* q, const double* s
 
 namespace {
 
-// 2 D (n . (a - p)) - n . N, where the circumcentre of p, q, r, s is p + N / (2 D) with
-// D = (q - p) . ((r - p) x (s - p)) and n = (b - a) x (c - a): orient3d(a, b, c, centre) is
-// n . (a - centre) = this / (2 D).
+// 2 D (n . (a - p)) - n . N, where the circumcenter of p, q, r, s is p + N / (2 D) with
+// D = (q - p) . ((r - p) x (s - p)) and n = (b - a) x (c - a): orient3d(a, b, c, center) is
+// n . (a - center) = this / (2 D).
 template <class Number, class Diff>
-Number sphere_centre_side(const double* a, const double* b, const double* c, const double* p, const double* q,
+Number sphere_center_side(const double* a, const double* b, const double* c, const double* p, const double* q,
                           const double* r, const double* s, Diff&& diff) {
   const Number qx = diff(q[0], p[0]), qy = diff(q[1], p[1]), qz = diff(q[2], p[2]);
   const Number rx = diff(r[0], p[0]), ry = diff(r[1], p[1]), rz = diff(r[2], p[2]);
@@ -492,9 +492,9 @@ Number sphere_centre_side(const double* a, const double* b, const double* c, con
 
 }  // namespace
 
-CircumcentreSide3::CircumcentreSide3(const double* p, const double* q, const double* r, const double* s) noexcept
+CircumcenterSide3::CircumcenterSide3(const double* p, const double* q, const double* r, const double* s) noexcept
     : p_(p), q_(q), r_(r), s_(s), d_sign_(-orient3d(p, q, r, s)) {
-  // The tetrahedron's part of sphere_centre_side in double, and over magnitudes (every
+  // The tetrahedron's part of sphere_center_side in double, and over magnitudes (every
   // subtraction an addition), which bounds its rounding together with the plane's part.
   const auto tetrahedron = [&](auto&& diff, auto&& minus) {
     const double qx = diff(q[0], p[0]), qy = diff(q[1], p[1]), qz = diff(q[2], p[2]);
@@ -515,7 +515,7 @@ CircumcentreSide3::CircumcentreSide3(const double* p, const double* q, const dou
   for (int k = 0; k < 3; ++k) n_[k] = value[k + 1], n_magnitude_[k] = magnitude[k + 1];
 }
 
-int CircumcentreSide3::operator()(const double* a, const double* b, const double* c) const noexcept {
+int CircumcenterSide3::operator()(const double* a, const double* b, const double* c) const noexcept {
   if (d_sign_ == 0) return 0;
   const double* p = p_;
   const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
@@ -533,12 +533,12 @@ int CircumcentreSide3::operator()(const double* a, const double* b, const double
   const double* pts[] = {a, b, c, p_, q_, r_, s_};
   const int shift = detail::scaling_exponent(pts, 7, 3, nullptr, 6);
   const auto exact = [shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); };
-  return sphere_centre_side<Expansion>(a, b, c, p_, q_, r_, s_, exact).sign() * d_sign_;
+  return sphere_center_side<Expansion>(a, b, c, p_, q_, r_, s_, exact).sign() * d_sign_;
 }
 
-int orient3d_circumcentre(const double* a, const double* b, const double* c, const double* p, const double* q,
+int orient3d_circumcenter(const double* a, const double* b, const double* c, const double* p, const double* q,
                           const double* r, const double* s) noexcept {
-  return CircumcentreSide3(p, q, r, s)(a, b, c);
+  return CircumcenterSide3(p, q, r, s)(a, b, c);
 }
 
 int dot_sign2d(const double* a, const double* b, const double* c, const double* d) noexcept {

@@ -1,5 +1,5 @@
 // The optimality measures of quality.hpp, per triangle from its side lengths, area and
-// circumcentre, computed relative to the triangle's first corner.
+// circumcenter, computed relative to the triangle's first corner.
 #include "tessera/quality.hpp"
 
 #include <algorithm>
@@ -21,7 +21,7 @@ struct Triangle {
   double angle[3];  // at corner i, radians
   double area;
   double circumradius;
-  double centroid_to_circumcentre2;
+  double centroid_to_circumcenter2;
   // Scale-free, or computed before scaling back so that nothing underflows: the harmonic
   // index term, the radius-edge ratio, the inradius, the smallest enclosing radius.
   double harmonic, radius_edge, inradius, enclosing_radius;
@@ -54,7 +54,7 @@ Triangle measure(const double* q0, const double* q1, const double* q2) {
   const double cx = (by * a2 - ay * b2) / (2 * cross), cy = (ax * b2 - bx * a2) / (2 * cross);
   t.circumradius = std::hypot(cx, cy);
   const double gx = (ax + bx) / 3 - cx, gy = (ay + by) / 3 - cy;
-  t.centroid_to_circumcentre2 = gx * gx + gy * gy;
+  t.centroid_to_circumcenter2 = gx * gx + gy * gy;
   const double sum2 = t.side2[0] + t.side2[1] + t.side2[2];
   const double longest2 = std::max({t.side2[0], t.side2[1], t.side2[2]});
   t.harmonic = sum2 / t.area;
@@ -67,7 +67,7 @@ Triangle measure(const double* q0, const double* q1, const double* q2) {
   for (double& v : t.side2) v = std::ldexp(v, -2 * shift);
   t.area = std::ldexp(t.area, -2 * shift);
   t.circumradius = std::ldexp(t.circumradius, -shift);
-  t.centroid_to_circumcentre2 = std::ldexp(t.centroid_to_circumcentre2, -2 * shift);
+  t.centroid_to_circumcenter2 = std::ldexp(t.centroid_to_circumcenter2, -2 * shift);
   return t;
 }
 
@@ -107,7 +107,7 @@ TriangulationQuality triangulation_quality(std::span<const double> xy, std::span
     q.harmonic_index += t.harmonic;
     q.rajan += s2 * t.area;
     q.voronoi_functional += t.area * (s2 - 4 * r * r);
-    q.d_functional += t.centroid_to_circumcentre2 * t.area;
+    q.d_functional += t.centroid_to_circumcenter2 * t.area;
     q.cra1 += r * t.area;
     q.cra2 += r * r * t.area;
     q.max_enclosing_radius = std::max(q.max_enclosing_radius, t.enclosing_radius);
@@ -161,9 +161,9 @@ double roughness(std::span<const double> xy, std::span<const std::uint32_t> tria
 namespace {
 
 // The smallest ball enclosing k <= 13 points in d dimensions (relative coordinates of about
-// unit size, point i at p[d*i ..]): the smallest of the balls through some of them, centred
+// unit size, point i at p[d*i ..]): the smallest of the balls through some of them, centerd
 // in their affine hull, that holds all of them. That ball is the circumscribed ball of its
-// support (the points on its boundary, whose hull holds its centre), so trying every subset
+// support (the points on its boundary, whose hull holds its center), so trying every subset
 // finds it; subsets that are affinely dependent have no such ball and are skipped.
 class EnclosingBall {
 public:
@@ -176,15 +176,15 @@ public:
       members_.clear();
       for (int i = 0; i < k_; ++i)
         if (subset >> i & 1) members_.push_back(i);
-      if (!circumcentre(p)) continue;
+      if (!circumcenter(p)) continue;
       double r2 = 0;
-      for (int k = 0; k < d_; ++k) r2 += (centre_[k] - p[d_ * members_[0] + k]) * (centre_[k] - p[d_ * members_[0] + k]);
+      for (int k = 0; k < d_; ++k) r2 += (center_[k] - p[d_ * members_[0] + k]) * (center_[k] - p[d_ * members_[0] + k]);
       const double r = std::sqrt(r2);
       if (!(r < best)) continue;
       bool holds = true;
       for (int i = 0; i < k_ && holds; ++i) {
         double q2 = 0;
-        for (int k = 0; k < d_; ++k) q2 += (centre_[k] - p[d_ * i + k]) * (centre_[k] - p[d_ * i + k]);
+        for (int k = 0; k < d_; ++k) q2 += (center_[k] - p[d_ * i + k]) * (center_[k] - p[d_ * i + k]);
         holds = std::sqrt(q2) <= r * (1 + 1e-12);
       }
       if (holds) best = r;
@@ -193,9 +193,9 @@ public:
   }
 
 private:
-  // The centre of the members' circumscribed ball in their affine hull:
+  // The center of the members' circumscribed ball in their affine hull:
   // p0 + sum_j x_j (p_j - p0) with G x = diag(G) / 2, G the Gram matrix of the p_j - p0.
-  bool circumcentre(const double* p) {
+  bool circumcenter(const double* p) {
     const int m = static_cast<int>(members_.size()) - 1;
     const double* o = p + d_ * members_[0];
     edges_.assign(static_cast<std::size_t>(m * d_), 0.0);
@@ -224,20 +224,20 @@ private:
         for (int k = c; k <= m; ++k) gram_[r * (m + 1) + k] -= f * gram_[c * (m + 1) + k];
       }
     }
-    centre_.assign(o, o + d_);
+    center_.assign(o, o + d_);
     for (int c = m - 1; c >= 0; --c) {
       double x = gram_[c * (m + 1) + m];
       for (int k = c + 1; k < m; ++k) x -= gram_[c * (m + 1) + k] * gram_[k * (m + 1) + m];
       x /= gram_[c * (m + 1) + c];
       gram_[c * (m + 1) + m] = x;
-      for (int k = 0; k < d_; ++k) centre_[k] += x * edges_[c * d_ + k];
+      for (int k = 0; k < d_; ++k) center_[k] += x * edges_[c * d_ + k];
     }
     return true;
   }
 
   int d_, k_;
   std::vector<int> members_;
-  std::vector<double> edges_, gram_, centre_;
+  std::vector<double> edges_, gram_, center_;
 };
 
 }  // namespace

@@ -23,12 +23,12 @@ VertexStars::VertexStars(const Tds2& tds, std::size_t vertex_count) : tds_(tds) 
   first_[0] = 0;
 }
 
-void VertexStars::prefetch(std::uint32_t v, const double* centres) const noexcept {
+void VertexStars::prefetch(std::uint32_t v, const double* centers) const noexcept {
   for (std::uint32_t k = first_[v]; k < first_[v + 1]; ++k) {
     const std::size_t t = HalfEdge::from_code(corners_[k]).cell();
     __builtin_prefetch(&tds_.adj[3 * t]);
     __builtin_prefetch(&tds_.tri[3 * t]);
-    __builtin_prefetch(centres + 2 * t);
+    __builtin_prefetch(centers + 2 * t);
   }
 }
 

@@ -84,7 +84,7 @@ public:
   void set_coordinate(std::size_t k, int axis, double value) noexcept { xyz_[3 * k + axis] = value; }
 
   // Side values n . x - c of every vertex, for cut(). Values within `snap` count as on the
-  // plane: where many planes meet in one point (the cell of the centre of points on a
+  // plane: where many planes meet in one point (the cell of the center of points on a
   // sphere), their rounded vertices would otherwise be classified inconsistently, and the
   // hole of a cut would not close. Returns how the plane meets the polyhedron: 0 no vertex
   // strictly outside (nothing to cut), 1 a clear cut, 2 a cut with some vertex within

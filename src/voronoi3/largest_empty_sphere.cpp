@@ -1,10 +1,10 @@
-// The largest empty sphere centred in the convex hull.
+// The largest empty sphere centerd in the convex hull.
 //
 // Inside the hull, the distance to the nearest point is largest at a Voronoi vertex; on the
 // hull boundary, at a vertex of some Voronoi cell restricted to a hull triangle. The boundary
-// is searched first; then the circumcentres whose radius beats it, largest first, are located
-// by the exact visibility walk (orient3d_circumcentre), which ends in a tetrahedron
-// containing the circumcentre or leaves the hull: the first one inside is the best. The restricted cells of one
+// is searched first; then the circumcenters whose radius beats it, largest first, are located
+// by the exact visibility walk (orient3d_circumcenter), which ends in a tetrahedron
+// containing the circumcenter or leaves the hull: the first one inside is the best. The restricted cells of one
 // hull triangle are found by a search from its corners: the cell of a site s in the triangle
 // is the triangle clipped by the bisector planes of s and each Delaunay neighbour, and the
 // neighbours whose planes cut an edge of it are the next sites to clip for.
@@ -67,9 +67,9 @@ public:
   void offer(Vec at, double radius, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
     const double r = std::ldexp(radius, exponent_);
     if (!(r > best_.radius)) return;
-    best_.centre[0] = std::ldexp(at.x, exponent_) + origin_.x;
-    best_.centre[1] = std::ldexp(at.y, exponent_) + origin_.y;
-    best_.centre[2] = std::ldexp(at.z, exponent_) + origin_.z;
+    best_.center[0] = std::ldexp(at.x, exponent_) + origin_.x;
+    best_.center[1] = std::ldexp(at.y, exponent_) + origin_.y;
+    best_.center[2] = std::ldexp(at.z, exponent_) + origin_.z;
     best_.radius = r;
     const std::uint32_t sites[4] = {a, b, c, d};
     std::copy(sites, sites + 4, best_.sites);
@@ -166,7 +166,7 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
   if (dt.dimension() <= 1) {
     const auto chain = dt.chain();
     const double* a = point(chain[0]);
-    std::copy(a, a + 3, best.centre);
+    std::copy(a, a + 3, best.center);
     best.sites[0] = chain[0];
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
       const double* p = point(chain[k]);
@@ -198,18 +198,18 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
     const auto& f = Tds3::kFacetVertex[i];
     search.restricted_cells(v[f[0]], v[f[1]], v[f[2]]);
   }
-  // The circumcentres that would beat the boundary's best, largest first (radii in double,
+  // The circumcenters that would beat the boundary's best, largest first (radii in double,
   // as the winner is chosen), until one is in the hull.
   struct Candidate {
     double radius;
-    Vec centre;
+    Vec center;
     std::uint32_t cell;
   };
   std::vector<Candidate> candidates;
   for (std::size_t t = 0; t < slots; ++t) {
     if (tet[4 * t] == kFree || infinite(t)) continue;
     const std::uint32_t* v = &tet[4 * t];
-    // The circumcentre, relative to v[0] and scaled like the search's coordinates.
+    // The circumcenter, relative to v[0] and scaled like the search's coordinates.
     const Vec sp = search.scaled(v[0]);
     const Vec b = search.scaled(v[1]) - sp, c = search.scaled(v[2]) - sp, d = search.scaled(v[3]) - sp;
     const Vec cd{c.y * d.z - c.z * d.y, c.z * d.x - c.x * d.z, c.x * d.y - c.y * d.x};
@@ -227,9 +227,9 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
   });
   for (const Candidate& candidate : candidates) {
     const std::uint32_t* v = &tet[4 * std::size_t{candidate.cell}];
-    const CircumcentreSide3 side(point(v[0]), point(v[1]), point(v[2]), point(v[3]));
+    const CircumcenterSide3 side(point(v[0]), point(v[1]), point(v[2]), point(v[3]));
     std::size_t at = candidate.cell;
-    int entered = -1;  // the facet the walk came in by: the centre is not beyond it
+    int entered = -1;  // the facet the walk came in by: the center is not beyond it
     bool inside = true;
     for (bool moved = true; moved && inside;) {
       moved = false;
@@ -248,7 +248,7 @@ EmptySphere largest_empty_sphere(const Delaunay3& dt) {
       }
     }
     if (!inside) continue;
-    search.offer(candidate.centre, candidate.radius, v[0], v[1], v[2], v[3]);
+    search.offer(candidate.center, candidate.radius, v[0], v[1], v[2], v[3]);
     break;
   }
   return best;

@@ -1,11 +1,11 @@
 // Voronoi3: the cells of a Delaunay3's vertices clipped to a region, each the region's
 // polyhedron cut by the bisector planes of the vertex's Delaunay neighbours.
 //
-// Why cut a polyhedron rather than join circumcentres: a cut handles the cells of hull
+// Why cut a polyhedron rather than join circumcenters: a cut handles the cells of hull
 // points (unbounded before clipping), of coplanar and collinear points (prisms and slabs,
 // whose neighbours come from the planar triangulation or the chain) and the region's
 // half-spaces all in one way, and it needs no Voronoi vertex of the whole diagram. What the
-// circumcentres would give exactly, the zero-area faces of cospherical groups, is asked of
+// circumcenters would give exactly, the zero-area faces of cospherical groups, is asked of
 // the exact predicates where a cut is too close to call (zero_area_face).
 #include "tessera/voronoi3.hpp"
 
@@ -34,7 +34,7 @@ constexpr double kMarginal = 0x1p-30;
 // the rounding of the vertices, well below what moves a volume visibly (a cell keeps at
 // most a slab this thin beyond its true face).
 constexpr double kSnap = 0x1p-44;
-// Circumcentres count as inside the region when this far inside, in units of its size.
+// Circumcenters count as inside the region when this far inside, in units of its size.
 constexpr double kInsideMargin = 0x1p-40;
 
 // How many cells ahead the loop prefetches the first cell of a vertex's star.
@@ -86,7 +86,7 @@ struct CellSink {
 }  // namespace
 
 // What every cell reads: the region, the triangulation's arrays, the stars' first cells, the
-// order of the vertices and (without geometry) the circumcentres. Set up once; the cells are
+// order of the vertices and (without geometry) the circumcenters. Set up once; the cells are
 // then made by CellMakers, one per thread.
 struct Voronoi3Builder {
   Voronoi3Builder(const Delaunay3& dt, const ClipRegion3& region, Voronoi3& out)
@@ -105,38 +105,38 @@ struct Voronoi3Builder {
   class CellMaker;
 
   struct LocalPlane {
-    double n[3], c, norm;  // n . x <= c in local units relative to the region's centre
+    double n[3], c, norm;  // n . x <= c in local units relative to the region's center
   };
 
   const double* point(std::uint32_t v) const noexcept { return dt_.point(v); }
   const std::uint32_t* cell(std::uint32_t t) const noexcept { return &tet_[4 * std::size_t{t}]; }
 
   // The region's polyhedron in true coordinates: the box cut by the half-spaces (in
-  // coordinates relative to the box's centre), its vertices on the box walls put back
+  // coordinates relative to the box's center), its vertices on the box walls put back
   // exactly on them.
   void build_region() {
-    double centre[3], lo[3], hi[3];
+    double center[3], lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
-      centre[a] = 0.5 * region_.lo[a] + 0.5 * region_.hi[a];
-      lo[a] = (region_.lo[a] - centre[a]) * unit_;
-      hi[a] = (region_.hi[a] - centre[a]) * unit_;
+      center[a] = 0.5 * region_.lo[a] + 0.5 * region_.hi[a];
+      lo[a] = (region_.lo[a] - center[a]) * unit_;
+      hi[a] = (region_.hi[a] - center[a]) * unit_;
     }
     region_shape_.set_box(lo, hi);
     for (std::size_t k = 0; k < region_.half_spaces.size(); ++k) {
       const HalfSpace3& h = region_.half_spaces[k];
-      // n . (centre + x / unit) <= b  <=>  (s n) . x <= s (b - n . centre) unit, for s a
+      // n . (center + x / unit) <= b  <=>  (s n) . x <= s (b - n . center) unit, for s a
       // power of two that brings n near 1.
       const double m = std::max({std::abs(h.normal[0]), std::abs(h.normal[1]), std::abs(h.normal[2])});
       const double s = std::ldexp(1.0, -std::ilogb(m));
       const double normal[3] = {h.normal[0] * s, h.normal[1] * s, h.normal[2] * s};
-      const double offset = (h.offset * s - (normal[0] * centre[0] + normal[1] * centre[1] + normal[2] * centre[2])) * unit_;
+      const double offset = (h.offset * s - (normal[0] * center[0] + normal[1] * center[1] + normal[2] * center[2])) * unit_;
       local_half_spaces_.push_back({{normal[0], normal[1], normal[2]}, offset,
                                     std::abs(normal[0]) + std::abs(normal[1]) + std::abs(normal[2])});
       if (region_shape_.classify(normal, offset, 0.0, 0.0) != 0) region_shape_.cut(half_space_wall(k));
       if (region_shape_.empty()) throw InputError("Voronoi3: the clip region is empty");
     }
-    for (int a = 0; a < 3; ++a) region_centre_[a] = centre[a];
-    region_shape_.unload(centre, unit_);
+    for (int a = 0; a < 3; ++a) region_center_[a] = center[a];
+    region_shape_.unload(center, unit_);
     snap_to_walls(region_shape_);
   }
 
@@ -165,23 +165,23 @@ struct Voronoi3Builder {
       if (first_cell_[v] != kNone) order_.push_back(v);
   }
 
-  // Circumcentres of the finite cells, in local units relative to the region's centre
+  // Circumcenters of the finite cells, in local units relative to the region's center
   // (computed relative to a vertex of the cell, then moved: accurate for data far from the
   // origin), and whether each lies strictly inside the region, by a margin far above its
-  // rounding error (those on the region's boundary leave their cells to the cut): a centre
+  // rounding error (those on the region's boundary leave their cells to the cut): a center
   // outside, or of an infinite cell, is stored as NaN (a flag in its own cache line would
   // be one more miss per cell of a star: about 5% of the cells' time, median of 3).
-  void compute_circumcentres(int threads) {
+  void compute_circumcenters(int threads) {
     const std::size_t slots = tet_.size() / 4;
     // Not value-initialised, and advised before the first write (which the threads share):
     // zero-filling 24 bytes per slot with 4 KiB pages cost as much as a tenth of the cells'
     // time in page faults and memset (perf).
-    centre_.reset(new double[3 * slots]);
-    detail::advise_huge_pages(centre_.get(), 3 * slots * sizeof(double));
+    center_.reset(new double[3 * slots]);
+    detail::advise_huge_pages(center_.get(), 3 * slots * sizeof(double));
     double lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
-      lo[a] = (region_.lo[a] - region_centre_[a]) * unit_ + kInsideMargin;
-      hi[a] = (region_.hi[a] - region_centre_[a]) * unit_ - kInsideMargin;
+      lo[a] = (region_.lo[a] - region_center_[a]) * unit_ + kInsideMargin;
+      hi[a] = (region_.hi[a] - region_center_[a]) * unit_ - kInsideMargin;
     }
     const auto count = static_cast<std::ptrdiff_t>(slots);
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -189,7 +189,7 @@ struct Voronoi3Builder {
       const auto t = static_cast<std::size_t>(i);
       const std::uint32_t* c = cell(static_cast<std::uint32_t>(t));
       if (c[0] >= kApex || c[1] >= kApex || c[2] >= kApex || c[3] >= kApex) {
-        centre_[3 * t] = kOutside;
+        center_[3 * t] = kOutside;
         continue;
       }
       const double* a = point(c[0]);
@@ -205,10 +205,10 @@ struct Voronoi3Builder {
       const double uvx = uy * vz - uz * vy, uvy = uz * vx - ux * vz, uvz = ux * vy - uy * vx;
       const double det = ux * vwx + uy * vwy + uz * vwz;
       const double half_inverse = 0.5 / det;
-      double* out = &centre_[3 * t];
-      out[0] = (a[0] - region_centre_[0]) * unit_ + (u2 * vwx + v2 * wux + w2 * uvx) * half_inverse;
-      out[1] = (a[1] - region_centre_[1]) * unit_ + (u2 * vwy + v2 * wuy + w2 * uvy) * half_inverse;
-      out[2] = (a[2] - region_centre_[2]) * unit_ + (u2 * vwz + v2 * wuz + w2 * uvz) * half_inverse;
+      double* out = &center_[3 * t];
+      out[0] = (a[0] - region_center_[0]) * unit_ + (u2 * vwx + v2 * wux + w2 * uvx) * half_inverse;
+      out[1] = (a[1] - region_center_[1]) * unit_ + (u2 * vwy + v2 * wuy + w2 * uvy) * half_inverse;
+      out[2] = (a[2] - region_center_[2]) * unit_ + (u2 * vwz + v2 * wuz + w2 * uvz) * half_inverse;
       bool in = out[0] > lo[0] && out[0] < hi[0] && out[1] > lo[1] && out[1] < hi[1] && out[2] > lo[2] && out[2] < hi[2];
       for (std::size_t k = 0; in && k < local_half_spaces_.size(); ++k) {
         const LocalPlane& h = local_half_spaces_[k];
@@ -226,9 +226,9 @@ struct Voronoi3Builder {
   double unit_ = 1.0;
   detail::CellPolyhedron region_shape_;
   std::vector<std::uint32_t> first_cell_, order_;
-  double region_centre_[3] = {0.0, 0.0, 0.0};
+  double region_center_[3] = {0.0, 0.0, 0.0};
   std::vector<LocalPlane> local_half_spaces_;
-  std::unique_ptr<double[]> centre_;  // per cell slot (dual_cell); kOutside: not inside
+  std::unique_ptr<double[]> center_;  // per cell slot (dual_cell); kOutside: not inside
   static constexpr double kOutside = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -242,7 +242,7 @@ public:
 
   void make(std::span<const std::uint32_t> vertices, CellSink& sink) {
     sink_ = &sink;
-    // Without geometry, the cells of interior points come straight from the circumcentres
+    // Without geometry, the cells of interior points come straight from the circumcenters
     // (see dual_cell); the cut serves the others.
     const bool dual = !out_.geometry_ && dt_.dimension() == 3;
     for (std::size_t k = 0; k < vertices.size(); ++k) {
@@ -294,17 +294,17 @@ private:
     }
   }
 
-  // The cell of v from the circumcentres of its star, when none of them is infinite and all
+  // The cell of v from the circumcenters of its star, when none of them is infinite and all
   // lie inside the region (then the cell is unclipped): its faces are the rings of
-  // circumcentres around v's Delaunay edges (seed 000), each fanned into tetrahedra with v.
-  // About four times cheaper than cutting, and each circumcentre is computed once for its
+  // circumcenters around v's Delaunay edges (seed 000), each fanned into tetrahedra with v.
+  // About four times cheaper than cutting, and each circumcenter is computed once for its
   // four cells. Returns false (nothing stored) for a cell the cut must build.
   bool dual_cell(std::uint32_t v) {
     for (const std::uint32_t t : star_)
-      if (std::isnan(b_.centre_[3 * std::size_t{t}])) return false;
+      if (std::isnan(b_.center_[3 * std::size_t{t}])) return false;
     const double* site = point(v);
     double s[3];
-    for (int a = 0; a < 3; ++a) s[a] = (site[a] - b_.region_centre_[a]) * unit_;
+    for (int a = 0; a < 3; ++a) s[a] = (site[a] - b_.region_center_[a]) * unit_;
     Voronoi3::Record& r = out_.records_[v];
     r.face_begin = sink_->face_neighbor.size();
     r.face_count = 0;
@@ -321,12 +321,12 @@ private:
         ring_.clear();
         dt_.tds().for_each_cell_around_edge(v, w, t0, [&](std::uint32_t t) { ring_.push_back(t); });
         // The face polygon, relative to the site; fanned from its first vertex.
-        const double* p0 = &b_.centre_[3 * std::size_t{ring_[0]}];
+        const double* p0 = &b_.center_[3 * std::size_t{ring_[0]}];
         const double a0[3] = {p0[0] - s[0], p0[1] - s[1], p0[2] - s[2]};
         double face6 = 0.0, fc[3] = {0.0, 0.0, 0.0}, n[3] = {0.0, 0.0, 0.0};
         for (std::size_t k = 1; k + 1 < ring_.size(); ++k) {
-          const double* p1 = &b_.centre_[3 * std::size_t{ring_[k]}];
-          const double* p2 = &b_.centre_[3 * std::size_t{ring_[k + 1]}];
+          const double* p1 = &b_.center_[3 * std::size_t{ring_[k]}];
+          const double* p2 = &b_.center_[3 * std::size_t{ring_[k + 1]}];
           const double b[3] = {p1[0] - s[0], p1[1] - s[1], p1[2] - s[2]};
           const double q[3] = {p2[0] - s[0], p2[1] - s[1], p2[2] - s[2]};
           const double t6 = a0[0] * (b[1] * q[2] - b[2] * q[1]) + a0[1] * (b[2] * q[0] - b[0] * q[2]) +
@@ -378,8 +378,8 @@ private:
 
   // Whether the Voronoi face of v and w, before clipping, has zero area; decided exactly from
   // the cells around their Delaunay edge (in v's star). In space: the face is the polygon
-  // of the circumcentres of those cells (seed 000), extended by rays normal to the hull
-  // triangles for a hull edge; it has zero area when the circumcentres take at most two
+  // of the circumcenters of those cells (seed 000), extended by rays normal to the hull
+  // triangles for a hull edge; it has zero area when the circumcenters take at most two
   // values (cospherical groups: grids), or, on the hull, one value with both hull triangles
   // in one plane (then the two rays coincide). In a plane (dimension 2, the cells are cones
   // from the apex) the face is a Voronoi edge times a line: zero area when both triangles
@@ -539,7 +539,7 @@ void Voronoi3Builder::run(unsigned threads) {
     const std::size_t length = std::clamp<std::size_t>(order_.size() / (8 * std::size_t{threads}), kShortestRun, kLongestRun);
     const std::size_t runs = (order_.size() + length - 1) / length;
     const int team = static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(runs, 1)));
-    if (!out_.geometry_ && dt_.dimension() == 3) compute_circumcentres(team);
+    if (!out_.geometry_ && dt_.dimension() == 3) compute_circumcenters(team);
     sinks.resize(runs);
     for (std::size_t k = 0; k < runs; ++k) run_begin.push_back(k * length);
     run_begin.push_back(order_.size());

@@ -256,7 +256,7 @@ TEST(Refine, BoundsBeyondTheGuaranteeTerminateWithReasons) {
 
 TEST(Refine, SmallFeaturesFirstKeepTheMeshSmall) {
   // The square with a circular hole of 200 segments at 33 degrees: the shortest-edge-first
-  // queue with off-centres makes about 1/5 of the triangles a FIFO queue of circumcentres made.
+  // queue with off-centers makes about 1/5 of the triangles a FIFO queue of circumcenters made.
   std::vector<double> xy;
   std::vector<std::uint32_t> seg;
   add_ring(xy, seg, {0, 0, 1, 0, 1, 1, 0, 1});

@@ -140,8 +140,8 @@ TEST_F(Cli, TinKeepsHeights) {
   EXPECT_EQ(slurp(path("out/h.off")).rfind("OFF\n4 2 0\n0 0 1\n1 0 2\n0 1 3\n1 1 4\n", 0), 0u);
 }
 
-// x y z input is tetrahedralized: the unit cube's corners and centre give 12 tetrahedra
-// (each of the 6 faces split in 2, coned to the centre) and 12 hull triangles.
+// x y z input is tetrahedralized: the unit cube's corners and center give 12 tetrahedra
+// (each of the 6 faces split in 2, coned to the center) and 12 hull triangles.
 TEST_F(Cli, ThreeDimensionalInputIsTetrahedralized) {
   std::string cube;
   for (int i = 0; i < 8; ++i) cube += std::to_string(i & 1) + " " + std::to_string(i >> 1 & 1) + " " + std::to_string(i >> 2) + "\n";
@@ -268,7 +268,7 @@ TEST_F(Cli, GraphWritesEveryOutput) {
   EXPECT_EQ(run("graph " + kStair + " -o " + path("out/g.ply")), 2);  // a ply holds no graph
   expect_one_error_line("tessera graph: usage error: " + path("out/g.ply"));
   EXPECT_EQ(run("delaunay " + kStair + " -o " + path("out/t.txt")), 2);  // a txt holds graphs only
-  // In space: the unit cube's corners and centre; the tree joins the centre to all eight.
+  // In space: the unit cube's corners and center; the tree joins the center to all eight.
   std::string cube;
   for (int i = 0; i < 8; ++i) cube += std::to_string(i & 1) + " " + std::to_string(i >> 1 & 1) + " " + std::to_string(i >> 2) + "\n";
   const std::string xyz = write("cube.xyz", cube + "0.5 0.5 0.5\n");
@@ -391,15 +391,15 @@ TEST_F(Cli, OutputErrorsExit4AndKeepOldFiles) {
 }
 
 TEST_F(Cli, EmptyCircleAndSphere) {
-  // The unit square's centre (2D), and the unit cube's (3D); ids as numbered in the input.
+  // The unit square's center (2D), and the unit cube's (3D); ids as numbered in the input.
   const std::string square = write("square.xy", "0 0\n1 0\n1 1\n0 1\n");
   ASSERT_EQ(run("empty " + square + " --stats json"), 0) << err_;
-  EXPECT_NE(out_.find("\"centre\": [0.5, 0.5]"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"center\": [0.5, 0.5]"), std::string::npos) << out_;
   EXPECT_NE(out_.find("\"dimension\": 2"), std::string::npos) << out_;
   std::string cube;
   for (int i = 0; i < 8; ++i) cube += std::to_string(i & 1) + " " + std::to_string(i >> 1 & 1) + " " + std::to_string(i >> 2) + "\n";
   ASSERT_EQ(run("empty " + write("cube.xyz", cube)), 0) << err_;
-  EXPECT_NE(out_.find("centre: [0.5, 0.5, 0.5]"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("center: [0.5, 0.5, 0.5]"), std::string::npos) << out_;
   EXPECT_NE(out_.find("radius: 0.8660254037844"), std::string::npos) << out_;
   ASSERT_EQ(run("empty " + path("cube.xyz") + " --tin"), 0) << err_;
   EXPECT_NE(out_.find("dimension: 2"), std::string::npos) << out_;

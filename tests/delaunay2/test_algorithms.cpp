@@ -89,11 +89,11 @@ TEST(Delaunay2Algorithms, SmallDegenerateSetsMatchIncremental) {
 }
 
 TEST(Delaunay2Algorithms, DegenerateConfigurationsMatchIncremental) {
-  // Three points, a square (four cocircular points), a square and its centre.
+  // Three points, a square (four cocircular points), a square and its center.
   expect_all_match_incremental({0, 0, 1, 0, 0, 1}, "triangle");
   expect_all_match_incremental({0, 0, 1, 0, 1, 1, 0, 1}, "square");
-  expect_all_match_incremental({0, 0, 2, 0, 2, 2, 0, 2, 1, 1}, "square and centre");
-  // The twelve lattice points of x^2 + y^2 = 25, all cocircular, with and without centre.
+  expect_all_match_incremental({0, 0, 2, 0, 2, 2, 0, 2, 1, 1}, "square and center");
+  // The twelve lattice points of x^2 + y^2 = 25, all cocircular, with and without center.
   std::vector<double> circle;
   for (const auto& [x, y] : std::vector<std::pair<int, int>>{
            {5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3}, {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}}) {
@@ -102,7 +102,7 @@ TEST(Delaunay2Algorithms, DegenerateConfigurationsMatchIncremental) {
   }
   expect_all_match_incremental(circle, "cocircular 12");
   circle.insert(circle.end(), {0, 0});
-  expect_all_match_incremental(circle, "cocircular 12 and centre");
+  expect_all_match_incremental(circle, "cocircular 12 and center");
   // Long collinear runs with one point off the line, vertical, horizontal and slanted.
   for (const auto& [dx, dy] : std::vector<std::pair<double, double>>{{0, 1}, {1, 0}, {2, 3}}) {
     for (const double side : {1.0, -1.0}) {
@@ -282,7 +282,7 @@ TEST(LawsonFlip, RejectsBadInput) {
   const std::vector<double> two = {0, 0, 1, 0, 0, 1, 5, 5, 6, 5, 5, 6};
   EXPECT_THROW(lawson_flip(two, std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}), InputError);
   // A disk wound twice around a pentagon: its vertices are given twice (ids 1..5 and
-  // 6..10 at the same places) and fanned from the centre in the order 1, 2, ..., 10, 1.
+  // 6..10 at the same places) and fanned from the center in the order 1, 2, ..., 10, 1.
   // Every triangle is counter-clockwise, every edge is shared correctly, the boundary turns
   // left at every vertex and v - e + f = 1: only the winding number betrays it.
   std::vector<double> pentagon = {0, 0};

@@ -147,7 +147,7 @@ TEST(Delaunay2, ParallelBuildIsTheSequentialOne) {
 }
 
 TEST(Delaunay2, HullAndNeighbours) {
-  // A square with its centre: 4 triangles, hull = the square counter-clockwise.
+  // A square with its center: 4 triangles, hull = the square counter-clockwise.
   const Delaunay2 dt(std::vector<double>{0, 0, 2, 0, 2, 2, 0, 2, 1, 1});
   expect_valid(dt, "square");
   EXPECT_EQ(dt.triangle_count(), 4u);

@@ -98,7 +98,7 @@ TEST(Delaunay2Dynamic, RemoveHullVerticesAndGridCorners) {
 
 // A vertex of high degree whose link is cocircular: the hole is filled by the perturbed
 // in-circle decisions alone, and must match a fresh build of the rest.
-TEST(Delaunay2Dynamic, RemoveTheCentreOfCocircularPoints) {
+TEST(Delaunay2Dynamic, RemoveTheCenterOfCocircularPoints) {
   std::vector<double> xy{0.0, 0.0};
   for (const auto& [x, y] : std::vector<std::pair<double, double>>{
            {5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3}, {-5, 0}, {-4, -3}, {-3, -4},
@@ -106,7 +106,7 @@ TEST(Delaunay2Dynamic, RemoveTheCentreOfCocircularPoints) {
     xy.push_back(x);
     xy.push_back(y);
   }
-  for (int k = 0; k < 200; ++k) {  // and many nearly cocircular ones, with the centre
+  for (int k = 0; k < 200; ++k) {  // and many nearly cocircular ones, with the center
     const double a = 2 * std::numbers::pi * k / 200;
     xy.push_back(100 + 7 * std::cos(a));
     xy.push_back(7 * std::sin(a));
@@ -178,7 +178,7 @@ TEST(Delaunay2Queries, NearestTieTakesTheSmallestId) {
   Delaunay2 dt(std::vector<double>{1, 1, 0, 0, 1, 0, 0, 1});
   dt.insert(10, 10);
   EXPECT_EQ(dt.nearest_vertex(0.5, 0.5, 1), 0u);
-  // Every labelling of a square, queried at its centre.
+  // Every labelling of a square, queried at its center.
   std::vector<int> perm = {0, 1, 2, 3};
   const double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   do {

@@ -231,7 +231,7 @@ TEST(Engine2, RemovalWithWeightsGivesTheRegularTriangulationOfTheRest) {
     xy.push_back(rng.uniform());
     xy.push_back(rng.uniform());
   }
-  // Balls inside half the distance to the nearest other point are disjoint: each centre
+  // Balls inside half the distance to the nearest other point are disjoint: each center
   // is in its own power cell, so nothing is hidden.
   for (std::size_t i = 0; i < n; ++i) {
     double nearest = INFINITY;

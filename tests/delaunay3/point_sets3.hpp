@@ -53,13 +53,13 @@ inline std::vector<PointSet3> standard_point_sets_3d(int n, std::uint64_t seed) 
     return P{r * std::cos(a), r * std::sin(a), z};
   });
   {
-    // Exactly cospherical: integer points of x^2 + y^2 + z^2 = 15^2 (and the centre).
+    // Exactly cospherical: integer points of x^2 + y^2 + z^2 = 15^2 (and the center).
     std::vector<P> lattice;
     for (int x = -15; x <= 15; ++x)
       for (int y = -15; y <= 15; ++y)
         for (int z = -15; z <= 15; ++z)
           if (x * x + y * y + z * z == 225) lattice.push_back(P{double(x), double(y), double(z)});
-    add("lattice_sphere_with_centre", [&, lattice](int i) {
+    add("lattice_sphere_with_center", [&, lattice](int i) {
       return i == 0 ? P{0, 0, 0} : lattice[static_cast<std::size_t>(i) % lattice.size()];
     });
   }

@@ -389,31 +389,31 @@ TEST(Delaunay3, LocateReportsEveryKind) {
   const Delaunay3 dt(xyz);
   expect_valid(dt, "grid");
   const Location3 vertex = dt.locate(1, 1, 1);
-  EXPECT_EQ(vertex.kind, Location3Kind::on_vertex);
+  EXPECT_EQ(vertex.kind, LocationKind::on_vertex);
   EXPECT_EQ(vertex.vertices[0], 13u);
   const Location3 edge = dt.locate(0.5, 0, 0);  // a hull edge of the grid
-  EXPECT_EQ(edge.kind, Location3Kind::on_edge);
+  EXPECT_EQ(edge.kind, LocationKind::on_edge);
   EXPECT_EQ(std::min(edge.vertices[0], edge.vertices[1]), 0u);
   EXPECT_EQ(std::max(edge.vertices[0], edge.vertices[1]), 9u);
   const Location3 inside = dt.locate(0.1, 0.2, 0.3);
-  EXPECT_EQ(inside.kind, Location3Kind::in_cell);
+  EXPECT_EQ(inside.kind, LocationKind::in_cell);
   EXPECT_GT(orient3d(dt.point(inside.vertices[0]), dt.point(inside.vertices[1]), dt.point(inside.vertices[2]),
                      dt.point(inside.vertices[3])), 0);
   const Location3 outside = dt.locate(5, 1, 1);
-  EXPECT_EQ(outside.kind, Location3Kind::outside_hull);
+  EXPECT_EQ(outside.kind, LocationKind::outside_hull);
   const double p[3] = {5, 1, 1};
   EXPECT_LT(orient3d(dt.point(outside.vertices[0]), dt.point(outside.vertices[1]), dt.point(outside.vertices[2]), p), 0);
   // On a facet: a point of the hull square x = 0 that is on no edge of its triangles; the
   // hull squares are split by one diagonal, so a point near a corner, off both diagonals.
   const Location3 facet = dt.locate(0, 0.1, 0.2);
-  EXPECT_EQ(facet.kind, Location3Kind::on_facet);
+  EXPECT_EQ(facet.kind, LocationKind::on_facet);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(dt.point(facet.vertices[k])[0], 0.0);
   // Random queries agree with the tetrahedron found.
   Random rng(3);
   for (int q = 0; q < 200; ++q) {
     const double r[3] = {rng.uniform(-0.5, 2.5), rng.uniform(-0.5, 2.5), rng.uniform(-0.5, 2.5)};
     const Location3 l = dt.locate(r[0], r[1], r[2]);
-    if (l.kind == Location3Kind::in_cell) {
+    if (l.kind == LocationKind::in_cell) {
       for (int i = 0; i < 4; ++i) {
         const double* s[4] = {dt.point(l.vertices[0]), dt.point(l.vertices[1]), dt.point(l.vertices[2]),
                               dt.point(l.vertices[3])};
@@ -421,25 +421,25 @@ TEST(Delaunay3, LocateReportsEveryKind) {
         EXPECT_GT(orient3d(s[0], s[1], s[2], s[3]), 0);
       }
     } else {
-      EXPECT_TRUE(l.kind == Location3Kind::outside_hull || l.kind == Location3Kind::on_facet);
+      EXPECT_TRUE(l.kind == LocationKind::outside_hull || l.kind == LocationKind::on_facet);
     }
   }
 }
 
 TEST(Delaunay3, LocateInDegenerateDimensions) {
   const Delaunay3 plane(std::vector<double>{0, 0, 1, 2, 0, 1, 0, 2, 1, 2, 2, 1});
-  EXPECT_EQ(plane.locate(1, 1, 1).kind, Location3Kind::on_edge);  // the square's diagonal
-  EXPECT_EQ(plane.locate(0.5, 0.1, 1).kind, Location3Kind::on_facet);
-  EXPECT_EQ(plane.locate(2, 2, 1).kind, Location3Kind::on_vertex);
-  EXPECT_EQ(plane.locate(1, 1, 2).kind, Location3Kind::outside_hull);  // off the plane
+  EXPECT_EQ(plane.locate(1, 1, 1).kind, LocationKind::on_edge);  // the square's diagonal
+  EXPECT_EQ(plane.locate(0.5, 0.1, 1).kind, LocationKind::on_facet);
+  EXPECT_EQ(plane.locate(2, 2, 1).kind, LocationKind::on_vertex);
+  EXPECT_EQ(plane.locate(1, 1, 2).kind, LocationKind::outside_hull);  // off the plane
   const Location3 beyond = plane.locate(1, -1, 1);
-  EXPECT_EQ(beyond.kind, Location3Kind::outside_hull);
+  EXPECT_EQ(beyond.kind, LocationKind::outside_hull);
   EXPECT_EQ(beyond.vertices[0], 0u);  // the hull edge 0 -> 1, counter-clockwise in (x, y)
   EXPECT_EQ(beyond.vertices[1], 1u);
   const Delaunay3 line(std::vector<double>{0, 0, 0, 2, 2, 2});
-  EXPECT_EQ(line.locate(1, 1, 1).kind, Location3Kind::on_edge);
-  EXPECT_EQ(line.locate(3, 3, 3).kind, Location3Kind::outside_hull);
-  EXPECT_EQ(line.locate(2, 2, 2).kind, Location3Kind::on_vertex);
+  EXPECT_EQ(line.locate(1, 1, 1).kind, LocationKind::on_edge);
+  EXPECT_EQ(line.locate(3, 3, 3).kind, LocationKind::outside_hull);
+  EXPECT_EQ(line.locate(2, 2, 2).kind, LocationKind::on_vertex);
 }
 
 TEST(Delaunay3, NearestVerticesAgreeWithBruteForce) {

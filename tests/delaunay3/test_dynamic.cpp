@@ -106,14 +106,14 @@ TEST(Delaunay3Dynamic, EveryRemovalOnDegenerateGrids) {
   }
 }
 
-TEST(Delaunay3Dynamic, CornersAndCentreOfACube) {
-  // The corners' links are flat once their neighbours are gone; the centre's hole is
+TEST(Delaunay3Dynamic, CornersAndCenterOfACube) {
+  // The corners' links are flat once their neighbours are gone; the center's hole is
   // bounded by eight cospherical points.
   std::vector<double> xyz = {0.5, 0.5, 0.5};
   for (int c = 0; c < 8; ++c) xyz.insert(xyz.end(), {double(c & 1), double(c >> 1 & 1), double(c >> 2 & 1)});
   Delaunay3 dt(xyz);
   dt.remove(0);
-  expect_consistent(dt, "centre removed");
+  expect_consistent(dt, "center removed");
   EXPECT_TRUE(dt.tetrahedron_count() == 5 || dt.tetrahedron_count() == 6);  // a cube's
   dt.remove(8);
   expect_consistent(dt, "a corner removed");
@@ -166,7 +166,7 @@ TEST(Delaunay3Dynamic, RemoveThenInsertAndQuery) {
       ASSERT_LE(compare_distance3d(p, dt.point(v), dt.point(u)), 0);
     }
     const Location3 at = dt.locate(p[0], p[1], p[2]);
-    ASSERT_TRUE(at.kind == Location3Kind::in_cell || at.kind == Location3Kind::outside_hull);
+    ASSERT_TRUE(at.kind == LocationKind::in_cell || at.kind == LocationKind::outside_hull);
     for (const std::uint32_t u : at.vertices) {
       if (u == kNone) continue;
       ASSERT_FALSE(dt.removed(u));

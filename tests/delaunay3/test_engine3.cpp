@@ -220,7 +220,7 @@ TEST(Engine3, RemovalWithWeightsGivesTheRegularTriangulationOfTheRest) {
   const std::size_t n = 36;
   std::vector<double> xyz, w;
   for (std::size_t i = 0; i < 3 * n; ++i) xyz.push_back(rng.uniform());
-  // Balls inside half the distance to the nearest other point are disjoint: each centre
+  // Balls inside half the distance to the nearest other point are disjoint: each center
   // is in its own power cell, so nothing is hidden.
   for (std::size_t i = 0; i < n; ++i) {
     double nearest = INFINITY;
@@ -276,7 +276,7 @@ TEST(Engine3, ValidatorCatchesAWrongHiddenPointAndANonRegularFacet) {
   }
   detail::Triangulation3 t = weighted(xyz, w);
   ASSERT_TRUE(detail::validate3<PowerTest3>(t).ok());
-  // A much larger weight for the vertex nearest the centre (an interior one) breaks the
+  // A much larger weight for the vertex nearest the center (an interior one) breaks the
   // regularity of its facets.
   std::size_t inner = 0;
   auto far = [&](std::size_t i) {

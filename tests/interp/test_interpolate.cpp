@@ -146,7 +146,7 @@ TEST(Interpolate, GradientsAreTheDerivatives) {
   }
 }
 
-// On a square grid every query at a cell centre is cocircular with the cell's corners: the
+// On a square grid every query at a cell center is cocircular with the cell's corners: the
 // four take a quarter each, whatever diagonal the triangulation chose.
 TEST(Interpolate, CocircularGrid) {
   std::vector<double> xy;

@@ -203,7 +203,7 @@ TEST(Predicates, IntegerStageBoundaries) {
           std::copy(cand, cand + 3, q[made++]);
         }
         if (made == 5) {
-          // The sphere's centre is base: shift so that the last point is the subtrahend and
+          // The sphere's center is base: shift so that the last point is the subtrahend and
           // keep the others as they are (still cospherical).
           if (shape == 3) q[4][rng.integer(0, 2)] += rng.integer(0, 1) ? 1 : -1;
         }
@@ -285,12 +285,12 @@ TEST(Predicates, InsphereAvx2FilterIsExact) {
           for (double& x : point) x = rng.uniform(-1.0, 1.0);
         break;
       case 1:
-      case 2: {  // lattice sphere about an integer centre, scaled by 2^-4, one point moved
-        int centre[3];
-        for (int& x : centre) x = rng.integer(-50, 50);
+      case 2: {  // lattice sphere about an integer center, scaled by 2^-4, one point moved
+        int center[3];
+        for (int& x : center) x = rng.integer(-50, 50);
         for (int i = 0; i < 5;) {
           const auto& v = sphere[rng.next() % sphere.size()];
-          for (int k = 0; k < 3; ++k) q[i][k] = std::ldexp(centre[k] + v[k], -4);
+          for (int k = 0; k < 3; ++k) q[i][k] = std::ldexp(center[k] + v[k], -4);
           bool fresh = true;
           for (int j = 0; j < i; ++j) fresh &= !std::equal(q[i], q[i] + 3, q[j]);
           i += fresh;
@@ -312,12 +312,12 @@ TEST(Predicates, InsphereAvx2FilterIsExact) {
         break;
       }
       case 4: {  // rounded onto a sphere
-        const double centre[3] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+        const double center[3] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
         const double radius = rng.uniform(0.01, 1.0);
         for (auto& point : q) {
           double v[3] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
           const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-          for (int k = 0; k < 3; ++k) point[k] = centre[k] + radius * v[k] / norm;
+          for (int k = 0; k < 3; ++k) point[k] = center[k] + radius * v[k] / norm;
         }
         break;
       }
@@ -517,9 +517,9 @@ TEST(Predicates, CompareLengthsAndDotSignAreExact) {
   EXPECT_EQ(dot_sign2d(p0, p1, out), 1);
 }
 
-// The largest empty circle's predicates against GMP: the side of a circumcentre, and the
+// The largest empty circle's predicates against GMP: the side of a circumcenter, and the
 // order of bisector crossings, on small integer points (many exact zeros) at three scales.
-TEST(Predicates, CircumcentreSideAndBisectorCrossingsAreExact) {
+TEST(Predicates, CircumcenterSideAndBisectorCrossingsAreExact) {
   Random rng(11);
   int checked = 0, zeros = 0;
   for (int t = 0; t < 20000; ++t) {
@@ -539,13 +539,13 @@ TEST(Predicates, CircumcentreSideAndBisectorCrossingsAreExact) {
     ASSERT_EQ(dot_sign2d(a, b, q, c), sgn(dot)) << t;
     const mpq_class area = (r(b[0]) - r(a[0])) * (r(c[1]) - r(a[1])) - (r(b[1]) - r(a[1])) * (r(c[0]) - r(a[0]));
     if (sgn(area) > 0) {
-      // The circumcentre, exactly.
+      // The circumcenter, exactly.
       const mpq_class bx = r(b[0]) - r(a[0]), by = r(b[1]) - r(a[1]), cx = r(c[0]) - r(a[0]), cy = r(c[1]) - r(a[1]);
       const mpq_class d = 2 * (bx * cy - by * cx);
       const mpq_class ox = r(a[0]) + (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / d;
       const mpq_class oy = r(a[1]) + (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / d;
       const int expected = sgn((r(q[0]) - r(p[0])) * (oy - r(p[1])) - (r(q[1]) - r(p[1])) * (ox - r(p[0])));
-      ASSERT_EQ(orient2d_circumcentre(p, q, a, b, c), expected) << t;
+      ASSERT_EQ(orient2d_circumcenter(p, q, a, b, c), expected) << t;
       zeros += expected == 0;
       ++checked;
     }
@@ -566,8 +566,8 @@ TEST(Predicates, CircumcentreSideAndBisectorCrossingsAreExact) {
 }
 
 // The largest empty sphere's predicate against GMP: the side of a tetrahedron's
-// circumcentre relative to a plane, on small integer points (many zeros) at three scales.
-TEST(Predicates, SphereCentreSideIsExact) {
+// circumcenter relative to a plane, on small integer points (many zeros) at three scales.
+TEST(Predicates, SphereCenterSideIsExact) {
   Random rng(12);
   int checked = 0, zeros = 0;
   auto r = [](double x) { return mpq_class(x); };
@@ -593,27 +593,27 @@ TEST(Predicates, SphereCentreSideIsExact) {
     mpq_class d = 0;
     for (int k = 0; k < 3; ++k) d += u[0][k] * cross(u[1], u[2], k);
     if (sgn(d) == 0) {
-      ASSERT_EQ(orient3d_circumcentre(a, b, c, p, q, rr, s), 0) << t;
+      ASSERT_EQ(orient3d_circumcenter(a, b, c, p, q, rr, s), 0) << t;
       continue;
     }
     mpq_class len[3];
     for (int i = 0; i < 3; ++i) len[i] = u[i][0] * u[i][0] + u[i][1] * u[i][1] + u[i][2] * u[i][2];
-    mpq_class centre[3];
+    mpq_class center[3];
     for (int k = 0; k < 3; ++k) {
       const mpq_class n = len[0] * cross(u[1], u[2], k) + len[1] * cross(u[2], u[0], k) + len[2] * cross(u[0], u[1], k);
-      centre[k] = r(p[k]) + n / (2 * d);
+      center[k] = r(p[k]) + n / (2 * d);
     }
-    // orient3d(a, b, c, centre) = det[a - centre; b - centre; c - centre].
+    // orient3d(a, b, c, center) = det[a - center; b - center; c - center].
     mpq_class m[3][3];
     for (int k = 0; k < 3; ++k) {
-      m[0][k] = r(a[k]) - centre[k];
-      m[1][k] = r(b[k]) - centre[k];
-      m[2][k] = r(c[k]) - centre[k];
+      m[0][k] = r(a[k]) - center[k];
+      m[1][k] = r(b[k]) - center[k];
+      m[2][k] = r(c[k]) - center[k];
     }
     mpq_class det = 0;
     for (int k = 0; k < 3; ++k) det += m[0][k] * cross(m[1], m[2], k);
     const int expected = sgn(det);
-    ASSERT_EQ(orient3d_circumcentre(a, b, c, p, q, rr, s), expected) << t;
+    ASSERT_EQ(orient3d_circumcenter(a, b, c, p, q, rr, s), expected) << t;
     zeros += expected == 0;
     ++checked;
   }
@@ -709,7 +709,7 @@ bool check_adaptive_case(double (*q)[3], const double* w, bool weighted, StageCo
 // Families, for incircle / insphere (weighted = false) and the power tests (true):
 //   0 cospherical: lattice points (or, weighted, any integer points with the weights that make
 //     them orthogonal to one circle: w = |p|^2 - (alpha . p + beta)), scaled by 2^-12 about a
-//     dyadic centre: exact differences, an exact zero: B certifies it (b_zero).
+//     dyadic center: exact differences, an exact zero: B certifies it (b_zero).
 //   1 the same with one coordinate or weight moved by 1 to 3 ulps: a tiny nonzero determinant;
 //     B decides where the differences stay exact (b_exact), C most of the others.
 //   2 the same moved about the origin by a non-dyadic vector and scaled by 1/sqrt(2) (rounded,
@@ -727,7 +727,7 @@ StageCounts run_adaptive_family(int family, bool weighted, int count, Random& rn
   const auto& lattice = big_lattice(D);
   for (int t = 0; t < count; ++t) {
     double q[D + 2][3] = {}, w[D + 2] = {};
-    const double centre[3] = {rng.integer(-64, 64) * 0x1p-6, rng.integer(-64, 64) * 0x1p-6, rng.integer(-64, 64) * 0x1p-6};
+    const double center[3] = {rng.integer(-64, 64) * 0x1p-6, rng.integer(-64, 64) * 0x1p-6, rng.integer(-64, 64) * 0x1p-6};
     const int alpha[3] = {rng.integer(-3, 3), rng.integer(-3, 3), rng.integer(-3, 3)};
     const int beta = rng.integer(-9, 9);
     long v[D + 2][3];
@@ -754,11 +754,11 @@ StageCounts run_adaptive_family(int family, bool weighted, int count, Random& rn
       long lift = 0, affine = beta;
       for (int k = 0; k < D; ++k) {
         q[i][k] = family == 3 ? std::ldexp(static_cast<double>(v[i][k]), -12)
-                              : centre[k] + std::ldexp(static_cast<double>(v[i][k]), -12);
+                              : center[k] + std::ldexp(static_cast<double>(v[i][k]), -12);
         lift += v[i][k] * v[i][k];
         affine += alpha[k] * v[i][k] * 4096;
       }
-      // |p|^2 - w = alpha . p + beta about the centre, in units of 2^-24 (exact).
+      // |p|^2 - w = alpha . p + beta about the center, in units of 2^-24 (exact).
       if (weighted) w[i] = std::ldexp(static_cast<double>(lift - affine), -24);
     }
     if (family == 1) {
@@ -771,7 +771,7 @@ StageCounts run_adaptive_family(int family, bool weighted, int count, Random& rn
       // round.
       const double shift[3] = {rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
       for (int i = 0; i < D + 2; ++i)
-        for (int k = 0; k < D; ++k) q[i][k] = (q[i][k] + shift[k] - centre[k]) * 0.7071067811865476;
+        for (int k = 0; k < D; ++k) q[i][k] = (q[i][k] + shift[k] - center[k]) * 0.7071067811865476;
       // Weights orthogonal to one circle again, rounded: |p|^2 - alpha . p - beta.
       if (weighted)
         for (int i = 0; i < D + 2; ++i) {
@@ -863,10 +863,10 @@ TEST(Predicates, AdaptiveZeroCertificateAtFineGranularity) {
   int zeros = 0, certified = 0;
   for (int t = 0; t < 4000; ++t) {
     double q[4][3] = {};
-    const double centre[2] = {0x1p20 + rng.integer(0, 1 << 20) * 0x1p-30, rng.integer(0, 1 << 20) * 0x1p-30};
+    const double center[2] = {0x1p20 + rng.integer(0, 1 << 20) * 0x1p-30, rng.integer(0, 1 << 20) * 0x1p-30};
     for (int i = 0; i < 4; ++i) {
       const auto& l = lattice[(static_cast<std::size_t>(t) * 7 + 13 * i) % lattice.size()];
-      for (int k = 0; k < 2; ++k) q[i][k] = centre[k] + std::ldexp(static_cast<double>(l[k]), -30 + (t % 4 == 0));
+      for (int k = 0; k < 2; ++k) q[i][k] = center[k] + std::ldexp(static_cast<double>(l[k]), -30 + (t % 4 == 0));
     }
     // One coordinate moved by its lowest bit (2^-30) or not: zero or the smallest nonzero.
     if (t % 2) q[t % 4][t % 3 == 0] += 0x1p-30;

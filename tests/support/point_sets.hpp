@@ -55,7 +55,7 @@ inline std::vector<PointSet2> standard_point_sets_2d(int n, std::uint64_t seed) 
         if (y != 0) lattice.push_back({double(x), double(-y)});
       }
     }
-    add("lattice_circle_with_centre", [&, lattice](int i) {
+    add("lattice_circle_with_center", [&, lattice](int i) {
       return i == 0 ? std::pair{0.0, 0.0} : lattice[static_cast<std::size_t>(i) % lattice.size()];
     });
   }

@@ -127,25 +127,25 @@ inline void make_degenerate(Case& c, Kind kind, Random& rng) {
   if (kind == Kind::power) {
     // w_i = |p_i - c|^2 - R: every weighted point is orthogonal to the sphere (c, R), so
     // the lifted points |p|^2 - w = 2 p.c - |c|^2 + R lie on one hyperplane.
-    std::vector<int> centre(d);
-    for (auto& x : centre) x = rng.integer(-60, 60);
+    std::vector<int> center(d);
+    for (auto& x : center) x = rng.integer(-60, 60);
     const int radius2 = rng.integer(0, 400);
     for (std::size_t i = 0; i < n; ++i) {
       double s = 0;
       for (int k = 0; k < d; ++k) {
         c.points[i][k] = rng.integer(-50, 50);
-        s += (c.points[i][k] - centre[k]) * (c.points[i][k] - centre[k]);
+        s += (c.points[i][k] - center[k]) * (c.points[i][k] - center[k]);
       }
       c.weights[i] = s - radius2;
     }
     return;
   }
   const auto& sphere = lattice_sphere(d);
-  std::vector<int> centre(d);
-  for (auto& x : centre) x = rng.integer(-50, 50);
+  std::vector<int> center(d);
+  for (auto& x : center) x = rng.integer(-50, 50);
   for (auto& p : c.points) {
     const auto& v = sphere[rng.next() % sphere.size()];
-    for (int k = 0; k < d; ++k) p[k] = centre[k] + v[k];
+    for (int k = 0; k < d; ++k) p[k] = center[k] + v[k];
   }
 }
 

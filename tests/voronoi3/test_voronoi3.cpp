@@ -217,12 +217,12 @@ TEST(Voronoi3, StandardSetsPartitionTheBox) {
   }
 }
 
-TEST(Voronoi3, CentreOfALatticeSphere) {
-  // The cell of the centre of 150 exactly cospherical points: a polytope whose vertices
+TEST(Voronoi3, CenterOfALatticeSphere) {
+  // The cell of the center of 150 exactly cospherical points: a polytope whose vertices
   // each lie on many bisectors. Rounding once classified them inconsistently and a cut's
   // hole did not close (0.25% of the box lost); vertices near a plane now snap onto it.
   for (const PointSet3& s : standard_point_sets_3d(200, 13)) {
-    if (s.name != "lattice_sphere_with_centre") continue;
+    if (s.name != "lattice_sphere_with_center") continue;
     const ClipRegion3 region = box_around(s.xyz);
     check_cells(s.name, s.xyz, region, region_volume(region, Frame(region)));
   }
@@ -335,9 +335,9 @@ long double brute_force_volume(const std::vector<Plane>& planes, std::vector<std
         if (!known) vertices.push_back(x);
       }
   if (vertices.size() < 4) return 0;
-  std::array<long double, 3> centre{};
+  std::array<long double, 3> center{};
   for (const auto& y : vertices)
-    for (int k = 0; k < 3; ++k) centre[k] += y[k] / vertices.size();
+    for (int k = 0; k < 3; ++k) center[k] += y[k] / vertices.size();
   long double volume = 0;
   for (const Plane& h : planes) {
     std::vector<std::array<long double, 3>> on;
@@ -361,9 +361,9 @@ long double brute_force_volume(const std::vector<Plane>& planes, std::vector<std
     for (std::size_t k = 0; k < on.size(); ++k) {
       const auto& a = on[k];
       const auto& b = on[(k + 1) % on.size()];
-      const long double p[3] = {a[0] - centre[0], a[1] - centre[1], a[2] - centre[2]};
-      const long double q[3] = {b[0] - centre[0], b[1] - centre[1], b[2] - centre[2]};
-      const long double r[3] = {mid[0] - centre[0], mid[1] - centre[1], mid[2] - centre[2]};
+      const long double p[3] = {a[0] - center[0], a[1] - center[1], a[2] - center[2]};
+      const long double q[3] = {b[0] - center[0], b[1] - center[1], b[2] - center[2]};
+      const long double r[3] = {mid[0] - center[0], mid[1] - center[1], mid[2] - center[2]};
       volume += std::abs(p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
                          p[2] * (q[0] * r[1] - q[1] * r[0])) / 6;
     }
@@ -452,7 +452,7 @@ TEST(Voronoi3, ConvexRegions) {
 }
 
 TEST(Voronoi3, CheapPathGivesTheSameVolumesAndNeighbours) {
-  // Without geometry, interior cells come from the circumcentres instead of the cut: the
+  // Without geometry, interior cells come from the circumcenters instead of the cut: the
   // same cells up to rounding, and the same neighbours.
   for (const PointSet3& s : standard_point_sets_3d(200, 13)) {
     SCOPED_TRACE(s.name);

@@ -1,5 +1,5 @@
-// Circumcentres of the Delaunay triangles: the Voronoi vertices.
-#include "circumcentre.hpp"
+// Circumcenters of the Delaunay triangles: the Voronoi vertices.
+#include "circumcenter.hpp"
 
 #include "../kernel/expansion.hpp"
 #include "kernel/huge_pages.hpp"
@@ -20,10 +20,10 @@ constexpr double kSmallDifference = 0x1p-300;
 constexpr double kLargeDifference = 0x1p300;
 
 // The formula with every operation exact (expansions), rounded once at the end: the
-// circumcentre relative to a is (cy |b'|^2 - by |c'|^2, bx |c'|^2 - cx |b'|^2) / (2 det),
+// circumcenter relative to a is (cy |b'|^2 - by |c'|^2, bx |c'|^2 - cx |b'|^2) / (2 det),
 // for b' = b - a, c' = c - a and det = bx cy - by cx. Scaled by 2^-e to stay in range.
-void circumcentre_exact(const double* a, const double* b, const double* c, int e,
-                        double* centre) {
+void circumcenter_exact(const double* a, const double* b, const double* c, int e,
+                        double* center) {
   const double s = std::ldexp(1.0, -e);
   const Expansion bx = Expansion::difference(b[0], a[0]) * s;
   const Expansion by = Expansion::difference(b[1], a[1]) * s;
@@ -34,8 +34,8 @@ void circumcentre_exact(const double* a, const double* b, const double* c, int e
   const double det = (bx * cy - by * cx).estimate();
   const double ux = (cy * b2 - by * c2).estimate() / (2.0 * det);
   const double uy = (bx * c2 - cx * b2).estimate() / (2.0 * det);
-  centre[0] = a[0] + std::ldexp(ux, e);
-  centre[1] = a[1] + std::ldexp(uy, e);
+  center[0] = a[0] + std::ldexp(ux, e);
+  center[1] = a[1] + std::ldexp(uy, e);
 }
 
 // How many triangles ahead the loop over triangles fetches their points.
@@ -53,7 +53,7 @@ std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t t) {
 
 }  // namespace
 
-void circumcentre(const double* a, const double* b, const double* c, double* centre) noexcept {
+void circumcenter(const double* a, const double* b, const double* c, double* center) noexcept {
   double bx, by, cx, cy, ebx, eby, ecx, ecy;
   two_sum(b[0], -a[0], bx, ebx);
   two_sum(b[1], -a[1], by, eby);
@@ -78,7 +78,7 @@ void circumcentre(const double* a, const double* b, const double* c, double* cen
   const double det = left - right;
   if (!(std::abs(det) > kFlatTriangle * spread * (std::abs(left) + std::abs(right)))) {
     try {
-      circumcentre_exact(a, b, c, e, centre);
+      circumcenter_exact(a, b, c, e, center);
       return;
     } catch (...) {
       // Only an allocation failure of a long expansion: keep the double result below.
@@ -88,17 +88,17 @@ void circumcentre(const double* a, const double* b, const double* c, double* cen
   const double half_inverse = 0.5 / det;
   const double ux = (cy * b2 - by * c2) * half_inverse;
   const double uy = (bx * c2 - cx * b2) * half_inverse;
-  centre[0] = a[0] + (e == 0 ? ux : std::ldexp(ux, e));
-  centre[1] = a[1] + (e == 0 ? uy : std::ldexp(uy, e));
+  center[0] = a[0] + (e == 0 ? ux : std::ldexp(ux, e));
+  center[1] = a[1] + (e == 0 ? uy : std::ldexp(uy, e));
 }
 
-std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
+std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt) {
   const auto points = dt.points();
   const Tds2& tds = dt.tds();
   const auto tri = tds.raw_triangles();
   const std::size_t slots = tds.slot_count();
-  auto centres = std::make_unique_for_overwrite<double[]>(2 * slots);
-  advise_huge_pages(centres.get(), 2 * slots * sizeof(double));
+  auto centers = std::make_unique_for_overwrite<double[]>(2 * slots);
+  advise_huge_pages(centers.get(), 2 * slots * sizeof(double));
   auto point = [&](std::uint32_t v) { return points.data() + 2 * std::size_t{v}; };
   // Triangles joined across an edge whose four points are exactly cocircular have the same
   // circumcircle; union-find (root = smallest slot, which is also the first in
@@ -125,7 +125,7 @@ std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
     const double* a = point(tri[3 * std::size_t{t}]);
     const double* b = point(tri[3 * std::size_t{t} + 1]);
     const double* c = point(tri[3 * std::size_t{t} + 2]);
-    circumcentre(a, b, c, &centres[2 * std::size_t{t}]);
+    circumcenter(a, b, c, &centers[2 * std::size_t{t}]);
     for (std::uint32_t i = 0; i < 3; ++i) {
       const HalfEdge h = tds.twin({t, i});
       const std::uint32_t u = h.cell();
@@ -145,11 +145,11 @@ std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt) {
       if (!tds.is_finite(t)) continue;
       const std::uint32_t r = find_root(parent, t);
       if (r == t) continue;
-      centres[2 * std::size_t{t}] = centres[2 * std::size_t{r}];
-      centres[2 * std::size_t{t} + 1] = centres[2 * std::size_t{r} + 1];
+      centers[2 * std::size_t{t}] = centers[2 * std::size_t{r}];
+      centers[2 * std::size_t{t} + 1] = centers[2 * std::size_t{r} + 1];
     }
   }
-  return centres;
+  return centers;
 }
 
 }  // namespace tessera::detail

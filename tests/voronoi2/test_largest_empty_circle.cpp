@@ -1,6 +1,6 @@
-// The largest empty circle centred in the convex hull: known shapes, a case whose answer is
-// on the hull boundary, and on random and degenerate sets: empty, centred in the hull, and
-// at least as large as the best of many sampled centres (brute force).
+// The largest empty circle centerd in the convex hull: known shapes, a case whose answer is
+// on the hull boundary, and on random and degenerate sets: empty, centerd in the hull, and
+// at least as large as the best of many sampled centers (brute force).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,22 +16,22 @@ namespace {
 TEST(LargestEmptyCircle, KnownShapes) {
   const Delaunay2 square(std::vector<double>{0, 0, 1, 0, 1, 1, 0, 1});
   EmptyCircle c = largest_empty_circle(square);
-  EXPECT_NEAR(c.centre[0], 0.5, 1e-15);
-  EXPECT_NEAR(c.centre[1], 0.5, 1e-15);
+  EXPECT_NEAR(c.center[0], 0.5, 1e-15);
+  EXPECT_NEAR(c.center[1], 0.5, 1e-15);
   EXPECT_NEAR(c.radius, std::sqrt(0.5), 1e-15);
-  // An obtuse triangle: its circumcentre is outside, so the answer is on the long side, where
+  // An obtuse triangle: its circumcenter is outside, so the answer is on the long side, where
   // the bisector of (0, 0) and (5, 1) crosses it: x^2 = (x - 5)^2 + 1, x = 2.6 (or 7.4).
   const Delaunay2 obtuse(std::vector<double>{0, 0, 10, 0, 5, 1});
   c = largest_empty_circle(obtuse);
   EXPECT_NEAR(c.radius, 2.6, 1e-14);
-  EXPECT_NEAR(c.centre[1], 0.0, 1e-15);
+  EXPECT_NEAR(c.center[1], 0.0, 1e-15);
   EXPECT_EQ(c.sites[2], kNone);
   // Collinear: the middle of the largest gap.
   const Delaunay2 line(std::vector<double>{0, 0, 1, 0, 5, 0});
   c = largest_empty_circle(line);
   EXPECT_EQ(c.radius, 2.0);
-  EXPECT_EQ(c.centre[0], 3.0);
-  // A grid: a cell's centre, whatever the ties.
+  EXPECT_EQ(c.center[0], 3.0);
+  // A grid: a cell's center, whatever the ties.
   std::vector<double> grid;
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j) {
@@ -42,7 +42,7 @@ TEST(LargestEmptyCircle, KnownShapes) {
   EXPECT_EQ(largest_empty_circle(Delaunay2(std::vector<double>{})).radius, 0.0);
 }
 
-TEST(LargestEmptyCircle, BeatsSampledCentresAndIsEmpty) {
+TEST(LargestEmptyCircle, BeatsSampledCentersAndIsEmpty) {
   for (const auto& set : standard_point_sets_2d(150, 51)) {
     if (set.collinear) continue;
     const Delaunay2 dt(set.xy);
@@ -56,20 +56,20 @@ TEST(LargestEmptyCircle, BeatsSampledCentresAndIsEmpty) {
       for (std::size_t i = 0; i < xy.size(); i += 2) best = std::min(best, std::hypot(xy[i] - x, xy[i + 1] - y));
       return best;
     };
-    // Empty, and centred in the hull, to the rounding of the centre's coordinates (an ulp of
+    // Empty, and centerd in the hull, to the rounding of the center's coordinates (an ulp of
     // the data's magnitude: at 1e6 that is 1e-10, as large as the circle of points within
     // 1e-9 of (1e6, 1e6)).
     const double slack = 8 * (std::nextafter(scale, INFINITY) - scale);
-    EXPECT_GE(nearest(c.centre[0], c.centre[1]), c.radius * (1 - 1e-9) - slack) << set.name;
+    EXPECT_GE(nearest(c.center[0], c.center[1]), c.radius * (1 - 1e-9) - slack) << set.name;
     for (std::size_t k = 0; k < hull.size(); ++k) {
       const double* a = &xy[2 * std::size_t{hull[k]}];
       const double* b = &xy[2 * std::size_t{hull[(k + 1) % hull.size()]}];
-      // The distance of the centre beyond the hull edge (negative inside), scaled to the data.
+      // The distance of the center beyond the hull edge (negative inside), scaled to the data.
       const double ex = (b[0] - a[0]) / scale, ey = (b[1] - a[1]) / scale;
-      const double cross = (ex * (c.centre[1] - a[1]) / scale - ey * (c.centre[0] - a[0]) / scale) / std::hypot(ex, ey);
+      const double cross = (ex * (c.center[1] - a[1]) / scale - ey * (c.center[0] - a[0]) / scale) / std::hypot(ex, ey);
       EXPECT_GE(cross * scale, -1e-9 * c.radius - slack) << set.name;
     }
-    // No sampled centre inside the hull does better: barycentric samples of the triangles.
+    // No sampled center inside the hull does better: barycentric samples of the triangles.
     Random rng(7);
     const auto tri = dt.triangles();
     double sampled = 0;

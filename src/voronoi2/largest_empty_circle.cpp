@@ -1,7 +1,7 @@
-// The largest empty circle centred in the convex hull (seed 000): the best of the Voronoi
+// The largest empty circle centerd in the convex hull (seed 000): the best of the Voronoi
 // vertices inside the hull and of the points where Voronoi edges cross the hull.
 //
-// A Voronoi vertex (the circumcentre of a triangle) is located by a visibility walk from its
+// A Voronoi vertex (the circumcenter of a triangle) is located by a visibility walk from its
 // own triangle that compares it with each edge exactly: the walk ends in a triangle that
 // contains it, or leaves the hull. Along a hull edge p -> q the nearest point changes where a
 // bisector crosses the edge: from p, the next site is the neighbour of the current one whose
@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "circumcentre.hpp"
+#include "circumcenter.hpp"
 #include "delaunay2/builder.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/voronoi2.hpp"
@@ -52,17 +52,17 @@ EmptyCircle largest_empty_circle(const Delaunay2& dt) {
       moved = false;
       for (std::uint32_t i = 0; i < 3; ++i) {
         const std::uint32_t* d = tds.vertices(s);
-        if (orient2d_circumcentre(point(d[next3(i)]), point(d[prev3(i)]), a, b, c) >= 0) continue;
-        s = tds.neighbor(s, i);  // the circumcentre is strictly beyond this edge
+        if (orient2d_circumcenter(point(d[next3(i)]), point(d[prev3(i)]), a, b, c) >= 0) continue;
+        s = tds.neighbor(s, i);  // the circumcenter is strictly beyond this edge
         inside = !tds.is_infinite(s);
         moved = true;
         break;
       }
     }
     if (!inside) continue;
-    double centre[2];
-    detail::circumcentre(a, b, c, centre);
-    offer(centre[0], centre[1], std::hypot(centre[0] - a[0], centre[1] - a[1]), tri[3 * std::size_t{t}], tri[3 * std::size_t{t} + 1], tri[3 * std::size_t{t} + 2]);
+    double center[2];
+    detail::circumcenter(a, b, c, center);
+    offer(center[0], center[1], std::hypot(center[0] - a[0], center[1] - a[1]), tri[3 * std::size_t{t}], tri[3 * std::size_t{t} + 1], tri[3 * std::size_t{t} + 2]);
   }
 
   auto for_each_neighbour = [&](std::uint32_t v, auto&& f) {

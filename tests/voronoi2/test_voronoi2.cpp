@@ -39,7 +39,7 @@ std::vector<double> box_polygon(const Box& b) {
   return {b.xmin, b.ymin, b.xmax, b.ymin, b.xmax, b.ymax, b.xmin, b.ymax};
 }
 
-// A regular 12-gon around the box's centre, through the box's corners' circle: the points
+// A regular 12-gon around the box's center, through the box's corners' circle: the points
 // near the corners of the box lie outside it.
 std::vector<double> dodecagon(const Box& b) {
   const double cx = 0.5 * b.xmin + 0.5 * b.xmax, cy = 0.5 * b.ymin + 0.5 * b.ymax;
@@ -100,7 +100,7 @@ bool in_convex(std::span<const double> xy, const double* p, const Frame& f, long
 }
 
 // Whether p is in the polygon (winding number), or within `tolerance` of its boundary. A
-// cell need not be exactly convex: the circumcentres of nearly cocircular points carry
+// cell need not be exactly convex: the circumcenters of nearly cocircular points carry
 // rounding errors that make tiny zigzags, whose edges' lines say nothing about far points.
 bool contains(std::span<const double> xy, const double* p, const Frame& f, long double tolerance) {
   const std::size_t m = xy.size() / 2;
@@ -236,7 +236,7 @@ TEST(Voronoi2, SquareGivesFourQuadrants) {
   const Delaunay2 dt(std::vector<double>{-1, -1, 1, -1, 1, 1, -1, 1});
   const Voronoi2 vd(dt);
   ASSERT_EQ(vd.vertices().size(), 4u);
-  // Both triangles have the circumcentre (0, 0), bit for bit.
+  // Both triangles have the circumcenter (0, 0), bit for bit.
   for (double c : vd.vertices()) EXPECT_EQ(c, 0.0);
   EXPECT_EQ(vd.edges().size(), 5u);
   const ClippedCells2 cells = clip_cells(dt, -2, -2, 2, 2);
@@ -246,7 +246,7 @@ TEST(Voronoi2, SquareGivesFourQuadrants) {
     EXPECT_DOUBLE_EQ(cells.centroid[2 * i], expected_centroid[i][0]);
     EXPECT_DOUBLE_EQ(cells.centroid[2 * i + 1], expected_centroid[i][1]);
     EXPECT_EQ(cells.cell_xy(i).size(), 8u);
-    // The diagonal neighbour shares only the centre: two Voronoi neighbours each.
+    // The diagonal neighbour shares only the center: two Voronoi neighbours each.
     std::set<std::uint32_t> nb(cells.cell_neighbors(i).begin(), cells.cell_neighbors(i).end());
     EXPECT_EQ(nb, (std::set<std::uint32_t>{static_cast<std::uint32_t>((i + 1) % 4),
                                             static_cast<std::uint32_t>((i + 3) % 4)}));
@@ -259,7 +259,7 @@ TEST(Voronoi2, SquareGivesFourQuadrants) {
   EXPECT_EQ(v, (std::vector<std::pair<double, double>>{{-2, -2}, {0, -2}, {0, 0}, {-2, 0}}));
 }
 
-TEST(Voronoi2, FlatTriangleGetsAnAccurateCircumcentre) {
+TEST(Voronoi2, FlatTriangleGetsAnAccurateCircumcenter) {
   // Too flat for plain doubles (the orientation determinant cancels up to 14 digits, of
   // rounded products): the exact path, checked against rational arithmetic.
   for (double d : {1e-6, 1e-9, 1e-12, 1e-14}) {

@@ -1,5 +1,5 @@
 // Voronoi cells clipped to a convex region: per distinct point, its cell as a polygon of
-// circumcentres (closed far away for hull points), cut by the region's sides; slabs in
+// circumcenters (closed far away for hull points), cut by the region's sides; slabs in
 // dimension 1, the whole region in dimension 0.
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "circumcentre.hpp"
+#include "circumcenter.hpp"
 #include "kernel/huge_pages.hpp"
 #include "polygon_clip.hpp"
 #include "tessera/tds2.hpp"
@@ -23,8 +23,8 @@ using detail::CellVertex;
 using detail::kBoundaryEdge;
 using detail::kFarEdge;
 
-// Far points of unbounded cells lie this many times (distance to the region's centre +
-// region size) out: the angle under which the region's centre sees any far point then
+// Far points of unbounded cells lie this many times (distance to the region's center +
+// region size) out: the angle under which the region's center sees any far point then
 // differs from its ray's direction by under a degree, which is what the closure relies on.
 constexpr double kFarFactor = 64.0;
 
@@ -53,8 +53,8 @@ public:
 
   std::size_t corner_count() const noexcept { return corners_.size() / 2; }
   const double* corner(std::size_t k) const noexcept { return &corners_[2 * k]; }
-  double centre_x() const noexcept { return centre_[0]; }
-  double centre_y() const noexcept { return centre_[1]; }
+  double center_x() const noexcept { return center_[0]; }
+  double center_y() const noexcept { return center_[1]; }
   double size() const noexcept { return size_; }
 
   bool contains(const double* p) const noexcept {
@@ -88,8 +88,8 @@ public:
 
 private:
   void finish() {
-    centre_[0] = 0.5 * xmin_ + 0.5 * xmax_;
-    centre_[1] = 0.5 * ymin_ + 0.5 * ymax_;
+    center_[0] = 0.5 * xmin_ + 0.5 * xmax_;
+    center_[1] = 0.5 * ymin_ + 0.5 * ymax_;
     size_ = std::max(xmax_ - xmin_, ymax_ - ymin_);
     unit_ = std::ldexp(1.0, -std::ilogb(size_));
   }
@@ -97,7 +97,7 @@ private:
   bool box_;
   double xmin_ = 0, ymin_ = 0, xmax_ = 0, ymax_ = 0;
   std::vector<double> corners_;
-  double centre_[2] = {0, 0};
+  double center_[2] = {0, 0};
   double size_ = 0;
   double unit_ = 1;  // 2^-e for the region's size near 2^e
 };
@@ -240,14 +240,14 @@ private:
   std::vector<std::uint32_t> written_at_;  // per vertex: the input point holding its cell
 };
 
-// Point where the Voronoi ray of the hull edge from -> to, leaving the circumcentre c, is
+// Point where the Voronoi ray of the hull edge from -> to, leaving the circumcenter c, is
 // taken to end. A function of (c, from, to) only, so both cells of the ray get the same one.
 void far_point(const double* c, const double* from, const double* to, const Region& region,
                double* out) {
   double d[2];
   detail::right_normal(from, to, d);
-  const double r = kFarFactor * (std::max(std::abs(c[0] - region.centre_x()),
-                                          std::abs(c[1] - region.centre_y())) + region.size());
+  const double r = kFarFactor * (std::max(std::abs(c[0] - region.center_x()),
+                                          std::abs(c[1] - region.center_y())) + region.size());
   out[0] = c[0] + r * d[0];
   out[1] = c[1] + r * d[1];
 }
@@ -265,34 +265,34 @@ void far_apex(const double* p, const double* v, const double* q, const Region& r
   // well-conditioned one (perpendicular to the bisector).
   if (d1[0] * d2[0] + d1[1] * d2[1] >= 0.0) detail::unit_vector(d1[0] + d2[0], d1[1] + d2[1], u);
   else detail::unit_vector(d2[1] - d1[1], d1[0] - d2[0], u);
-  const double r = kFarFactor * (std::max(std::abs(v[0] - region.centre_x()),
-                                          std::abs(v[1] - region.centre_y())) + region.size());
+  const double r = kFarFactor * (std::max(std::abs(v[0] - region.center_x()),
+                                          std::abs(v[1] - region.center_y())) + region.size());
   out[0] = v[0] + r * u[0];
   out[1] = v[1] + r * u[1];
 }
 
-// The polygon of a vertex's cell before clipping: the circumcentres of its triangles
-// counter-clockwise (seed 000: the Voronoi vertices of a cell are the circumcentres of the
+// The polygon of a vertex's cell before clipping: the circumcenters of its triangles
+// counter-clockwise (seed 000: the Voronoi vertices of a cell are the circumcenters of the
 // Delaunay triangles around its site, in angular order), closed far away beyond the hull.
 class CellBuilder {
 public:
-  CellBuilder(const Delaunay2& dt, const double* centres, const Region& region)
-      : points_(dt.points()), tri_(dt.tds().raw_triangles()), centres_(centres), region_(region),
+  CellBuilder(const Delaunay2& dt, const double* centers, const Region& region)
+      : points_(dt.points()), tri_(dt.tds().raw_triangles()), centers_(centers), region_(region),
         stars_(dt.tds(), dt.input_size()) {}
 
   // Called a few vertices ahead of build(v): their loads go to random places.
-  void prefetch(std::uint32_t v) const noexcept { stars_.prefetch(v, centres_); }
+  void prefetch(std::uint32_t v) const noexcept { stars_.prefetch(v, centers_); }
 
   // The cell of vertex v; returns whether every vertex of the polygon is in the region
   // (then clipping would leave it unchanged).
   bool build(std::uint32_t v, CellPolygon& poly) {
     const bool on_hull = stars_.around(v, star_, scratch_);
-    // The edge between the circumcentres of consecutive triangles is dual to their common
+    // The edge between the circumcenters of consecutive triangles is dual to their common
     // edge (v, w), w = the corner after v's plus two: its label.
     poly.clear();
     bool inside = true;
     for (const auto& x : star_) {
-      const double* p = centre(x.slot);
+      const double* p = center(x.slot);
       inside = inside && region_.contains(p);
       poly.push(p, tri_[3 * std::size_t{x.slot} + (x.corner + 2) % 3]);
     }
@@ -305,9 +305,9 @@ public:
       const std::uint32_t p = tri_[3 * std::size_t{last.slot} + (last.corner + 2) % 3];
       const std::uint32_t q = tri_[3 * std::size_t{head.slot} + (head.corner + 1) % 3];
       double far_out[2], apex[2], far_in[2];
-      far_point(centre(last.slot), point(p), point(v), region_, far_out);
+      far_point(center(last.slot), point(p), point(v), region_, far_out);
       far_apex(point(p), point(v), point(q), region_, apex);
-      far_point(centre(head.slot), point(v), point(q), region_, far_in);
+      far_point(center(head.slot), point(v), point(q), region_, far_in);
       poly.push(far_out, kFarEdge);
       poly.push(apex, kFarEdge);
       poly.push(far_in, q);
@@ -319,19 +319,19 @@ public:
 
 private:
   const double* point(std::uint32_t v) const noexcept { return points_.data() + 2 * std::size_t{v}; }
-  const double* centre(std::uint32_t t) const noexcept { return centres_ + 2 * std::size_t{t}; }
+  const double* center(std::uint32_t t) const noexcept { return centers_ + 2 * std::size_t{t}; }
 
   std::span<const double> points_;
   std::span<const std::uint32_t> tri_;
-  const double* centres_;
+  const double* centers_;
   const Region& region_;
   VertexStars stars_;
   std::vector<VertexStars::Corner> star_, scratch_;
 };
 
 void clip_dimension2(const Delaunay2& dt, const Region& region, CellWriter& writer) {
-  const std::unique_ptr<double[]> centres = detail::slot_circumcentres(dt);
-  CellBuilder builder(dt, centres.get(), region);
+  const std::unique_ptr<double[]> centers = detail::slot_circumcenters(dt);
+  CellBuilder builder(dt, centers.get(), region);
   CellPolygon poly, scratch;
   std::vector<signed char> sides;
   const auto representative = dt.vertex_of_input();

@@ -1,4 +1,4 @@
-// Voronoi vertices of a Delaunay2: the circumcentres of its finite triangles, shared by the
+// Voronoi vertices of a Delaunay2: the circumcenters of its finite triangles, shared by the
 // Voronoi2 class and the cell clipping.
 #pragma once
 
@@ -13,13 +13,13 @@
 
 namespace tessera::detail {
 
-// Circumcentre of the counter-clockwise, non-collinear triangle a, b, c.
-void circumcentre(const double* a, const double* b, const double* c, double* centre) noexcept;
+// Circumcenter of the counter-clockwise, non-collinear triangle a, b, c.
+void circumcenter(const double* a, const double* b, const double* c, double* center) noexcept;
 
-// Two coordinates per raw triangle slot of dt (dimension 2): the circumcentres of the finite
+// Two coordinates per raw triangle slot of dt (dimension 2): the circumcenters of the finite
 // triangles (other slots are left uninitialised). Triangles with one circumcircle (joined
 // across edges whose four points are exactly cocircular) all take the value of the first.
-std::unique_ptr<double[]> slot_circumcentres(const Delaunay2& dt);
+std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt);
 
 }  // namespace tessera::detail
 

@@ -1,7 +1,7 @@
 // Voronoi2: the Voronoi vertices and edges of a Delaunay2, read off its triangles.
 #include "tessera/voronoi2.hpp"
 
-#include "circumcentre.hpp"
+#include "circumcenter.hpp"
 #include "kernel/huge_pages.hpp"
 
 namespace tessera {
@@ -23,7 +23,7 @@ Voronoi2::Voronoi2(const Delaunay2& dt) {
 
   const Tds2& tds = dt.tds();
   const std::size_t slots = tds.slot_count();
-  const std::unique_ptr<double[]> centres = detail::slot_circumcentres(dt);
+  const std::unique_ptr<double[]> centers = detail::slot_circumcenters(dt);
   // Raw slots -> indices of dt.triangles(), which lists the finite slots in order.
   std::vector<std::uint32_t> finite_index;
   finite_index.reserve(slots);
@@ -39,15 +39,15 @@ Voronoi2::Voronoi2(const Delaunay2& dt) {
   for (std::uint32_t t = 0; t < slots; ++t) {
     const std::uint32_t ft = finite_index[t];
     if (ft == kNone) continue;
-    vertices_[2 * std::size_t{ft}] = centres[2 * std::size_t{t}];
-    vertices_[2 * std::size_t{ft} + 1] = centres[2 * std::size_t{t} + 1];
+    vertices_[2 * std::size_t{ft}] = centers[2 * std::size_t{t}];
+    vertices_[2 * std::size_t{ft} + 1] = centers[2 * std::size_t{t} + 1];
     for (std::uint32_t i = 0; i < 3; ++i) {
       const std::uint32_t u = finite_index[tds.neighbor(t, i)];
       if (u != kNone && u < ft) continue;
       // Half-edge (t, i) runs from its origin to its destination with t on its left.
       const HalfEdge h(t, i);
       VoronoiEdge2 e{{tds.origin(h), tds.destination(h)}, {ft, u}, {0.0, 0.0}};
-      // A hull edge: the bisector leaves the circumcentre of t away from t's third vertex.
+      // A hull edge: the bisector leaves the circumcenter of t away from t's third vertex.
       if (u == kNone) detail::right_normal(point(e.site[0]), point(e.site[1]), e.direction);
       edges_.push_back(e);
     }
