@@ -87,9 +87,6 @@ public:
   // The convex hull as a counter-clockwise cycle of vertex ids, collinear hull points
   // included. In dimension 1: the vertices in order along their line; in dimension 0: the one vertex.
   std::vector<std::uint32_t> hull() const;
-  // Per input point, one finite triangle (index into triangles()/3) having it as a vertex;
-  // kNone for merged duplicates and in dimension < 2.
-  std::vector<std::uint32_t> vertex_triangle() const;
   std::size_t triangle_count() const noexcept { return finite_triangles_; }
   // Of the construction's insertions, how many several threads did at once (the others
   // went one by one: small rounds, and points whose change reached beyond a thread's part

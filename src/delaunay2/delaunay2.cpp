@@ -169,19 +169,6 @@ std::vector<std::uint32_t> Delaunay2::hull() const {
   return out;
 }
 
-std::vector<std::uint32_t> Delaunay2::vertex_triangle() const {
-  std::vector<std::uint32_t> out(input_size(), kNone);
-  std::uint32_t count = 0;
-  for (std::size_t t = 0; t < tds_.tri.size() / 3; ++t) {
-    if (!tds_.is_finite(static_cast<std::uint32_t>(t))) continue;
-    const std::uint32_t* c = tds_.vertices(static_cast<std::uint32_t>(t));
-    for (int i = 0; i < 3; ++i)
-      if (out[c[i]] == kNone) out[c[i]] = count;
-    ++count;
-  }
-  return out;
-}
-
 Delaunay2::Storage Delaunay2::release() && {
   Storage storage{std::move(points_), std::move(vertex_of_input_), std::move(tds_)};
   *this = Delaunay2();

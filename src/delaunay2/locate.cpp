@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "builder.hpp"
+#include "kernel/dynamic_inputs.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/error.hpp"
 #include "tessera/range.hpp"
@@ -65,7 +66,7 @@ void Delaunay2::check_query(double x, double y) const {
   if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
   if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
   if (auto issue = find_range_issue(std::span<const double>(probe, count), 2)) {
-    if (issue->index >= 2) issue->index = std::abs(y) > std::abs(x) ? 1 : 0;  // the query is the one too far
+    detail::blame_new_values(*issue, std::span<const double>(probe, 2));
     throw RangeError(*issue, 2, "query point: " + issue->message);
   }
 }

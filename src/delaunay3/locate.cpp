@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "builder.hpp"
+#include "kernel/dynamic_inputs.hpp"
 #include "tessera/delaunay3.hpp"
 #include "points3.hpp"
 #include "tessera/error.hpp"
@@ -60,11 +61,7 @@ void Delaunay3::check_query(const double* p) const {
   if (smallest_magnitude_ != 0.0) probe[count++] = smallest_magnitude_;
   if (largest_magnitude_ != 0.0) probe[count++] = largest_magnitude_;
   if (auto issue = find_range_issue(std::span<const double>(probe, count), 3)) {
-    if (issue->index >= 3) {  // the query is the one too far from the points
-      issue->index = 0;
-      for (std::size_t k = 1; k < 3; ++k)
-        if (std::abs(p[k]) > std::abs(p[issue->index])) issue->index = k;
-    }
+    detail::blame_new_values(*issue, std::span<const double>(probe, 3));
     throw RangeError(*issue, 3, "query point: " + issue->message);
   }
 }

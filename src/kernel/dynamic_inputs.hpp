@@ -17,21 +17,26 @@
 
 namespace tessera::detail {
 
+// An issue found among new values followed by old magnitudes (the probes below) names a new
+// value: where the lowest magnitude is an old one, the value too far from it is the new
+// largest.
+inline void blame_new_values(RangeIssue& issue, std::span<const double> coords) {
+  if (issue.index < coords.size()) return;
+  std::size_t at = 0;
+  for (std::size_t k = 1; k < coords.size(); ++k)
+    if (std::abs(coords[k]) > std::abs(coords[at])) at = k;
+  issue.index = at;
+}
+
 // The range issue of new coordinates (dim per point) next to the smallest and largest
-// nonzero magnitudes so far, with its index among the new values: where the lowest
-// magnitude is an old one, the value too far from it is the new largest.
+// nonzero magnitudes so far, with its index among the new values.
 inline std::optional<RangeIssue> new_points_issue(std::span<const double> coords, int dim, double smallest,
                                                   double largest) {
   std::vector<double> probe(coords.begin(), coords.end());
   if (smallest != 0.0) probe.push_back(smallest);
   if (largest != 0.0) probe.push_back(largest);
   auto issue = find_range_issue(probe, dim);
-  if (issue && issue->index >= coords.size()) {
-    std::size_t at = 0;
-    for (std::size_t k = 1; k < coords.size(); ++k)
-      if (std::abs(coords[k]) > std::abs(coords[at])) at = k;
-    issue->index = at;
-  }
+  if (issue) blame_new_values(*issue, coords);
   return issue;
 }
 

@@ -54,8 +54,17 @@ TEST(Arrays2, SimplicesAreTheTriangulationsLists) {
     EXPECT_TRUE(std::equal(tri.begin(), tri.end(), s.vertices.begin()));
     EXPECT_TRUE(std::equal(nbr.begin(), nbr.end(), s.neighbors.begin()));
     EXPECT_EQ(s.size(), dt.triangle_count());
+    // A triangle per vertex, the first one having it; none for merged duplicates.
     const auto v2s = vertex_to_simplex(s, dt.input_size());
-    EXPECT_EQ(v2s, dt.vertex_triangle());
+    std::vector<std::uint32_t> first(dt.input_size(), kNone);
+    for (std::size_t k = 0; k < tri.size(); ++k)
+      if (first[tri[k]] == kNone) first[tri[k]] = static_cast<std::uint32_t>(k / 3);
+    EXPECT_EQ(v2s, first);
+    for (std::uint32_t i = 0; i < dt.input_size(); ++i) {
+      if (dt.vertex_of_input()[i] != i) {
+        EXPECT_EQ(v2s[i], kNone);
+      }
+    }
   }
 }
 

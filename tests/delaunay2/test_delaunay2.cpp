@@ -7,6 +7,7 @@
 #include <set>
 
 #include "point_sets.hpp"
+#include "tessera/arrays.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/error.hpp"
 #include "triangle_sets.hpp"
@@ -156,7 +157,7 @@ TEST(Delaunay2, HullAndNeighbours) {
   EXPECT_EQ(hull, (std::vector<std::uint32_t>{0, 1, 2, 3}));
   const auto nb = dt.neighbors();
   EXPECT_EQ(std::count(nb.begin(), nb.end(), kNone), 4);
-  const auto vt = dt.vertex_triangle();
+  const auto vt = vertex_to_simplex(finite_simplices(dt), dt.input_size());
   const auto tri = dt.triangles();
   for (std::uint32_t v = 0; v < 5; ++v) {
     ASSERT_NE(vt[v], kNone);
