@@ -17,8 +17,7 @@ struct CdtOptions {
 };
 
 int run_cdt(const CdtOptions& o) {
-  const std::vector<OutputFormat> formats = output_formats(o.output);
-  check_cdt_formats(o.output, formats);
+  const std::vector<OutputFormat> formats = output_formats(o.output, {Content::constrained_triangulation});
   if (o.hull && !o.domain.empty() && o.domain != "hull") throw UsageError("--hull and --domain " + o.domain + " contradict");
   Progress progress("tessera cdt");
   progress.stage("reading " + o.input);

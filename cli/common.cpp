@@ -1,6 +1,7 @@
 #include "common.hpp"
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -51,26 +52,25 @@ void add_output_options(CLI::App& app, OutputOptions& output, const std::string&
                  "Write every output in this format instead of by its extension")
       ->check(CLI::IsMember([] {
         std::vector<std::string> names = {"auto"};
-        for (OutputFormat f : {OutputFormat::node, OutputFormat::ele, OutputFormat::neigh, OutputFormat::edge,
-                               OutputFormat::off, OutputFormat::ply, OutputFormat::ply_binary, OutputFormat::obj,
-                               OutputFormat::vtu, OutputFormat::svg, OutputFormat::geojson, OutputFormat::txt, OutputFormat::asc,
-                               OutputFormat::png})
-          names.emplace_back(output_format_name(f));
+        for (const OutputFormat f : tessera::output_formats()) names.emplace_back(output_format_name(f));
         return names;
       }()));
 }
 
-std::vector<OutputFormat> output_formats(const OutputOptions& output) {
+std::vector<OutputFormat> output_formats(const OutputOptions& output, std::initializer_list<Content> any_of,
+                                         const std::string& hint) {
+  const auto chosen = parse_output_format(output.format).value_or(OutputFormat::automatic);
   std::vector<OutputFormat> formats;
-  const auto forced = parse_output_format(output.format).value_or(OutputFormat::automatic);
   for (const std::string& path : output.paths) {
-    if (forced != OutputFormat::automatic) {
-      formats.push_back(forced);
-    } else if (const auto format = output_format_for(path)) {
+    const auto format = chosen != OutputFormat::automatic ? std::optional(chosen) : output_format_for(path);
+    if (format && std::any_of(any_of.begin(), any_of.end(), [&](Content c) { return holds(*format, c); })) {
       formats.push_back(*format);
-    } else {
-      throw UsageError(path + ": no output format for this extension (use one of .node .ele .neigh .edge .off "
-                              ".ply .obj .vtu .svg .geojson .txt .asc .png, or --format)");
+      continue;
+    }
+    try {
+      output_format(path, chosen, *any_of.begin());
+    } catch (const tessera::OutputError& e) {
+      throw UsageError(e.what() + hint);
     }
   }
   return formats;

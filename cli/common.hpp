@@ -73,8 +73,10 @@ struct OutputOptions {
   std::string format = "auto";
 };
 void add_output_options(CLI::App& app, OutputOptions& output, const std::string& what);
-// The format of each output path, checked before any work is done (UsageError).
-std::vector<OutputFormat> output_formats(const OutputOptions& output);
+// The format of each output path (--format, else its extension), each one holding one of
+// `any_of`: checked before any work is done (UsageError, with `hint` appended).
+std::vector<OutputFormat> output_formats(const OutputOptions& output, std::initializer_list<Content> any_of,
+                                         const std::string& hint = "");
 
 // Statistics printed by --stats: keys in insertion order, values already JSON-encoded.
 class Stats {

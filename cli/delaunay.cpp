@@ -24,11 +24,7 @@ struct DelaunayOptions {
 // x y z points, unless --tin: the Delaunay tetrahedralization.
 int run_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& formats, const PointSet& points,
                   double read_ms, Progress& progress) {
-  for (std::size_t k = 0; k < formats.size(); ++k)
-    if (formats[k] == OutputFormat::edge || formats[k] == OutputFormat::svg || formats[k] == OutputFormat::geojson)
-      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
-                       " does not hold tetrahedra; write .node .ele .neigh .face .vtu .mesh, or .off .ply .obj "
-                       "for the hull (or --tin for a triangulation by x and y)");
+  output_formats(o.output, {Content::tetrahedralization}, "; or --tin for a triangulation by x and y");
   if (o.algorithm != "incremental") throw UsageError("--algorithm applies to 2D points (3D: incremental only)");
   progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
   const Stopwatch build_clock;
@@ -56,22 +52,14 @@ int run_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& for
 }
 
 int run_delaunay(const DelaunayOptions& o) {
-  const std::vector<OutputFormat> formats = output_formats(o.output);
-  for (std::size_t k = 0; k < formats.size(); ++k)
-    if (formats[k] == OutputFormat::txt)
-      throw UsageError(o.output.paths[k] + ": .txt holds graphs (tessera graph), not triangulations");
-    else if (formats[k] == OutputFormat::poly)
-      throw UsageError(o.output.paths[k] + ": .poly holds constrained triangulations (tessera cdt, tessera mesh)");
+  const std::vector<OutputFormat> formats = output_formats(o.output, {Content::triangulation, Content::tetrahedralization});
   Progress progress("tessera delaunay");
   progress.stage("reading " + o.input.path);
   const Stopwatch read_clock;
   const PointSet points = read_input(o.input);
   const double read_ms = read_clock.ms();
   if (points.dimension == 3 && !o.tin) return run_delaunay3(o, formats, points, read_ms, progress);
-  for (std::size_t k = 0; k < formats.size(); ++k)
-    if (formats[k] == OutputFormat::face || formats[k] == OutputFormat::mesh)
-      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
-                       " holds tetrahedralizations (x y z input without --tin)");
+  output_formats(o.output, {Content::triangulation}, "; .face and .mesh need x y z input without --tin");
 
   progress.stage("triangulating " + std::to_string(points.size()) + " points");
   const std::vector<double> xy = points.xy();

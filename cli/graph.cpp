@@ -22,12 +22,7 @@ struct GraphOptions {
 };
 
 int run_graph(const GraphOptions& o) {
-  const std::vector<OutputFormat> formats = output_formats(o.output);
-  for (std::size_t k = 0; k < formats.size(); ++k)
-    if (formats[k] != OutputFormat::txt && formats[k] != OutputFormat::edge && formats[k] != OutputFormat::obj &&
-        formats[k] != OutputFormat::vtu && formats[k] != OutputFormat::geojson && formats[k] != OutputFormat::svg)
-      throw UsageError(o.output.paths[k] + ": " + std::string(output_format_name(formats[k])) +
-                       " does not hold graphs (use .txt .edge .obj .vtu .geojson .svg)");
+  const std::vector<OutputFormat> formats = output_formats(o.output, {Content::graph});
   Progress progress("tessera graph");
   progress.stage("reading " + o.input.path);
   const Stopwatch read_clock;

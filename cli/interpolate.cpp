@@ -23,13 +23,9 @@ struct InterpolateOptions {
 };
 
 int run_interpolate(const InterpolateOptions& o) {
-  const std::vector<OutputFormat> formats = output_formats(o.output);
-  for (std::size_t k = 0; k < formats.size(); ++k) {
-    const bool raster = formats[k] == OutputFormat::asc || formats[k] == OutputFormat::png;
-    if (!o.at.empty() ? formats[k] != OutputFormat::txt : !raster)
-      throw UsageError(o.output.paths[k] + ": " + (o.at.empty() ? "a raster is written as .asc or .png"
-                                                                  : "values at --at points are written as .txt"));
-  }
+  const std::vector<OutputFormat> formats =
+      o.at.empty() ? output_formats(o.output, {Content::raster}, "; --at writes values at points as .txt")
+                   : output_formats(o.output, {Content::values});
   if (!o.box.empty() && (o.box.size() != 4 || !(o.box[0] < o.box[2]) || !(o.box[1] < o.box[3])))
     throw UsageError("--box needs XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX");
   if (o.cell < 0 || !std::isfinite(o.cell)) throw UsageError("--cell must be a positive size");

@@ -23,8 +23,7 @@ struct MeshCliOptions {
 };
 
 int run_mesh(const MeshCliOptions& o) {
-  const std::vector<OutputFormat> formats = output_formats(o.output);
-  check_cdt_formats(o.output, formats);
+  const std::vector<OutputFormat> formats = output_formats(o.output, {Content::constrained_triangulation});
   if (o.hull && !o.domain.empty() && o.domain != "hull") throw UsageError("--hull and --domain " + o.domain + " contradict");
   if (!(o.min_angle >= 0 && o.min_angle <= 60)) throw UsageError("--min-angle must be in [0, 60] degrees");
   if (std::isnan(o.max_area)) throw UsageError("--max-area must be a number");

@@ -30,20 +30,6 @@ Cdt2 build_cdt(const Pslg& pslg, DomainRule rule, bool split_crossings, bool use
   return cdt;
 }
 
-void check_cdt_formats(const OutputOptions& output, const std::vector<OutputFormat>& formats) {
-  for (std::size_t k = 0; k < formats.size(); ++k)
-    switch (formats[k]) {
-      case OutputFormat::txt:
-      case OutputFormat::asc:
-      case OutputFormat::png:
-      case OutputFormat::face:
-        throw UsageError(output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
-                         " does not hold a constrained triangulation (write .node .ele .poly .neigh .edge .vtu .mesh .svg "
-                         ".off .ply .obj .geojson)");
-      default: break;
-    }
-}
-
 void write_cdt_outputs(const std::vector<std::string>& paths, const std::vector<OutputFormat>& formats,
                        const Cdt2& cdt, const Pslg& pslg, const CdtWriteOptions& base) {
   for (std::size_t k = 0; k < paths.size(); ++k) {

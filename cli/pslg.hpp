@@ -26,8 +26,6 @@ DomainRule default_domain_rule(const Pslg& pslg);
 Cdt2 build_cdt(const Pslg& pslg, DomainRule rule, bool split_crossings, bool use_holes = true,
                bool use_regions = true, bool region_areas = true);
 
-// Rejects formats that hold no constrained triangulation (UsageError).
-void check_cdt_formats(const OutputOptions& output, const std::vector<OutputFormat>& formats);
 void write_cdt_outputs(const std::vector<std::string>& paths, const std::vector<OutputFormat>& formats,
                        const Cdt2& cdt, const Pslg& pslg, const CdtWriteOptions& base);
 

@@ -26,11 +26,7 @@ struct VoronoiOptions {
 // x y z points: the 3D cells (Voronoi3) clipped to a box.
 int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& formats, const PointSet& points,
                  double read_ms, Progress& progress) {
-  for (std::size_t k = 0; k < formats.size(); ++k)
-    if (formats[k] != OutputFormat::txt && formats[k] != OutputFormat::off && formats[k] != OutputFormat::ply &&
-        formats[k] != OutputFormat::ply_binary && formats[k] != OutputFormat::obj && formats[k] != OutputFormat::vtu)
-      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
-                       " does not hold 3D cells; write .txt (one --cell-format line per point), .vtu, .off .ply or .obj");
+  output_formats(o.output, {Content::cells3}, "; .txt writes one --cell-format line per point");
   if (!o.clip.empty()) throw UsageError("--clip takes a polygon: 2D points only (3D: --box)");
   if (!o.box.empty() && o.box.size() != 6) throw UsageError("--box needs XMIN YMIN ZMIN XMAX YMAX ZMAX for x y z points");
   bool geometry = false;
@@ -83,7 +79,7 @@ int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& forma
 }
 
 int run_voronoi(const VoronoiOptions& o) {
-  const std::vector<OutputFormat> formats = output_formats(o.output);
+  const std::vector<OutputFormat> formats = output_formats(o.output, {Content::cells, Content::cells3});
   if (!o.box.empty() && !std::all_of(o.box.begin(), o.box.end(), [](double v) { return std::isfinite(v); }))
     throw UsageError("--box needs finite bounds");
   if (o.box.size() == 6 && !(o.box[0] < o.box[3] && o.box[1] < o.box[4] && o.box[2] < o.box[5]))
@@ -95,12 +91,7 @@ int run_voronoi(const VoronoiOptions& o) {
   const Stopwatch read_clock;
   const PointSet points = read_input(o.input);
   if (points.dimension == 3) return run_voronoi3(o, formats, points, read_clock.ms(), progress);
-  for (std::size_t k = 0; k < formats.size(); ++k)
-    if (formats[k] != OutputFormat::svg && formats[k] != OutputFormat::geojson && formats[k] != OutputFormat::off &&
-        formats[k] != OutputFormat::ply && formats[k] != OutputFormat::ply_binary && formats[k] != OutputFormat::obj &&
-        formats[k] != OutputFormat::vtu)
-      throw UsageError(o.output.paths[k] + ": ." + std::string(output_format_name(formats[k])) +
-                       " files do not hold Voronoi cells; write them as .svg .geojson .off .ply .obj or .vtu");
+  output_formats(o.output, {Content::cells});
   if (!o.box.empty() && (o.box.size() != 4 || !(o.box[0] < o.box[2]) || !(o.box[1] < o.box[3])))
     throw UsageError("--box needs finite XMIN YMIN XMAX YMAX with XMIN < XMAX and YMIN < YMAX");
   std::vector<double> polygon;

@@ -110,6 +110,7 @@ tessera_library(tessera_io io
   io/write_tetmesh.cpp
   io/write_cells3.cpp
   io/write_cdt.cpp
+  io/formats.cpp
 )
 target_link_libraries(tessera_io PUBLIC tessera)
 # libpng (Debian libpng-dev) writes the raster pictures (io/write_raster.cpp).

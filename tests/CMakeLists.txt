@@ -60,6 +60,7 @@ tessera_test(test_interpolate interp/test_interpolate.cpp)
 tessera_test(test_quality quality/test_quality.cpp)
 
 tessera_test(test_io io/test_io.cpp)
+target_compile_definitions(test_io PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tessera_test(test_pslg io/test_pslg.cpp)
 
 # Full-size adversarial inputs (Release only in scripts/test): `ctest -L adversarial`.

@@ -177,11 +177,34 @@ enum class OutputFormat {
 // The format a file name's extension implies; nullopt for an extension with no format.
 std::optional<OutputFormat> output_format_for(std::string_view path);
 // A format by name: node ele neigh edge off ply ply-binary obj vtu svg geojson txt asc png
-// face mesh poly.
+// face mesh poly ("auto" is OutputFormat::automatic).
 std::optional<OutputFormat> parse_output_format(std::string_view name);
 std::string_view output_format_name(OutputFormat format);
-// Every format name, comma separated (for help texts).
-std::string output_format_names();
+// Every format, in the order the help texts list them.
+std::span<const OutputFormat> output_formats();
+
+// The format registry: what each writer writes, and which formats hold it. The writers, the
+// command line and the bindings all ask it, so a format is accepted or refused in one place.
+enum class Content {
+  triangulation,              // write_triangulation (Delaunay2)
+  tetrahedralization,         // write_tetrahedralization (off, ply, obj: the hull surface)
+  cells,                      // write_cells (2D Voronoi cells)
+  cells3,                     // write_cells3
+  graph,                      // write_graph
+  raster,                     // write_raster
+  values,                     // write_interpolated
+  constrained_triangulation,  // write_cdt
+};
+// "triangulations", "tetrahedralizations", "Voronoi cells", ... (for messages).
+std::string_view content_name(Content content);
+// Whether files of `format` hold `content`.
+bool holds(OutputFormat format, Content content);
+// The formats that hold `content`, in output_formats() order.
+std::vector<OutputFormat> formats_holding(Content content);
+// The format to write `content` to `path` in: `chosen`, or for OutputFormat::automatic the
+// path's extension. Throws OutputError "PATH: no output format for this extension (write one
+// of .node .ele ...)" or "PATH: .svg does not hold tetrahedralizations (write one of ...)".
+OutputFormat output_format(const std::string& path, OutputFormat chosen, Content content);
 
 struct WriteOptions {
   OutputFormat format = OutputFormat::automatic;

@@ -169,12 +169,7 @@ void write_medit(const std::string& path, const Cdt2& cdt, const CdtWriteOptions
 }  // namespace
 
 void write_cdt(const std::string& path, const Cdt2& cdt, const CdtWriteOptions& options) {
-  OutputFormat format = options.format;
-  if (format == OutputFormat::automatic) {
-    const auto by_name = output_format_for(path);
-    if (!by_name) throw OutputError(path + ": no output format for this extension (choose one of " + output_format_names() + ")");
-    format = *by_name;
-  }
+  const OutputFormat format = output_format(path, options.format, Content::constrained_triangulation);
   const std::string title = options.title.empty() ? "constrained Delaunay triangulation" : options.title;
   switch (format) {
     case OutputFormat::node:
@@ -222,9 +217,7 @@ void write_cdt(const std::string& path, const Cdt2& cdt, const CdtWriteOptions& 
                          std::to_string(mesh.labels.size()) + " triangles";
       return io_detail::write_polygon_mesh(path, format, mesh);
     }
-    default:
-      throw OutputError(path + ": ." + std::string(output_format_name(format)) +
-                        " does not hold a constrained triangulation (node ele neigh edge poly vtu mesh svg off ply obj geojson do)");
+    default: break;  // output_format refused the others
   }
 }
 

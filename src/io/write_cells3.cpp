@@ -13,12 +13,7 @@ namespace tessera {
 
 void write_cells3(const std::string& path, const Voronoi3& cells, std::span<const double> xyz,
                   std::string_view cell_format, const WriteOptions& options) {
-  OutputFormat format = options.format;
-  if (format == OutputFormat::automatic) {
-    const auto by_name = output_format_for(path);
-    if (!by_name) throw OutputError(path + ": no output format for this extension");
-    format = *by_name;
-  }
+  const OutputFormat format = output_format(path, options.format, Content::cells3);
   const std::size_t n = cells.size();
   auto distinct = [&](std::size_t i) { return cells.representative()[i] == i && !cells.neighbors(i).empty(); };
   if (format == OutputFormat::txt) {
@@ -56,9 +51,7 @@ void write_cells3(const std::string& path, const Voronoi3& cells, std::span<cons
     io_detail::write_polygon_mesh(path, format, mesh);
     return;
   }
-  if (format != OutputFormat::vtu)
-    throw OutputError(path + ": " + std::string(output_format_name(format)) +
-                      " does not hold 3D Voronoi cells (use .txt with a cell format, .vtu, or .off .ply .obj)");
+  // vtu: VTK polyhedra.
   std::size_t points = 0, polyhedra = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (distinct(i)) points += cells.cell(i).vertex_count(), ++polyhedra;

@@ -7,12 +7,7 @@ namespace tessera {
 
 void write_graph(const std::string& path, std::span<const double> xy, std::span<const std::uint32_t> edges,
                  const std::string& title, const WriteOptions& options) {
-  OutputFormat format = options.format;
-  if (format == OutputFormat::automatic) {
-    const auto by_name = output_format_for(path);
-    if (!by_name) throw OutputError(path + ": no output format for this extension (use .txt .edge .obj .vtu .geojson .svg)");
-    format = *by_name;
-  }
+  const OutputFormat format = output_format(path, options.format, Content::graph);
   for (const std::uint32_t v : edges)
     if (v >= xy.size() / 2)
       throw OutputError(path + ": edge endpoint " + std::to_string(v) + " is not one of the " +
@@ -29,16 +24,6 @@ void write_graph(const std::string& path, std::span<const double> xy, std::span<
   auto z = [&](std::size_t v) { return options.z.empty() ? 0.0 : options.z[v]; };
   auto a = [&](std::size_t k) { return std::int64_t{edges[2 * k]}; };
   auto b = [&](std::size_t k) { return std::int64_t{edges[2 * k + 1]}; };
-  switch (format) {
-    case OutputFormat::txt:
-    case OutputFormat::edge:
-    case OutputFormat::obj:
-    case OutputFormat::vtu:
-    case OutputFormat::geojson: break;
-    default:
-      throw OutputError(path + ": " + std::string(output_format_name(format)) +
-                        " does not hold graphs (use .txt .edge .obj .vtu .geojson .svg)");
-  }
   io_detail::AtomicFile out(path);
   switch (format) {
     case OutputFormat::txt:

@@ -1,6 +1,6 @@
 // Triangulations and cells as meshes: Triangle's .node/.ele/.neigh/.edge (as Triangle's
 // documentation describes them), OFF, PLY (ascii and binary little-endian), OBJ and VTK's
-// XML UnstructuredGrid. Also the choice of an output format.
+// XML UnstructuredGrid.
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -15,25 +15,6 @@ namespace {
 
 using io_detail::AtomicFile;
 using io_detail::PolygonMesh;
-
-struct FormatName {
-  OutputFormat format;
-  std::string_view name;
-};
-constexpr FormatName kFormats[] = {
-    {OutputFormat::node, "node"}, {OutputFormat::ele, "ele"},   {OutputFormat::neigh, "neigh"},
-    {OutputFormat::edge, "edge"}, {OutputFormat::off, "off"},   {OutputFormat::ply, "ply"},
-    {OutputFormat::ply_binary, "ply-binary"}, {OutputFormat::obj, "obj"}, {OutputFormat::vtu, "vtu"},
-    {OutputFormat::svg, "svg"},   {OutputFormat::geojson, "geojson"}, {OutputFormat::txt, "txt"},
-    {OutputFormat::asc, "asc"},   {OutputFormat::png, "png"},     {OutputFormat::face, "face"},
-    {OutputFormat::mesh, "mesh"}, {OutputFormat::poly, "poly"},
-};
-
-OutputFormat resolve(const std::string& path, OutputFormat format) {
-  if (format != OutputFormat::automatic) return format;
-  if (const auto by_name = output_format_for(path)) return *by_name;
-  throw OutputError(path + ": no output format for this extension (choose one of " + output_format_names() + ")");
-}
 
 // Endpoints of every edge once, with whether it is on the hull: across a hull edge there is
 // no finite neighbour, and an interior edge is listed by the lower-numbered of its triangles.
@@ -105,36 +86,6 @@ void put_little_endian(AtomicFile& out, T value) {
 }
 
 }  // namespace
-
-std::optional<OutputFormat> output_format_for(std::string_view path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return std::nullopt;
-  std::string ext(path.substr(dot + 1));
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == "json") return OutputFormat::geojson;
-  if (ext == "ply-binary") return std::nullopt;
-  return parse_output_format(ext);
-}
-
-std::optional<OutputFormat> parse_output_format(std::string_view name) {
-  for (const auto& f : kFormats)
-    if (f.name == name) return f.format;
-  if (name == "auto") return OutputFormat::automatic;
-  return std::nullopt;
-}
-
-std::string_view output_format_name(OutputFormat format) {
-  for (const auto& f : kFormats)
-    if (f.format == format) return f.name;
-  return "auto";
-}
-
-std::string output_format_names() {
-  std::string names;
-  for (const auto& f : kFormats) names += (names.empty() ? "" : ", ") + std::string(f.name);
-  return names;
-}
 
 namespace io_detail {
 
@@ -233,8 +184,7 @@ void write_polygon_mesh(const std::string& path, OutputFormat format, const Poly
       out.text("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
       break;
     }
-    default:
-      throw OutputError(path + ": " + std::string(output_format_name(format)) + " is not a polygon mesh format");
+    default: throw OutputError(path + ": ." + std::string(output_format_name(format)) + " is not a polygon mesh format");
   }
   out.commit();
 }
@@ -242,7 +192,7 @@ void write_polygon_mesh(const std::string& path, OutputFormat format, const Poly
 }  // namespace io_detail
 
 void write_triangulation(const std::string& path, const Delaunay2& dt, const WriteOptions& options) {
-  const OutputFormat format = resolve(path, options.format);
+  const OutputFormat format = output_format(path, options.format, Content::triangulation);
   if (!options.z.empty() && options.z.size() != dt.input_size())
     throw OutputError(path + ": WriteOptions::z needs one height per input point");
   switch (format) {
@@ -281,15 +231,9 @@ void write_triangulation(const std::string& path, const Delaunay2& dt, const Wri
 }
 
 void write_cells(const std::string& path, const CellsView& cells, const WriteOptions& options) {
-  const OutputFormat format = resolve(path, options.format);
+  const OutputFormat format = output_format(path, options.format, Content::cells);
   const std::size_t cell_count = cells.size();
   switch (format) {
-    case OutputFormat::node:
-    case OutputFormat::ele:
-    case OutputFormat::neigh:
-    case OutputFormat::edge:
-      throw OutputError(path + ": Triangle's ." + std::string(output_format_name(format)) +
-                        " files hold triangulations, not Voronoi cells");
     case OutputFormat::svg: {
       SvgPicture picture;
       picture.cells = &cells;

@@ -59,10 +59,7 @@ bool encode_png(io_detail::AtomicFile& out, std::size_t width, std::size_t heigh
 }  // namespace
 
 void write_raster(const std::string& path, const RasterView& raster, const WriteOptions& options) {
-  OutputFormat format = options.format;
-  if (format == OutputFormat::automatic) format = output_format_for(path).value_or(OutputFormat::automatic);
-  if (format != OutputFormat::asc && format != OutputFormat::png)
-    throw OutputError(path + ": rasters are written as .asc or .png");
+  const OutputFormat format = output_format(path, options.format, Content::raster);
   if (raster.values.size() != raster.ncols * raster.nrows || raster.ncols == 0 || raster.nrows == 0)
     throw OutputError(path + ": a raster needs ncols x nrows > 0 values");
   io_detail::AtomicFile out(path);

@@ -10,12 +10,7 @@
 namespace tessera {
 
 void write_tetrahedralization(const std::string& path, const Delaunay3& dt, const WriteOptions& options) {
-  OutputFormat format = options.format;
-  if (format == OutputFormat::automatic) {
-    const auto by_name = output_format_for(path);
-    if (!by_name) throw OutputError(path + ": no output format for this extension");
-    format = *by_name;
-  }
+  const OutputFormat format = output_format(path, options.format, Content::tetrahedralization);
   const std::int64_t base = options.first_index;
   const std::size_t n = dt.input_size();
   const auto xyz = dt.points();
@@ -118,9 +113,7 @@ void write_tetrahedralization(const std::string& path, const Delaunay3& dt, cons
       mesh.description = "tessera: convex hull of " + std::to_string(n) + " points, " + std::to_string(faces.size() / 3) + " triangles";
       return io_detail::write_polygon_mesh(path, format, mesh);
     }
-    default:
-      throw OutputError(path + ": " + std::string(output_format_name(format)) +
-                        " does not hold tetrahedralizations (use .node .ele .neigh .face .vtu .mesh, or .off .ply .obj for the hull)");
+    default: break;  // output_format refused the others
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 
@@ -14,8 +15,11 @@
 
 #include "io/atomic_file.hpp"
 #include "io/writers.hpp"
+#include "tessera/cdt2.hpp"
 #include "tessera/delaunay2.hpp"
+#include "tessera/delaunay3.hpp"
 #include "tessera/io.hpp"
+#include "tessera/voronoi3.hpp"
 
 namespace tessera::test {
 namespace {
@@ -628,6 +632,94 @@ TEST(AtomicWrite, MissingDirectoryAndPermissions) {
   EXPECT_EQ(info.st_mode & 0777, 0644u);  // as for any new file, not mkstemp's 0600
   fs::create_directories(dir / "isdir.off");
   EXPECT_THROW(write_triangulation(dir / "isdir.off", s.dt), OutputError);
+}
+
+// ------------------------------------------------------------------------ format registry
+
+// Every writer accepts exactly the formats the registry says hold its content, and a refused
+// format leaves no file behind.
+TEST(FormatRegistry, WritersAgreeWithIt) {
+  auto in = [](OutputFormat f) {
+    WriteOptions options;
+    options.format = f;
+    return options;
+  };
+  const Sample s;
+  const SampleCells c;
+  const std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
+  const Delaunay3 dt3(xyz);
+  const Voronoi3 cells3(dt3, ClipRegion3::box(-1, -1, -1, 2, 2, 2));
+  const std::vector<std::uint32_t> edges = {0, 1, 1, 2};
+  const std::vector<double> grid = {1, 2, 3, 4};
+  const RasterView raster{.ncols = 2, .nrows = 2, .values = grid};
+  const std::vector<std::uint32_t> segments = {0, 1, 1, 2};
+  const Cdt2 cdt(s.xy, segments);
+  const std::vector<std::pair<Content, std::function<void(const std::string&, OutputFormat)>>> writers = {
+      {Content::triangulation, [&](const std::string& p, OutputFormat f) { write_triangulation(p, s.dt, in(f)); }},
+      {Content::tetrahedralization, [&](const std::string& p, OutputFormat f) { write_tetrahedralization(p, dt3, in(f)); }},
+      {Content::cells, [&](const std::string& p, OutputFormat f) { write_cells(p, c.view(), in(f)); }},
+      {Content::cells3, [&](const std::string& p, OutputFormat f) { write_cells3(p, cells3, xyz, "%i %v", in(f)); }},
+      {Content::graph, [&](const std::string& p, OutputFormat f) { write_graph(p, s.xy, edges, "g", in(f)); }},
+      {Content::raster, [&](const std::string& p, OutputFormat f) { write_raster(p, raster, in(f)); }},
+      {Content::constrained_triangulation, [&](const std::string& p, OutputFormat f) { write_cdt(p, cdt, CdtWriteOptions{.format = f, .first_index = 0, .markers = true, .attributes = false, .point_markers = {}, .title = {}}); }},
+  };
+  for (const auto& [content, write] : writers)
+    for (const OutputFormat f : output_formats()) {
+      SCOPED_TRACE(std::string(content_name(content)) + " as " + std::string(output_format_name(f)));
+      TempDir dir;
+      const std::string path = dir / "out";
+      if (holds(f, content)) {
+        EXPECT_NO_THROW(write(path, f));
+        EXPECT_TRUE(fs::file_size(path) > 0);
+      } else {
+        try {
+          write(path, f);
+          ADD_FAILURE() << "written";
+        } catch (const OutputError& e) {
+          EXPECT_NE(std::string(e.what()).find("does not hold " + std::string(content_name(content))), std::string::npos)
+              << e.what();
+        }
+        EXPECT_TRUE(dir.files().empty());
+      }
+    }
+}
+
+TEST(FormatRegistry, MessagesNameTheFormatsThatDo) {
+  try {
+    output_format("t.svg", OutputFormat::automatic, Content::tetrahedralization);
+    FAIL();
+  } catch (const OutputError& e) {
+    EXPECT_STREQ(e.what(), "t.svg: .svg does not hold tetrahedralizations (write one of .node .ele .neigh .face .mesh "
+                           ".off .ply .obj .vtu)");
+  }
+  try {
+    output_format("t.xyz", OutputFormat::automatic, Content::raster);
+    FAIL();
+  } catch (const OutputError& e) {
+    EXPECT_STREQ(e.what(), "t.xyz: no output format for this extension (rasters: write one of .asc .png)");
+  }
+  EXPECT_EQ(output_format("t.xyz", OutputFormat::png, Content::raster), OutputFormat::png);
+  EXPECT_EQ(formats_holding(Content::values), std::vector<OutputFormat>{OutputFormat::txt});
+}
+
+// docs/formats.md carries the registry's table as it is.
+TEST(FormatRegistry, DocumentedTableIsTheRegistry) {
+  const Content contents[] = {Content::triangulation, Content::tetrahedralization, Content::cells, Content::cells3,
+                              Content::graph, Content::raster, Content::values, Content::constrained_triangulation};
+  std::string table = "| format |";
+  for (const Content c : contents) table.append(" ").append(content_name(c)).append(" |");
+  table += "\n|---|";
+  for (std::size_t k = 0; k < std::size(contents); ++k) table += "---|";
+  table += "\n";
+  for (const OutputFormat f : output_formats()) {
+    table.append("| ").append(output_format_name(f)).append(" |");
+    for (const Content c : contents) table += holds(f, c) ? " ✓ |" : " |";
+    table += "\n";
+  }
+  std::ifstream in(std::string(TESSERA_SOURCE_DIR) + "/docs/formats.md");
+  std::stringstream docs;
+  docs << in.rdbuf();
+  EXPECT_NE(docs.str().find(table), std::string::npos) << "docs/formats.md should hold:\n" << table;
 }
 
 }  // namespace
