@@ -64,6 +64,7 @@ tessera_library(tessera tessera
   delaunay3/locate.cpp
   delaunay3/remove.cpp
   delaunay3/validate.cpp
+  delaunay3/regular3.cpp
   arrays/arrays.cpp
   arrays/arrays2.cpp
   arrays/arrays3.cpp

@@ -46,6 +46,7 @@ tessera_test(test_delaunay2_dynamic delaunay2/test_dynamic.cpp)
 tessera_test(test_delaunay3 delaunay3/test_delaunay3.cpp)
 tessera_test(test_delaunay3_dynamic delaunay3/test_dynamic.cpp)
 tessera_test(test_engine3 delaunay3/test_engine3.cpp)
+tessera_test(test_regular3 delaunay3/test_regular3.cpp)
 tessera_test(test_engine2 delaunay2/test_engine2.cpp)
 # Real data from the project's shared folder (tests skip what is not there).
 foreach(test test_engine2 test_engine3)

@@ -132,6 +132,10 @@ int power_test3d(const double* a, double wa, const double* b, double wb, const d
 // Sign of |p - a|^2 - |p - b|^2: -1 when a is closer to p than b, 0 when equidistant.
 int compare_distance2d(const double* p, const double* a, const double* b) noexcept;
 int compare_distance3d(const double* p, const double* a, const double* b) noexcept;
+// Sign of (|p - a|^2 - wa) - (|p - b|^2 - wb): which weighted point has the smaller power
+// distance to p (-1: a), exactly.
+int compare_power_distance2d(const double* p, const double* a, double wa, const double* b, double wb) noexcept;
+int compare_power_distance3d(const double* p, const double* a, double wa, const double* b, double wb) noexcept;
 // Sign of |a - b|^2 - |c - d|^2: which of two segments is longer.
 int compare_lengths2d(const double* a, const double* b, const double* c, const double* d) noexcept;
 int compare_lengths3d(const double* a, const double* b, const double* c, const double* d) noexcept;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tessera/core.hpp"
+#include "tessera/hidden_grid.hpp"
 #include "tessera/tds3.hpp"
 
 namespace tessera::detail {
@@ -25,6 +26,11 @@ struct Triangulation3 {
   // Inputs that are their own vertex but in no cell (weighted points only: their power
   // distance to the cells' orthogonal spheres is positive), in the order they went.
   std::vector<std::uint32_t> hidden_;
+  // The hidden inputs by place, made with the first removal that needs it.
+  HiddenGrid<3> hidden_grid_;
+  // The inputs that went into hidden_ and out of it since the last clear (for what one
+  // operation hid).
+  std::vector<std::uint32_t> hid_log_, unhid_log_;
   // From the first removal on: per vertex, a cell that had it when it was written. Checked
   // before use (insertions leave stale entries), a walk otherwise.
   std::vector<std::uint32_t> vertex_cell_;

@@ -43,18 +43,24 @@ void Delaunay3::track_magnitudes(std::span<const double> xyz) {
   detail::track_magnitudes(xyz, smallest_magnitude_, largest_magnitude_);
 }
 
-Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& options) {
+Delaunay3::Delaunay3(std::span<const double> xyz, const Delaunay3Options& options)
+    : Delaunay3(xyz, std::span<const double>(), options) {}
+
+Delaunay3::Delaunay3(std::span<const double> xyz, std::span<const double> weights, const Delaunay3Options& options) {
   if (xyz.size() % 3 != 0)
     throw InputError("3D points need a multiple of 3 coordinates, got " +
                      std::to_string(xyz.size()));
   if (xyz.size() / 3 > kMaxPoints)
     throw InputError("too many points: " + std::to_string(xyz.size() / 3) + " (at most " +
                      std::to_string(kMaxPoints) + ")");
-  check_range(xyz, 3);
+  check_range(xyz, 3, weights);
   track_magnitudes(xyz);
+  detail::track_weight_magnitudes(weights, smallest_magnitude_, largest_magnitude_);
   const unsigned threads =
       std::clamp(options.threads != 0 ? options.threads : std::thread::hardware_concurrency(), 1u, 63u);
-  detail::build3<InSphere3>(*this, xyz, options.seed, threads);
+  weights_.assign(weights.begin(), weights.end());
+  if (weighted()) detail::build3<PowerTest3>(*this, xyz, options.seed, threads);
+  else detail::build3<InSphere3>(*this, xyz, options.seed, threads);
 }
 
 Delaunay3::Delaunay3(std::vector<double>&& xyz, const Delaunay3Options& options)
@@ -192,16 +198,22 @@ std::vector<std::uint32_t> Delaunay3::triangles() const {
 void Delaunay3::rebuild() {
   // The points not removed, in id order: vertex k of the new triangulation is live[k].
   std::vector<std::uint32_t> live;
-  std::vector<double> xyz;
+  std::vector<double> xyz, w;
   live.reserve(live_inputs_);
   xyz.reserve(3 * live_inputs_);
   for (std::uint32_t i = 0; i < input_size(); ++i)
     if (vertex_of_input_[i] != kNone) {
       live.push_back(i);
       xyz.insert(xyz.end(), point(i), point(i) + 3);
+      if (weighted()) w.push_back(weights_[i]);
     }
-  Delaunay3 sub(xyz);
+  const Delaunay3 sub(xyz, w, {});
   auto global = [&](std::uint32_t v) { return v < kApex ? live[v] : v; };
+  unhid_log_.insert(unhid_log_.end(), hidden_.begin(), hidden_.end());
+  hidden_.resize(sub.hidden_.size());
+  std::transform(sub.hidden_.begin(), sub.hidden_.end(), hidden_.begin(), global);
+  hid_log_.insert(hid_log_.end(), hidden_.begin(), hidden_.end());
+  hidden_grid_.forget();
   tds_.tet.resize(sub.tds_.tet.size());
   std::transform(sub.tds_.tet.begin(), sub.tds_.tet.end(), tds_.tet.begin(), global);
   chain_.resize(sub.chain_.size());
@@ -226,17 +238,21 @@ std::uint32_t Delaunay3::insert(double x, double y, double z) {
   return insert(std::span<const double>(xyz, 3));
 }
 
-std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
+std::uint32_t Delaunay3::insert(std::span<const double> xyz) { return append(xyz, {}); }
+
+std::uint32_t Delaunay3::append(std::span<const double> xyz, std::span<const double> weights) {
   if (xyz.size() % 3 != 0)
     throw InputError("3D points need a multiple of 3 coordinates, got " +
                      std::to_string(xyz.size()));
   if (input_size() + xyz.size() / 3 > kMaxPoints) throw InputError("too many points");
-  detail::check_new_points(xyz, 3, smallest_magnitude_, largest_magnitude_);
+  detail::check_new_points(xyz, 3, smallest_magnitude_, largest_magnitude_, weights);
   const auto first = static_cast<std::uint32_t>(input_size());
   const std::size_t count = xyz.size() / 3;
   if (count == 0) return first;
   track_magnitudes(xyz);
+  detail::track_weight_magnitudes(weights, smallest_magnitude_, largest_magnitude_);
   points_.insert(points_.end(), xyz.begin(), xyz.end());
+  weights_.insert(weights_.end(), weights.begin(), weights.end());
   for (std::size_t k = 0; k < count; ++k) vertex_of_input_.push_back(first + static_cast<std::uint32_t>(k));
   live_inputs_ += count;
   bool rebuild_needed = dimension_ < 2;
@@ -266,23 +282,81 @@ std::uint32_t Delaunay3::insert(std::span<const double> xyz) {
   return first;
 }
 
-void Delaunay3::insert_vertices(std::span<const std::uint32_t> ids) {
-  cell_marks_.resize((tds_.tet.size() / 4 + 31) / 32, 0);
-  Delaunay3Builder builder(*this);
-  std::uint32_t hint = walk_start_;
-  if (hint >= tds_.tet.size() / 4 || tds_.tet[4 * std::size_t{hint}] == kFree) {
+namespace {
+
+// The dynamic insertion under test C; returns the vertices it hid (weighted points).
+template <ConflictTest3 C>
+void insert_with(detail::Triangulation3& dt, std::span<const std::uint32_t> ids) {
+  dt.cell_marks_.resize((dt.tds_.tet.size() / 4 + 31) / 32, 0);
+  Builder3<C> builder(dt);
+  std::uint32_t hint = dt.walk_start_;
+  if (hint >= dt.tds_.tet.size() / 4 || dt.tds_.tet[4 * std::size_t{hint}] == kFree) {
     hint = 0;
-    while (tds_.tet[4 * std::size_t{hint}] == kFree) ++hint;
+    while (dt.tds_.tet[4 * std::size_t{hint}] == kFree) ++hint;
   }
-  if (!vertex_cell_.empty()) vertex_cell_.resize(input_size(), kNone);
+  if (!dt.vertex_cell_.empty()) dt.vertex_cell_.resize(dt.input_size(), kNone);
   for (const std::uint32_t v : ids) {
     hint = builder.insert(v, hint);
-    if (!vertex_cell_.empty()) vertex_cell_[v] = hint;  // (unless v was merged: checked on use)
+    if (!dt.vertex_cell_.empty()) dt.vertex_cell_[v] = hint;  // (unless v was merged or hidden: checked on use)
   }
-  walk_start_ = hint;
-  finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_cells_) + builder.finite_delta_);
-  vertex_count_ += ids.size() - builder.merged_;
+  dt.walk_start_ = hint;
+  dt.finite_cells_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(dt.finite_cells_) + builder.finite_delta_);
+  // A hidden point is no vertex: new ones never were, swallowed ones were counted.
+  dt.vertex_count_ += ids.size() - builder.merged_ - builder.hidden_.size();
+  dt.hidden_.insert(dt.hidden_.end(), builder.hidden_.begin(), builder.hidden_.end());
+  if constexpr (C::kHides) dt.hid_log_.insert(dt.hid_log_.end(), builder.hidden_.begin(), builder.hidden_.end());
   // (Slots freed by the insertion are marked kFree by it, for the exports.)
+}
+
+}  // namespace
+
+void Delaunay3::insert_vertices(std::span<const std::uint32_t> ids) {
+  if (!weighted()) return insert_with<InSphere3>(*this, ids);
+  const std::size_t before = hidden_.size();
+  insert_with<PowerTest3>(*this, ids);
+  index_hidden(before);
+}
+
+void Delaunay3::index_hidden(std::size_t from) {
+  if (!hidden_grid_.made()) return;
+  if (hidden_.size() > 4 * hidden_grid_.buckets() + 64) {
+    hidden_grid_.forget();  // made again, finer, when next needed
+    return;
+  }
+  for (std::size_t k = from; k < hidden_.size(); ++k)
+    hidden_grid_.add(hidden_[k], point(hidden_[k]), static_cast<std::uint32_t>(k));
+}
+
+void Delaunay3::make_hidden_grid() {
+  if (hidden_grid_.made()) return;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (std::uint32_t i = 0; i < input_size(); ++i)
+    if (vertex_of_input_[i] == i)
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], point(i)[k]), hi[k] = std::max(hi[k], point(i)[k]);
+  hidden_grid_.make(points_.data(), input_size(), hidden_, lo, hi);
+}
+
+void Delaunay3::unhide(std::uint32_t id) {
+  make_hidden_grid();
+  unhid_log_.push_back(id);
+  const std::uint32_t place = hidden_grid_.at[id];
+  hidden_grid_.erase(id, point(id));
+  if (place + 1 != hidden_.size()) {
+    hidden_[place] = hidden_.back();
+    hidden_grid_.at[hidden_[place]] = place;
+  }
+  hidden_.pop_back();
+}
+
+void Delaunay3::restore_hidden(const double* lo, const double* hi) {
+  if (hidden_.empty() || dimension_ < 2) return;
+  make_hidden_grid();
+  std::vector<std::uint32_t> near;
+  hidden_grid_.for_each_near(lo, hi, [&](std::uint32_t id) { near.push_back(id); });
+  if (near.empty()) return;
+  std::sort(near.begin(), near.end());  // (any order gives the same cells; this one is reproducible)
+  for (const std::uint32_t id : near) unhide(id);
+  insert_vertices(near);
 }
 
 }  // namespace tessera

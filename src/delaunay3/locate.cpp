@@ -20,11 +20,17 @@ using detail::same_point;
 bool real_vertex(std::uint32_t v) { return v < kApex; }
 
 // Orders vertices by exact distance to p, ties by id: the order of every nearest query.
+// The order of vertices by distance to p, or by power distance |p - v|^2 - w_v with weights.
 struct CloserTo {
   const double* p;
   const Delaunay3* dt;
+  const double* weights = nullptr;
+  int compare(std::uint32_t u, std::uint32_t w) const {
+    return weights != nullptr ? compare_power_distance3d(p, dt->point(u), weights[u], dt->point(w), weights[w])
+                              : compare_distance3d(p, dt->point(u), dt->point(w));
+  }
   bool operator()(std::uint32_t u, std::uint32_t w) const {
-    const int s = compare_distance3d(p, dt->point(u), dt->point(w));
+    const int s = compare(u, w);
     return s < 0 || (s == 0 && u < w);
   }
 };
@@ -240,7 +246,7 @@ Location3 Delaunay3::locate(double x, double y, double z, std::uint32_t hint) co
 std::uint32_t Delaunay3::nearest_vertex(double x, double y, double z, std::uint32_t hint) const {
   const double p[3] = {x, y, z};
   check_query(p);
-  const CloserTo better{p, this};
+  const CloserTo better{p, this, weighted() ? weights_.data() : nullptr};
   if (dimension_ < 0) return kNone;
   if (dimension_ < 2) {
     std::uint32_t best = chain_.front();
@@ -259,8 +265,10 @@ std::uint32_t Delaunay3::nearest_vertex(double x, double y, double z, std::uint3
   };
   // Greedy descent on the Delaunay graph: a vertex that is not nearest has a Delaunay
   // neighbour closer to p (the segment to p leaves its Voronoi cell through a neighbour's).
-  // In dimension 2 distances to p order the vertices as distances to p's projection onto
-  // the plane, so the planar Delaunay graph serves off-plane queries too.
+  // The same holds for power distances and the regular triangulation (the difference of two
+  // power distances is affine along the segment). In dimension 2 distances to p order the
+  // vertices as distances to p's projection onto the plane, so the planar graph serves
+  // off-plane queries too.
   for (bool moved = true; moved;) {
     moved = false;
     std::uint32_t next = best, next_cell = s;
@@ -282,7 +290,7 @@ std::uint32_t Delaunay3::nearest_vertex(double x, double y, double z, std::uint3
   std::uint32_t smallest = best;
   for (std::size_t q = 0; q < ties.size(); ++q)
     for_each_neighbour(ties[q].first, ties[q].second, [&](std::uint32_t u, std::uint32_t cell) {
-                         if (compare_distance3d(p, point(u), point(best)) != 0) return;
+                         if (better.compare(u, best) != 0) return;
                          for (const auto& known : ties)
                            if (known.first == u) return;
                          ties.push_back({u, cell});

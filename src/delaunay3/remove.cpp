@@ -51,6 +51,10 @@ OrientedFacet oriented_facet(const std::uint32_t* c, std::uint32_t i, std::uint3
 
 void Delaunay3::remove(std::uint32_t id) {
   const std::uint32_t v = detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_);
+  if (weighted() && is_hidden_vertex(v)) {
+    unhide(v);  // in no cell: nothing else changes
+    return;
+  }
   --vertex_count_;
   if (dimension_ < 2) {
     // Along the line: the chain loses the vertex, its order stays.
@@ -70,7 +74,22 @@ std::vector<std::uint32_t> Delaunay3::star_of(std::uint32_t v) {
   return star;
 }
 
-bool Delaunay3::remove_vertex(std::uint32_t v) { return detail::remove_vertex3<InSphere3>(*this, v, star_of(v)); }
+bool Delaunay3::remove_vertex(std::uint32_t v) {
+  const std::vector<std::uint32_t> star = star_of(v);
+  if (!weighted()) return detail::remove_vertex3<InSphere3>(*this, v, star);
+  // The hidden points that may come back lie in the hole, inside the box of its vertices
+  // (a hidden point is in the closed hull, so the infinite cells add nothing).
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const std::uint32_t t : star)
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t u = tds_.vertex(t, i);
+      if (u >= kApex) continue;
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], point(u)[k]), hi[k] = std::max(hi[k], point(u)[k]);
+    }
+  if (!detail::remove_vertex3<PowerTest3>(*this, v, star)) return false;
+  restore_hidden(lo, hi);
+  return true;
+}
 
 namespace detail {
 
@@ -269,6 +288,13 @@ template bool remove_vertex3<PowerTest3>(Triangulation3&, std::uint32_t, const s
 void Delaunay3::rename_vertex(std::uint32_t v, std::uint32_t id) {
   for (auto& r : vertex_of_input_)
     if (r == v) r = id;
+  if (weighted() && is_hidden_vertex(v)) {
+    unhide(v);
+    hidden_.push_back(id);
+    hid_log_.push_back(id);
+    index_hidden(hidden_.size() - 1);
+    return;
+  }
   if (dimension_ < 2) {
     std::replace(chain_.begin(), chain_.end(), v, id);
     return;
@@ -282,11 +308,17 @@ void Delaunay3::rename_vertex(std::uint32_t v, std::uint32_t id) {
 }
 
 void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
+  const double xyz[3] = {x, y, z};
+  relocate(id, xyz, nullptr);
+}
+
+void Delaunay3::relocate(std::uint32_t id, const double* xyz, const double* weight) {
   if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to move");
   if (vertex_of_input_[id] == kNone) throw InputError("point " + std::to_string(id) + " is removed");
-  const double xyz[3] = {x, y, z};
-  detail::check_new_points(xyz, 3, smallest_magnitude_, largest_magnitude_);
-  track_magnitudes(xyz);
+  const std::span<const double> new_weight = weight != nullptr ? std::span<const double>(weight, 1) : std::span<const double>();
+  detail::check_new_points(std::span<const double>(xyz, 3), 3, smallest_magnitude_, largest_magnitude_, new_weight);
+  track_magnitudes(std::span<const double>(xyz, 3));
+  detail::track_weight_magnitudes(new_weight, smallest_magnitude_, largest_magnitude_);
   // Take the point out alone: other inputs merged onto its vertex stay, under the
   // smallest of their ids.
   const std::uint32_t v = vertex_of_input_[id];
@@ -302,6 +334,7 @@ void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
     remove(id);
   }
   std::copy(xyz, xyz + 3, &points_[3 * std::size_t{id}]);
+  if (weight != nullptr) weights_[id] = *weight;
   vertex_of_input_[id] = id;
   ++live_inputs_;
   if (dimension_ < 3) {
@@ -322,8 +355,9 @@ void Delaunay3::move(std::uint32_t id, double x, double y, double z) {
     }
   }
   // An equal vertex with a larger id gives way to this one: the smallest id represents.
-  const Location3 at = locate(x, y, z);
-  if (at.kind == LocationKind::on_vertex) {
+  // (Weighted, only one of equal weight: the power test decides between the others.)
+  const Location3 at = locate(xyz[0], xyz[1], xyz[2]);
+  if (at.kind == LocationKind::on_vertex && (!weighted() || weights_[at.vertices[0]] == weights_[id])) {
     const std::uint32_t w = at.vertices[0];
     if (w > id) rename_vertex(w, id);
     else vertex_of_input_[id] = w;

@@ -31,21 +31,22 @@ inline void blame_new_values(RangeIssue& issue, std::span<const double> coords) 
 // The range issue of new coordinates (dim per point) next to the smallest and largest
 // nonzero magnitudes so far, with its index among the new values.
 inline std::optional<RangeIssue> new_points_issue(std::span<const double> coords, int dim, double smallest,
-                                                  double largest) {
+                                                  double largest, std::span<const double> weights = {}) {
   std::vector<double> probe(coords.begin(), coords.end());
   if (smallest != 0.0) probe.push_back(smallest);
   if (largest != 0.0) probe.push_back(largest);
-  auto issue = find_range_issue(probe, dim);
-  if (issue) blame_new_values(*issue, coords);
+  auto issue = find_range_issue(probe, dim, weights);
+  if (issue && !issue->in_weights) blame_new_values(*issue, coords);
   return issue;
 }
 
-// Throws RangeError if the new coordinates leave the kernel's range together with the old
-// ones; `what` names them ("new point", "query point").
+// Throws RangeError if the new coordinates (and weights, if any: one per point, whose square
+// roots count as magnitudes) leave the kernel's range together with the old ones; `what`
+// names them ("new point", "query point").
 inline void check_new_points(std::span<const double> coords, int dim, double smallest, double largest,
-                             const char* what = "new point") {
-  if (auto issue = new_points_issue(coords, dim, smallest, largest)) {
-    const std::size_t point = issue->index / static_cast<std::size_t>(dim);
+                             std::span<const double> weights = {}, const char* what = "new point") {
+  if (auto issue = new_points_issue(coords, dim, smallest, largest, weights)) {
+    const std::size_t point = issue->in_weights ? issue->index : issue->index / static_cast<std::size_t>(dim);
     std::string message = issue->message;
     message.append(" (").append(what);
     if (coords.size() > static_cast<std::size_t>(dim)) message.append(" ").append(std::to_string(point));
@@ -58,6 +59,16 @@ inline void check_new_points(std::span<const double> coords, int dim, double sma
 inline void track_magnitudes(std::span<const double> coords, double& smallest, double& largest) {
   for (const double x : coords) {
     const double m = std::abs(x);
+    if (m == 0.0) continue;
+    if (smallest == 0.0 || m < smallest) smallest = m;
+    largest = std::max(largest, m);
+  }
+}
+
+// The same for weights: their square roots are the magnitudes that count.
+inline void track_weight_magnitudes(std::span<const double> weights, double& smallest, double& largest) {
+  for (const double w : weights) {
+    const double m = std::sqrt(std::abs(w));
     if (m == 0.0) continue;
     if (smallest == 0.0 || m < smallest) smallest = m;
     largest = std::max(largest, m);

@@ -372,6 +372,32 @@ int compare_lengths(const double* a, const double* b, const double* c, const dou
   return sum.sign();
 }
 
+// (|p - a|^2 - wa) - (|p - b|^2 - wb), filtered as compare_lengths; the weights scale as
+// squared coordinates.
+template <int D>
+int compare_power(const double* p, const double* a, double wa, const double* b, double wb) noexcept {
+  double pa = 0.0, pb = 0.0;
+  for (int k = 0; k < D; ++k) {
+    const double x = p[k] - a[k], y = p[k] - b[k];
+    pa += x * x;
+    pb += y * y;
+  }
+  const double diff = (pa - wa) - (pb - wb);
+  const double bound = 12.0 * detail::kUnitRoundoff * (pa + pb + std::abs(wa) + std::abs(wb)) + detail::kUnderflowGuard;
+  if (std::abs(diff) > bound) return detail::sign_of(diff);
+  const double* pts[] = {p, a, b};
+  const double w[] = {0.0, wa, wb};
+  const int shift = detail::scaling_exponent(pts, 3, D, w, 2);
+  detail::Expansion sum = detail::Expansion::difference(std::ldexp(wb, 2 * shift), std::ldexp(wa, 2 * shift));
+  for (int k = 0; k < D; ++k) {
+    const double pk = std::ldexp(p[k], shift);
+    const detail::Expansion x = detail::Expansion::difference(pk, std::ldexp(a[k], shift));
+    const detail::Expansion y = detail::Expansion::difference(pk, std::ldexp(b[k], shift));
+    sum = sum + x * x - y * y;
+  }
+  return sum.sign();
+}
+
 // (a - c) . (b - c) in D <= 3 dimensions, filtered the same way (depth at most 4).
 template <int D>
 int dot_sign(const double* a, const double* b, const double* c) noexcept {
@@ -559,6 +585,14 @@ int compare_distance2d(const double* p, const double* a, const double* b) noexce
 
 int compare_distance3d(const double* p, const double* a, const double* b) noexcept {
   return compare_lengths<3>(p, a, p, b);
+}
+
+int compare_power_distance2d(const double* p, const double* a, double wa, const double* b, double wb) noexcept {
+  return compare_power<2>(p, a, wa, b, wb);
+}
+
+int compare_power_distance3d(const double* p, const double* a, double wa, const double* b, double wb) noexcept {
+  return compare_power<3>(p, a, wa, b, wb);
 }
 
 int compare_lengths2d(const double* a, const double* b, const double* c, const double* d) noexcept {
