@@ -49,6 +49,7 @@ tessera_library(tessera tessera
   delaunay2/lawson_flip.cpp
   delaunay2/lifting_map.cpp
   delaunay2/validate.cpp
+  delaunay2/regular2.cpp
   delaunay2/validate_triangles.cpp
   cdt2/cdt2.cpp
   cdt2/domain.cpp

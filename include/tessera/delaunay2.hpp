@@ -148,6 +148,22 @@ public:
 
 private:
   friend Validation validate(const Delaunay2& dt);
+  // The weighted triangulation (regular2.hpp) is this engine with weights_ filled: the
+  // members below decide by the power test then, and keep the hidden points.
+  friend class Regular2;
+  // Weighted (incremental only): builds the regular triangulation.
+  Delaunay2(std::vector<double>&& xy, std::span<const double> weights, const Delaunay2Options& options);
+  bool weighted() const noexcept { return !weights_.empty(); }
+  detail::Triangulation2& engine() noexcept { return *this; }
+  // Appends points (and, weighted, their weights) and inserts them; returns the first id.
+  std::uint32_t append(std::span<const double> xy, std::span<const double> weights);
+  // Inserts the vertices `ids` (their coordinates in points_), dimension 2.
+  void insert_vertices(std::span<const std::uint32_t> ids);
+  // Input `id` leaves its vertex (the other inputs merged onto it stay) and comes back at
+  // xy, weighted with a new weight if `weight` is given.
+  void relocate(std::uint32_t id, const double* xy, const double* weight);
+  // Weighted: whether vertex v is hidden (kernel/hidden_points.hpp keeps the list).
+  bool is_hidden_vertex(std::uint32_t v);
   // Insertion scratch (the cavity marks) sized to the storage.
   void prepare_insertion();
   // vertex_cell_ from the triangles.
@@ -159,7 +175,8 @@ private:
   void check_query(double x, double y) const;
   // Walk for queries; start near `hint` when it is a vertex.
   std::uint32_t walk(const double* p, std::uint32_t hint) const;
-  // Removes vertex v from a two-dimensional triangulation (vertex_of_input already updated).
+  // Removes vertex v from a two-dimensional triangulation (vertex_of_input already updated);
+  // weighted, the hidden points the hole held are inserted again.
   void remove_vertex(std::uint32_t v);
   // Range of the coordinates so far (for the range check of inserted points).
   void track_magnitudes(std::span<const double> xy);

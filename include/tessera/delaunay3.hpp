@@ -162,21 +162,14 @@ private:
   // Weighted: builds the regular triangulation (the weights checked with the points).
   Delaunay3(std::span<const double> xyz, std::span<const double> weights, const Delaunay3Options& options);
   bool weighted() const noexcept { return !weights_.empty(); }
+  detail::Triangulation3& engine() noexcept { return *this; }
   // Appends points (and, weighted, their weights) and inserts them; returns the first id.
   std::uint32_t append(std::span<const double> xyz, std::span<const double> weights);
   // Input `id` (a point equal to vertex v merged onto it, or v itself) leaves; weighted, it
   // may then come back with a new weight: the other inputs merged onto v stay.
   void relocate(std::uint32_t id, const double* xyz, const double* weight);
-  // Weighted: the grid of the hidden inputs, made once needed; whether vertex v is hidden.
-  void make_hidden_grid();
-  bool is_hidden_vertex(std::uint32_t v) {
-    make_hidden_grid();
-    return hidden_grid_.hidden(v);
-  }
-  // Weighted: input `id` is no longer hidden (out of hidden_ and the grid).
-  void unhide(std::uint32_t id);
-  // Weighted: the hidden_ entries from `from` on go into the grid, if it is made.
-  void index_hidden(std::size_t from);
+  // Weighted: whether vertex v is hidden (kernel/hidden_points.hpp keeps the list).
+  bool is_hidden_vertex(std::uint32_t v);
   // Weighted, after a removal: the hidden inputs in the box [lo, hi] are inserted again
   // (those the cells still hide are hidden again by the insertion).
   void restore_hidden(const double* lo, const double* hi);

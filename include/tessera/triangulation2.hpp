@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tessera/core.hpp"
+#include "tessera/hidden_grid.hpp"
 #include "tessera/tds2.hpp"
 
 namespace tessera::detail {
@@ -24,6 +25,10 @@ struct Triangulation2 {
   // Inputs that are their own vertex but in no triangle (weighted points only: their power
   // distance to the triangles' orthogonal circles is positive), in the order they went.
   std::vector<std::uint32_t> hidden_;
+  // The hidden inputs by place, made with the first removal that needs it; the inputs that
+  // went into hidden_ and out of it since the last clear (for what one operation hid).
+  HiddenGrid<2> hidden_grid_;
+  std::vector<std::uint32_t> hid_log_, unhid_log_;
   // Insertion state: the cavity marks of the search.
   std::vector<std::uint8_t> in_cavity_;
   // Dimension 2: one triangle slot per vertex (where walks from a hint start, and where

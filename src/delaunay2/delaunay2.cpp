@@ -11,6 +11,7 @@
 #include "algorithms.hpp"
 #include "builder.hpp"
 #include "engine.hpp"
+#include "../kernel/dynamic_inputs.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
 #include "tessera/range.hpp"
@@ -72,16 +73,23 @@ Delaunay2::Delaunay2(std::span<const double> x, std::span<const double> y,
 Delaunay2::Delaunay2(std::span<const double> xy, const Delaunay2Options& options)
     : Delaunay2(std::vector<double>(xy.begin(), xy.end()), options) {}
 
-Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) {
+Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options)
+    : Delaunay2(std::move(xy), std::span<const double>(), options) {}
+
+Delaunay2::Delaunay2(std::vector<double>&& xy, std::span<const double> weights, const Delaunay2Options& options) {
   if (xy.size() % 2 != 0)
     throw InputError("2D points need an even number of coordinates, got " +
                      std::to_string(xy.size()));
   if (xy.size() / 2 > kMaxPoints)
     throw InputError("too many points: " + std::to_string(xy.size() / 2) + " (at most " +
                      std::to_string(kMaxPoints) + ")");
-  check_range(xy, 2);
+  check_range(xy, 2, weights);
+  if (!weights.empty() && options.algorithm != Delaunay2Algorithm::incremental)
+    throw InputError("weighted points are triangulated by the incremental algorithm only");
   points_ = std::move(xy);
+  weights_.assign(weights.begin(), weights.end());
   track_magnitudes(points_);
+  detail::track_weight_magnitudes(weights, smallest_magnitude_, largest_magnitude_);
   const std::size_t n = points_.size() / 2;
   live_inputs_ = n;
   if (n == 0) return;
@@ -101,10 +109,12 @@ Delaunay2::Delaunay2(std::vector<double>&& xy, const Delaunay2Options& options) 
     while (ic < n && orient2d(a, point(ib), point(ic)) == 0) ++ic;
 
   if (ic < n && options.algorithm == Delaunay2Algorithm::incremental) {
-    detail::build2<InCircle2>(*this, std::move(order), threads);
+    if (weighted()) detail::build2<PowerTest2>(*this, std::move(order), threads);
+    else detail::build2<InCircle2>(*this, std::move(order), threads);
     index_vertex_cells();
     return;
   }
+  if (weighted()) throw Error("weighted points on a line: not supported yet");
 
   order = {};
   vertex_of_input_.resize(n);

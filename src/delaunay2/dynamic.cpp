@@ -15,6 +15,7 @@
 #include "engine.hpp"
 #include "tessera/delaunay2.hpp"
 #include "../kernel/dynamic_inputs.hpp"
+#include "../kernel/hidden_points.hpp"
 #include "tessera/error.hpp"
 #include "tessera/range.hpp"
 #include "tessera/spatial_sort.hpp"
@@ -32,15 +33,21 @@ void Delaunay2::index_vertex_cells() {
 
 void Delaunay2::rebuild_from_live_points() {
   std::vector<std::uint32_t> live;
-  std::vector<double> xy;
+  std::vector<double> xy, w;
   for (std::uint32_t i = 0; i < input_size(); ++i)
     if (vertex_of_input_[i] != kNone) {
       live.push_back(i);
       xy.push_back(points_[2 * i]);
       xy.push_back(points_[2 * i + 1]);
+      if (weighted()) w.push_back(weights_[i]);
     }
-  Delaunay2 sub(std::move(xy));
+  const Delaunay2 sub(std::move(xy), w, {});
   auto global = [&](std::uint32_t v) { return v < kFree ? live[v] : v; };
+  unhid_log_.insert(unhid_log_.end(), hidden_.begin(), hidden_.end());
+  hidden_.resize(sub.hidden_.size());
+  std::transform(sub.hidden_.begin(), sub.hidden_.end(), hidden_.begin(), global);
+  hid_log_.insert(hid_log_.end(), hidden_.begin(), hidden_.end());
+  hidden_grid_.forget();
   tds_.tri.resize(sub.tds_.tri.size());
   std::transform(sub.tds_.tri.begin(), sub.tds_.tri.end(), tds_.tri.begin(), global);
   tds_.adj = std::move(sub.tds_.adj);
@@ -65,15 +72,19 @@ std::uint32_t Delaunay2::insert(double x, double y) {
   return insert(std::span<const double>(xy, 2));
 }
 
-std::uint32_t Delaunay2::insert(std::span<const double> xy) {
+std::uint32_t Delaunay2::insert(std::span<const double> xy) { return append(xy, {}); }
+
+std::uint32_t Delaunay2::append(std::span<const double> xy, std::span<const double> weights) {
   if (xy.size() % 2 != 0)
     throw InputError("2D points need an even number of coordinates, got " + std::to_string(xy.size()));
   if (input_size() + xy.size() / 2 > kMaxPoints) throw InputError("too many points");
-  detail::check_new_points(xy, 2, smallest_magnitude_, largest_magnitude_);
+  detail::check_new_points(xy, 2, smallest_magnitude_, largest_magnitude_, weights);
   track_magnitudes(xy);
+  detail::track_weight_magnitudes(weights, smallest_magnitude_, largest_magnitude_);
   const auto first = static_cast<std::uint32_t>(input_size());
   const std::size_t count = xy.size() / 2;
   points_.insert(points_.end(), xy.begin(), xy.end());
+  weights_.insert(weights_.end(), weights.begin(), weights.end());
   for (std::size_t k = 0; k < count; ++k) vertex_of_input_.push_back(first + static_cast<std::uint32_t>(k));
   live_inputs_ += count;
   if (count == 0) return first;
@@ -81,24 +92,58 @@ std::uint32_t Delaunay2::insert(std::span<const double> xy) {
     rebuild_from_live_points();
     return first;
   }
-  prepare_insertion();
-  vertex_cell_.resize(input_size(), kNone);
-  Delaunay2Builder builder(*this);
-  std::uint32_t hint = walk_start_;
-  auto add = [&](std::uint32_t v) { hint = builder.insert(v, hint); };
+  std::vector<std::uint32_t> ids;
   if (count == 1) {
-    add(first);
+    ids.push_back(first);
   } else {
-    for (const std::uint32_t k : hilbert_order_2d(xy)) add(first + k);
+    ids = hilbert_order_2d(xy);
+    for (std::uint32_t& k : ids) k += first;
   }
-  vertex_count_ += count - builder.merged_;
-  finite_triangles_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_triangles_) + builder.finite_delta_);
-  walk_start_ = hint;
+  insert_vertices(ids);
   return first;
+}
+
+namespace {
+
+// The dynamic insertion under test C (dimension 2).
+template <ConflictTest2 C>
+void insert_with(detail::Triangulation2& dt, std::span<const std::uint32_t> ids) {
+  dt.in_cavity_.resize(dt.tds_.tri.size() / 3, 0);
+  dt.vertex_cell_.resize(dt.input_size(), kNone);
+  Builder2<C> builder(dt);
+  std::uint32_t hint = dt.walk_start_;
+  for (const std::uint32_t v : ids) hint = builder.insert(v, hint);
+  // A hidden point is no vertex: new ones never were, swallowed ones were counted.
+  dt.vertex_count_ += ids.size() - builder.merged_ - builder.hidden_.size();
+  dt.finite_triangles_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(dt.finite_triangles_) + builder.finite_delta_);
+  dt.walk_start_ = hint;
+  if constexpr (C::kHides) {
+    for (const std::uint32_t h : builder.hidden_) dt.vertex_cell_[h] = kNone;
+    dt.hidden_.insert(dt.hidden_.end(), builder.hidden_.begin(), builder.hidden_.end());
+    dt.hid_log_.insert(dt.hid_log_.end(), builder.hidden_.begin(), builder.hidden_.end());
+  }
+}
+
+}  // namespace
+
+void Delaunay2::insert_vertices(std::span<const std::uint32_t> ids) {
+  if (!weighted()) return insert_with<InCircle2>(*this, ids);
+  const std::size_t before = hidden_.size();
+  insert_with<PowerTest2>(*this, ids);
+  detail::index_hidden<2>(engine(), before);
+}
+
+bool Delaunay2::is_hidden_vertex(std::uint32_t v) {
+  detail::make_hidden_grid<2>(engine());
+  return hidden_grid_.hidden(v);
 }
 
 void Delaunay2::remove(std::uint32_t id) {
   const std::uint32_t v = detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_);
+  if (weighted() && is_hidden_vertex(v)) {
+    detail::unhide<2>(engine(), v);  // in no triangle: nothing else changes
+    return;
+  }
   --vertex_count_;
   if (dimension_ < 2 || vertex_count_ < 3) {
     rebuild_from_live_points();
@@ -107,6 +152,23 @@ void Delaunay2::remove(std::uint32_t id) {
   prepare_insertion();
   remove_vertex(v);
   if (finite_triangles_ == 0) rebuild_from_live_points();  // the rest is collinear
+}
+
+void Delaunay2::remove_vertex(std::uint32_t v) {
+  if (!weighted()) return detail::remove_vertex2<InCircle2>(*this, v);
+  // The hidden points that may come back lie in the hole, inside the box of v's link (a
+  // hidden point is in the closed hull, so the infinite triangles add nothing).
+  double lo[2] = {points_[2 * std::size_t{v}], points_[2 * std::size_t{v} + 1]}, hi[2] = {lo[0], lo[1]};
+  tds_.for_each_edge_from(v, vertex_cell_[v], [&](HalfEdge h) {
+    const std::uint32_t u = tds_.destination(h);
+    if (u == kInfinite) return;
+    for (int k = 0; k < 2; ++k)
+      lo[k] = std::min(lo[k], points_[2 * std::size_t{u} + k]), hi[k] = std::max(hi[k], points_[2 * std::size_t{u} + k]);
+  });
+  detail::remove_vertex2<PowerTest2>(*this, v);
+  if (finite_triangles_ == 0) return;  // (rebuilt by the caller)
+  const std::vector<std::uint32_t> near = detail::take_hidden_near<2>(engine(), lo, hi);
+  if (!near.empty()) insert_vertices(near);
 }
 
 namespace detail {
@@ -317,14 +379,18 @@ template void remove_vertex2<PowerTest2>(Triangulation2&, std::uint32_t);
 
 }  // namespace detail
 
-void Delaunay2::remove_vertex(std::uint32_t v) { detail::remove_vertex2<InCircle2>(*this, v); }
-
 void Delaunay2::move(std::uint32_t id, double x, double y) {
+  const double xy[2] = {x, y};
+  relocate(id, xy, nullptr);
+}
+
+void Delaunay2::relocate(std::uint32_t id, const double* xy, const double* weight) {
   if (id >= input_size()) throw InputError("no point " + std::to_string(id) + " to move");
   if (vertex_of_input_[id] == kNone) throw InputError("point " + std::to_string(id) + " is removed");
-  const double xy[2] = {x, y};
-  detail::check_new_points(xy, 2, smallest_magnitude_, largest_magnitude_);
-  track_magnitudes(xy);
+  const std::span<const double> new_weight = weight != nullptr ? std::span<const double>(weight, 1) : std::span<const double>();
+  detail::check_new_points(std::span<const double>(xy, 2), 2, smallest_magnitude_, largest_magnitude_, new_weight);
+  track_magnitudes(std::span<const double>(xy, 2));
+  detail::track_weight_magnitudes(new_weight, smallest_magnitude_, largest_magnitude_);
   const std::uint32_t v = vertex_of_input_[id];
   // Take the point out alone: other inputs merged onto its vertex stay where they are.
   const std::uint32_t heir = detail::heir_of(vertex_of_input_, id, v, live_inputs_, vertex_count_);
@@ -336,7 +402,10 @@ void Delaunay2::move(std::uint32_t id, double x, double y) {
     prepare_insertion();
     for (auto& r : vertex_of_input_)
       if (r == v) r = heir;
-    if (dimension_ < 2) {
+    if (weighted() && is_hidden_vertex(v)) {
+      detail::unhide<2>(engine(), v);
+      detail::hide<2>(engine(), heir);
+    } else if (dimension_ < 2) {
       std::replace(chain_.begin(), chain_.end(), v, heir);
     } else {
       std::replace(tds_.tri.begin(), tds_.tri.end(), v, heir);
@@ -347,19 +416,16 @@ void Delaunay2::move(std::uint32_t id, double x, double y) {
   } else {
     remove(id);
   }
-  points_[2 * std::size_t{id}] = x;
-  points_[2 * std::size_t{id} + 1] = y;
+  points_[2 * std::size_t{id}] = xy[0];
+  points_[2 * std::size_t{id} + 1] = xy[1];
+  if (weight != nullptr) weights_[id] = *weight;
   vertex_of_input_[id] = id;
   ++live_inputs_;
   if (dimension_ < 2) {
     rebuild_from_live_points();
     return;
   }
-  prepare_insertion();
-  Delaunay2Builder builder(*this);
-  walk_start_ = builder.insert(id, walk_start_);
-  vertex_count_ += 1 - builder.merged_;
-  finite_triangles_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(finite_triangles_) + builder.finite_delta_);
+  insert_vertices(std::span<const std::uint32_t>(&id, 1));
 }
 
 }  // namespace tessera

@@ -222,6 +222,13 @@ std::uint32_t Builder2<C>::insert_impl(std::uint32_t v, std::uint32_t hint) {
     previous = t;
   }
   link(HalfEdge(previous, 0), HalfEdge(first, 1));
+  if constexpr (C::kHides && !kSlab) {
+    // A swallowed vertex leaves fewer new triangles than the cavity had: the slots not
+    // reused, last on the free list, are marked free (the exports and walks skip them).
+    const auto& free = dt.tds_.free_slots;
+    for (std::size_t j = free.size() - std::min(free.size(), cavity_.size() - std::min(cavity_.size(), k)); j < free.size(); ++j)
+      dt.tds_.tri[3 * std::size_t{free[j]}] = kFree;
+  }
   return previous;
 }
 

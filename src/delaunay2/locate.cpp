@@ -15,12 +15,19 @@
 namespace tessera {
 namespace {
 
-// Orders vertices by exact distance to p, ties by id: the order of every nearest query.
+// Orders vertices by exact distance to p (by power distance |p - v|^2 - w_v with weights),
+// ties by id: the order of every nearest query.
 struct CloserTo {
   const double* p;
   const double* coords;
+  const double* weights = nullptr;
+  int compare(std::uint32_t u, std::uint32_t w) const {
+    const double* a = coords + 2 * std::size_t{u};
+    const double* b = coords + 2 * std::size_t{w};
+    return weights != nullptr ? compare_power_distance2d(p, a, weights[u], b, weights[w]) : compare_distance2d(p, a, b);
+  }
   bool operator()(std::uint32_t u, std::uint32_t w) const {
-    const int s = compare_distance2d(p, coords + 2 * std::size_t{u}, coords + 2 * std::size_t{w});
+    const int s = compare(u, w);
     return s < 0 || (s == 0 && u < w);
   }
 };
@@ -147,8 +154,7 @@ Location2 Delaunay2::locate(double x, double y, std::uint32_t hint) const {
 
 std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) const {
   const double p[2] = {x, y};
-  auto P = [&](std::uint32_t v) { return &points_[2 * std::size_t{v}]; };
-  const CloserTo better{p, points_.data()};
+  const CloserTo better{p, points_.data(), weighted() ? weights_.data() : nullptr};
   check_query(x, y);
   if (dimension_ < 0) return kNone;
   if (dimension_ < 2) {
@@ -163,7 +169,8 @@ std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) 
   for (int i = 0; i < 3; ++i)
     if (c[i] != kInfinite && (best == kNone || better(c[i], best))) best = c[i];
   // Greedy descent on the Delaunay graph: a vertex that is not nearest has a Delaunay
-  // neighbour closer to p (the segment to p leaves its Voronoi cell through a neighbour's).
+  // neighbour closer to p (the segment to p leaves its Voronoi cell through a neighbour's;
+  // the same for power distances and the regular triangulation).
   for (bool moved = true; moved;) {
     moved = false;
     std::uint32_t next = best, next_slot = s;
@@ -186,7 +193,7 @@ std::uint32_t Delaunay2::nearest_vertex(double x, double y, std::uint32_t hint) 
   std::uint32_t smallest = best;
   for (std::size_t q = 0; q < ties.size(); ++q)
     tds_.for_each_vertex_around(ties[q].first, ties[q].second, [&](std::uint32_t u, std::uint32_t slot) {
-      if (compare_distance2d(p, P(u), P(best)) != 0) return;
+      if (better.compare(u, best) != 0) return;
       for (const auto& known : ties)
         if (known.first == u) return;
       ties.push_back({u, slot});

@@ -25,6 +25,7 @@
 #include "builder.hpp"
 #include "engine.hpp"
 #include "points3.hpp"
+#include "../kernel/hidden_points.hpp"
 #include "../kernel/dynamic_inputs.hpp"
 #include "tessera/error.hpp"
 #include "tessera/predicates.hpp"
@@ -314,49 +315,18 @@ void Delaunay3::insert_vertices(std::span<const std::uint32_t> ids) {
   if (!weighted()) return insert_with<InSphere3>(*this, ids);
   const std::size_t before = hidden_.size();
   insert_with<PowerTest3>(*this, ids);
-  index_hidden(before);
+  detail::index_hidden<3>(engine(), before);
 }
 
-void Delaunay3::index_hidden(std::size_t from) {
-  if (!hidden_grid_.made()) return;
-  if (hidden_.size() > 4 * hidden_grid_.buckets() + 64) {
-    hidden_grid_.forget();  // made again, finer, when next needed
-    return;
-  }
-  for (std::size_t k = from; k < hidden_.size(); ++k)
-    hidden_grid_.add(hidden_[k], point(hidden_[k]), static_cast<std::uint32_t>(k));
-}
-
-void Delaunay3::make_hidden_grid() {
-  if (hidden_grid_.made()) return;
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (std::uint32_t i = 0; i < input_size(); ++i)
-    if (vertex_of_input_[i] == i)
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], point(i)[k]), hi[k] = std::max(hi[k], point(i)[k]);
-  hidden_grid_.make(points_.data(), input_size(), hidden_, lo, hi);
-}
-
-void Delaunay3::unhide(std::uint32_t id) {
-  make_hidden_grid();
-  unhid_log_.push_back(id);
-  const std::uint32_t place = hidden_grid_.at[id];
-  hidden_grid_.erase(id, point(id));
-  if (place + 1 != hidden_.size()) {
-    hidden_[place] = hidden_.back();
-    hidden_grid_.at[hidden_[place]] = place;
-  }
-  hidden_.pop_back();
+bool Delaunay3::is_hidden_vertex(std::uint32_t v) {
+  detail::make_hidden_grid<3>(engine());
+  return hidden_grid_.hidden(v);
 }
 
 void Delaunay3::restore_hidden(const double* lo, const double* hi) {
-  if (hidden_.empty() || dimension_ < 2) return;
-  make_hidden_grid();
-  std::vector<std::uint32_t> near;
-  hidden_grid_.for_each_near(lo, hi, [&](std::uint32_t id) { near.push_back(id); });
-  if (near.empty()) return;
-  std::sort(near.begin(), near.end());  // (any order gives the same cells; this one is reproducible)
-  for (const std::uint32_t id : near) unhide(id);
-  insert_vertices(near);
+  if (dimension_ < 2) return;
+  const std::vector<std::uint32_t> near = detail::take_hidden_near<3>(engine(), lo, hi);
+  if (!near.empty()) insert_vertices(near);
 }
 
 }  // namespace tessera

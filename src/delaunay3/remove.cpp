@@ -20,6 +20,7 @@
 
 #include "../kernel/dynamic_inputs.hpp"
 #include "engine.hpp"
+#include "../kernel/hidden_points.hpp"
 #include "points3.hpp"
 #include "tessera/delaunay3.hpp"
 #include "tessera/error.hpp"
@@ -52,7 +53,7 @@ OrientedFacet oriented_facet(const std::uint32_t* c, std::uint32_t i, std::uint3
 void Delaunay3::remove(std::uint32_t id) {
   const std::uint32_t v = detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_);
   if (weighted() && is_hidden_vertex(v)) {
-    unhide(v);  // in no cell: nothing else changes
+    detail::unhide<3>(engine(), v);  // in no cell: nothing else changes
     return;
   }
   --vertex_count_;
@@ -289,10 +290,8 @@ void Delaunay3::rename_vertex(std::uint32_t v, std::uint32_t id) {
   for (auto& r : vertex_of_input_)
     if (r == v) r = id;
   if (weighted() && is_hidden_vertex(v)) {
-    unhide(v);
-    hidden_.push_back(id);
-    hid_log_.push_back(id);
-    index_hidden(hidden_.size() - 1);
+    detail::unhide<3>(engine(), v);
+    detail::hide<3>(engine(), id);
     return;
   }
   if (dimension_ < 2) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iterator>
 #include <map>
 #include <set>
@@ -264,7 +265,12 @@ void fuzz(std::size_t start, std::size_t operations, std::size_t compare_every, 
   }
 }
 
-TEST(Regular3, FuzzAgainstFreshBuilds) { fuzz(1500, 3000, 500, 31); }
+// The size, 10^5 operations compared every thousand, with TESSERA_LONG_FUZZ set
+// (`ctest -L long`); a shorter run by default.
+TEST(Regular3, FuzzAgainstFreshBuilds) {
+  if (std::getenv("TESSERA_LONG_FUZZ") != nullptr) fuzz(1500, 100000, 1000, 31);
+  else fuzz(1500, 3000, 500, 31);
+}
 
 TEST(Regular3, ExtremeMagnitudesWithMatchingWeights) {
   for (const double scale : {1e-150, 1e150}) {

@@ -1,0 +1,303 @@
+// Regular2, the public weighted triangulation of the plane (as test_regular3): every result is validated exactly and
+// compared with a fresh build of the live weighted points (the regular triangulation is
+// unique under the perturbation), which test_engine2 checks against the definition.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iterator>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "point_sets.hpp"
+#include "triangle_sets.hpp"
+#include "random.hpp"
+#include "tessera/predicates.hpp"
+#include "tessera/error.hpp"
+#include "tessera/regular2.hpp"
+
+namespace tessera {
+namespace {
+
+using test::canonical;
+using test::Random;
+using test::Triangle;
+
+std::string problems(const Validation& v) {
+  std::string s;
+  for (const auto& p : v.problems) s += p + "\n";
+  return s;
+}
+
+// The live inputs by their weighted point: equal weighted points name one representative,
+// the smallest id (a fresh build merges them onto it).
+struct Canonical {
+  std::vector<std::uint32_t> rep;  // per input
+  explicit Canonical(const Regular2& rt) : rep(rt.input_size(), kNone) {
+    std::map<std::tuple<double, double, double, double>, std::uint32_t> first;
+    for (std::uint32_t i = 0; i < rt.input_size(); ++i) {
+      if (rt.removed(i)) continue;
+      const double* p = rt.point(i);
+      rep[i] = first.try_emplace({p[0], p[1], 0.0, rt.weight(i)}, i).first->second;
+    }
+  }
+  std::vector<Triangle> cells(const std::vector<std::uint32_t>& tets) const {
+    std::vector<std::uint32_t> mapped(tets.size());
+    std::transform(tets.begin(), tets.end(), mapped.begin(), [&](std::uint32_t v) { return rep[v]; });
+    return canonical(mapped);
+  }
+  std::set<std::uint32_t> hidden(const std::vector<std::uint32_t>& ids) const {
+    std::set<std::uint32_t> out;
+    for (const std::uint32_t h : ids) out.insert(rep[h]);
+    return out;
+  }
+};
+
+// rt against a fresh build of its live weighted points (ids mapped back).
+void expect_as_fresh_build(const Regular2& rt) {
+  std::vector<std::uint32_t> live;
+  std::vector<double> xyz, w;
+  for (std::uint32_t i = 0; i < rt.input_size(); ++i)
+    if (!rt.removed(i)) {
+      live.push_back(i);
+      xyz.insert(xyz.end(), rt.point(i), rt.point(i) + 2);
+      w.push_back(rt.weight(i));
+    }
+  const Regular2 fresh(xyz, w, {.threads = 1});
+  std::vector<std::uint32_t> tets = fresh.triangles(), hidden = fresh.hidden();
+  for (auto& v : tets) v = live[v];
+  for (auto& v : hidden) v = live[v];
+  const Canonical canonical(rt);
+  EXPECT_EQ(canonical.cells(rt.triangles()), canonical.cells(tets));
+  EXPECT_EQ(canonical.hidden(rt.hidden()), canonical.hidden(hidden));
+  EXPECT_EQ(rt.dimension(), fresh.dimension());
+}
+
+struct Weighted {
+  std::vector<double> xyz, w;
+};
+
+Weighted random_weighted(std::size_t n, double max_weight, std::uint64_t seed) {
+  Random rng(seed);
+  Weighted s;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 2; ++k) s.xyz.push_back(rng.uniform());
+    s.w.push_back(rng.uniform(0, max_weight));
+  }
+  return s;
+}
+
+TEST(Regular2, EqualWeightsGiveDelaunay2CellForCell) {
+  for (const auto& set : test::standard_point_sets_2d(600, 5)) {
+    if (set.collinear) continue;  // (weighted points on a line: not supported)
+    SCOPED_TRACE(set.name);
+    double largest = 0;
+    for (const double x : set.xy) largest = std::max(largest, std::abs(x));
+    const double square = 0.25 * largest * largest;  // (0 for tiny sets, and for huge ones:)
+    const std::vector<double> w(set.xy.size() / 2, std::isfinite(square) ? square : 0.0);
+    const Regular2 rt(set.xy, w);
+    const Delaunay2 dt(set.xy);
+    ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+    EXPECT_EQ(rt.hidden_count(), 0u);
+    EXPECT_EQ(canonical(rt.triangles()), canonical(dt.triangles()));
+    EXPECT_EQ(std::vector<std::uint32_t>(rt.vertex_of_input().begin(), rt.vertex_of_input().end()),
+              std::vector<std::uint32_t>(dt.vertex_of_input().begin(), dt.vertex_of_input().end()));
+  }
+}
+
+TEST(Regular2, HiddenPointsAreListedAndTheirHidersHideThem) {
+  const Weighted s = random_weighted(3000, 2e-3, 7);
+  const Regular2 rt(s.xyz, s.w);
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  const std::vector<std::uint32_t> hidden = rt.hidden();
+  ASSERT_GT(hidden.size(), 50u);
+  EXPECT_EQ(rt.vertex_count() + hidden.size(), rt.input_size());
+  for (const std::uint32_t h : hidden) {
+    EXPECT_TRUE(rt.is_hidden(h));
+    const Location2 at = rt.hider_of(h);
+    ASSERT_EQ(at.kind, LocationKind::in_triangle);
+    const std::uint32_t* c = at.vertices;
+    EXPECT_LT(power_test2d_sos(rt.point(c[0]), rt.weight(c[0]), rt.point(c[1]), rt.weight(c[1]), rt.point(c[2]),
+                               rt.weight(c[2]), rt.point(h), rt.weight(h)),
+              0);
+  }
+  EXPECT_THROW(rt.hider_of(rt.triangles()[0]), InputError);
+}
+
+TEST(Regular2, AnyThreadCountGivesTheSameCells) {
+  const Weighted s = random_weighted(40000, 1e-4, 11);
+  const Regular2 one(s.xyz, s.w, {.threads = 1});
+  const Regular2 two(s.xyz, s.w, {.threads = 2});
+  ASSERT_TRUE(validate(two).ok()) << problems(validate(two));
+  EXPECT_GT(one.hidden_count(), 0u);
+  EXPECT_EQ(one.hidden(), two.hidden());
+  EXPECT_EQ(canonical(one.triangles()), canonical(two.triangles()));
+}
+
+TEST(Regular2, RemovalBringsBackWhatOnlyItHid) {
+  // A chain: each point hides the next, smaller one; a heavy ball hides a cluster.
+  Weighted s = random_weighted(400, 1e-4, 3);
+  const std::uint32_t big = static_cast<std::uint32_t>(s.w.size());
+  s.xyz.insert(s.xyz.end(), {0.5, 0.5});
+  s.w.push_back(0.04);  // radius 0.2
+  Random rng(9);
+  for (int i = 0; i < 30; ++i) {
+    for (int k = 0; k < 2; ++k) s.xyz.push_back(0.5 + rng.uniform(-0.05, 0.05));
+    s.w.push_back(1e-4);
+  }
+  Regular2 rt(s.xyz, s.w);
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  for (std::uint32_t i = big + 1; i < rt.input_size(); ++i) EXPECT_TRUE(rt.is_hidden(i)) << i;
+  // A hidden point can be removed: nothing else changes.
+  rt.remove(big + 1);
+  EXPECT_TRUE(rt.removed(big + 1));
+  EXPECT_FALSE(rt.is_hidden(big + 1));
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  rt.remove(big);
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  EXPECT_TRUE(rt.last_hidden().empty());
+  std::size_t back = 0;
+  for (std::uint32_t i = big + 2; i < rt.input_size(); ++i) back += !rt.is_hidden(i);
+  EXPECT_GT(back, 10u);
+  expect_as_fresh_build(rt);
+  // The heavy ball put back hides them again.
+  const std::uint32_t again = rt.insert(0.5, 0.5, 0.04);
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  EXPECT_GE(rt.last_hidden().size(), back);
+  for (const std::uint32_t h : rt.last_hidden()) EXPECT_TRUE(rt.is_hidden(h));
+  EXPECT_FALSE(rt.is_hidden(again));
+  expect_as_fresh_build(rt);
+}
+
+TEST(Regular2, InsertReportsWhatItHid) {
+  const Weighted s = random_weighted(500, 1e-4, 21);
+  Regular2 rt(s.xyz, s.w);
+  const std::uint32_t small = rt.insert(0.3, 0.3, -1.0);  // a negative weight: hidden at once
+  EXPECT_EQ(std::vector<std::uint32_t>(rt.last_hidden().begin(), rt.last_hidden().end()),
+            std::vector<std::uint32_t>{small});
+  EXPECT_TRUE(rt.is_hidden(small));
+  // A heavy ball: last_hidden is what became hidden, exactly.
+  const std::vector<std::uint32_t> before = rt.hidden();
+  rt.insert(0.6, 0.6, 0.05);
+  const std::vector<std::uint32_t> after = rt.hidden();
+  std::vector<std::uint32_t> became;
+  std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(became));
+  EXPECT_GT(became.size(), 3u);
+  EXPECT_EQ(std::vector<std::uint32_t>(rt.last_hidden().begin(), rt.last_hidden().end()), became);
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  expect_as_fresh_build(rt);
+}
+
+TEST(Regular2, DuplicatesTheHeavierWinsEqualOnesMerge) {
+  std::vector<double> xyz = {0, 0, 1, 0, 0, 1, 1, 1, 2, 2, /* 5: */ 0.3, 0.3, /* 6: */ 0.3, 0.3, /* 7: */ 0.3, 0.3};
+  std::vector<double> w = {0, 0, 0, 0, 0, 0.01, 0.02, 0.01};
+  const Regular2 rt(xyz, w);
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  EXPECT_TRUE(rt.is_hidden(5));
+  EXPECT_TRUE(rt.is_hidden(7));
+  EXPECT_FALSE(rt.is_hidden(6));
+  const Location2 at = rt.hider_of(5);
+  EXPECT_EQ(at.kind, LocationKind::on_vertex);
+  EXPECT_EQ(at.vertices[0], 6u);
+  expect_as_fresh_build(rt);
+}
+
+TEST(Regular2, NearestPowerVertexIsTheBruteForceOne) {
+  const Weighted s = random_weighted(2000, 2e-3, 13);
+  const Regular2 rt(s.xyz, s.w);
+  Random rng(17);
+  for (int q = 0; q < 300; ++q) {
+    const double p[2] = {rng.uniform(-0.2, 1.2), rng.uniform(-0.2, 1.2)};
+    std::uint32_t best = kNone;
+    for (std::uint32_t v = 0; v < rt.input_size(); ++v) {
+      if (rt.is_hidden(v)) continue;
+      if (best == kNone) best = v;
+      const int c = compare_power_distance2d(p, rt.point(v), rt.weight(v), rt.point(best), rt.weight(best));
+      if (c < 0 || (c == 0 && v < best)) best = v;
+    }
+    EXPECT_EQ(rt.nearest_power_vertex(p[0], p[1]), best);
+  }
+}
+
+// Random inserts, removals, moves and weight changes, each result validated, compared with
+// a fresh build at intervals.
+void fuzz(std::size_t start, std::size_t operations, std::size_t compare_every, std::uint64_t seed) {
+  const Weighted s = random_weighted(start, 3e-3, seed);
+  Regular2 rt(s.xyz, s.w);
+  Random rng(seed + 1);
+  std::vector<std::uint32_t> live(start);
+  for (std::uint32_t i = 0; i < start; ++i) live[i] = i;
+  for (std::size_t op = 1; op <= operations; ++op) {
+    const int kind = rng.integer(0, 3);
+    if (kind == 0 || live.size() < 20) {
+      // Some inserts land on a grid (exact ties), some repeat a point.
+      double p[2];
+      for (double& x : p) x = rng.integer(0, 1) ? rng.integer(0, 8) / 8.0 : rng.uniform();
+      live.push_back(rt.insert(p[0], p[1], rng.uniform(-1e-3, 4e-3)));
+    } else {
+      const std::size_t k = static_cast<std::size_t>(rng.integer(0, static_cast<int>(live.size()) - 1));
+      const std::uint32_t id = live[k];
+      if (rt.removed(id)) {  // (merged onto a vertex removed with it)
+        live[k] = live.back();
+        live.pop_back();
+        continue;
+      }
+      if (kind == 1) {
+        rt.remove(id);
+        live[k] = live.back();
+        live.pop_back();
+      } else if (kind == 2) {
+        rt.set_weight(id, rng.uniform(-1e-3, 6e-3));
+      } else {
+        rt.move(id, rng.uniform(), rng.uniform());
+      }
+    }
+    if (op % 50 == 0) {
+      const Validation v = validate(rt);
+      ASSERT_TRUE(v.ok()) << "after operation " << op << "\n" << problems(v);
+    }
+    if (op % compare_every == 0) {
+      SCOPED_TRACE("after operation " + std::to_string(op));
+      expect_as_fresh_build(rt);
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+}
+
+// The size, 10^5 operations compared every thousand, with TESSERA_LONG_FUZZ set
+// (`ctest -L long`); a shorter run by default.
+TEST(Regular2, FuzzAgainstFreshBuilds) {
+  if (std::getenv("TESSERA_LONG_FUZZ") != nullptr) fuzz(1500, 100000, 1000, 31);
+  else fuzz(1500, 10000, 500, 31);
+}
+
+TEST(Regular2, ExtremeMagnitudesWithMatchingWeights) {
+  for (const double scale : {1e-150, 1e150}) {
+    SCOPED_TRACE(scale);
+    Weighted s = random_weighted(800, 2e-3, 41);
+    Weighted scaled = s;
+    for (double& x : scaled.xyz) x *= scale;
+    for (double& w : scaled.w) w *= scale * scale;
+    const Regular2 a(s.xyz, s.w), b(scaled.xyz, scaled.w);
+    ASSERT_TRUE(validate(b).ok()) << problems(validate(b));
+    EXPECT_EQ(a.hidden(), b.hidden());
+    EXPECT_EQ(canonical(a.triangles()), canonical(b.triangles()));
+  }
+}
+
+TEST(Regular2, BadInput) {
+  const std::vector<double> xyz = {0, 0, 1, 0, 0, 1, 1, 1};
+  EXPECT_THROW(Regular2(xyz, std::vector<double>{0, 0, 0}), InputError);
+  EXPECT_THROW(Regular2(xyz, std::vector<double>{0, 0, NAN, 0}), InputError);
+  EXPECT_THROW(Regular2(xyz, std::vector<double>{0, 0, INFINITY, 0}), InputError);
+  Regular2 rt(xyz, std::vector<double>{0, 0, 0, 0});
+  EXPECT_THROW(rt.insert(0.2, 0.2, NAN), InputError);
+  EXPECT_THROW(rt.insert(0.2, 0.2, 1e300), InputError);  // its square root is far beyond the points
+  EXPECT_THROW(rt.set_weight(9, 1.0), InputError);
+  EXPECT_EQ(rt.input_size(), 4u);
+  EXPECT_TRUE(validate(rt).ok());
+}
+
+}  // namespace
+}  // namespace tessera
