@@ -75,6 +75,14 @@ if(CGAL_FOUND)
   endif()
 endif()
 
+# Regular2 / Regular3 against CGAL's Regular_triangulation_2 / _3.
+add_executable(bench_regular bench_regular.cpp)
+target_link_libraries(bench_regular PRIVATE tessera benchmark::benchmark tessera_options)
+if(CGAL_FOUND)
+  target_link_libraries(bench_regular PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_regular PRIVATE TESSERA_HAVE_CGAL=1)
+endif()
+
 add_executable(memory_delaunay3 memory_delaunay3.cpp)
 target_link_libraries(memory_delaunay3 PRIVATE tessera tessera_options)
 

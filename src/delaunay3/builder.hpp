@@ -238,7 +238,10 @@ struct Builder3 {
   // Vertices in no cell (C::kHides): inserted in conflict with none, or whose last cell a
   // cavity took; bulk: ranks, input indices after renumber().
   std::vector<std::uint32_t> hidden_;
-  std::vector<std::uint32_t> swallowed_, kept_;  // scratch of hide_swallowed_vertices
+  // Scratch of hide_swallowed_vertices: an open-addressing set of vertex ids, each entry
+  // tagged with the insertion's stamp (stamp << 32 | id), so that it is never cleared.
+  std::vector<std::uint64_t> vertex_slots_;
+  std::uint32_t vertex_stamp_ = 0;
   double apex_[3] = {0.0, 0.0, 0.0};            // dimension 2: the apex, scaled like coords_
   // Cavity marks, two bits per cell, in cell_marks_. A kOwnerBytes worker keeps them in the
   // owner bytes of the cells it holds. A kSlab worker keeps those of the insertion at hand in

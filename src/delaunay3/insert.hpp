@@ -432,14 +432,36 @@ std::uint32_t Builder3<C>::insert_impl(std::uint32_t v, std::uint32_t hint) {
 
 template <ConflictTest3 C>
 void Builder3<C>::hide_swallowed_vertices() {
-  swallowed_.clear();
+  // The boundary's vertices go into a small set; a vertex of the cavity's cells that is not
+  // in it yet is on no boundary facet: swallowed (entered too, so that it counts once).
+  // (Sorting the two lists instead took 40% of the weighted build.)
+  std::size_t size = 64;
+  while (size < 2 * (3 * boundary_.size + 4 * cavity_.size)) size *= 2;
+  if (vertex_slots_.size() < size) {
+    vertex_slots_.assign(size, 0);
+    vertex_stamp_ = 0;
+  }
+  if (++vertex_stamp_ == 0) {
+    std::fill(vertex_slots_.begin(), vertex_slots_.end(), 0);
+    vertex_stamp_ = 1;
+  }
+  const std::size_t mask = vertex_slots_.size() - 1;
+  const std::uint64_t tag = std::uint64_t{vertex_stamp_} << 32;
+  auto enter = [&](std::uint32_t v) {  // whether v was not in the set
+    for (std::size_t h = (v * 0x9E3779B1u) & mask;; h = (h + 1) & mask) {
+      const std::uint64_t e = vertex_slots_[h];
+      if ((e >> 32) != vertex_stamp_) {
+        vertex_slots_[h] = tag | v;
+        return true;
+      }
+      if (static_cast<std::uint32_t>(e) == v) return false;
+    }
+  };
+  for (const std::uint32_t f : boundary_)
+    for (const std::uint8_t x : Tds3::kFacetVertex[f & 3]) enter(cell(f >> 2)[x]);
   for (const std::uint32_t t : cavity_)
     for (int i = 0; i < 4; ++i)
-      if (cell(t)[i] < kApex) swallowed_.push_back(cell(t)[i]);
-  kept_.clear();
-  for (const std::uint32_t f : boundary_)
-    for (const std::uint8_t x : Tds3::kFacetVertex[f & 3]) kept_.push_back(cell(f >> 2)[x]);
-  detail::append_difference(swallowed_, kept_, hidden_);
+      if (const std::uint32_t u = cell(t)[i]; u < kApex && enter(u)) hidden_.push_back(u);
 }
 
 template <ConflictTest3 C>

@@ -25,11 +25,18 @@ namespace tessera::detail {
 // absolute value, see Bounded) and for expansions.
 template <int N, class T>
 T laplace_determinant(const T* m) {
+  // Bits per mask from a table: a portable build has no popcount instruction, and the
+  // library call cost a third of the weighted 3D build.
+  static constexpr auto kBits = [] {
+    std::array<std::uint8_t, (1u << N)> bits{};
+    for (unsigned mask = 1; mask < (1u << N); ++mask) bits[mask] = static_cast<std::uint8_t>(bits[mask >> 1] + (mask & 1));
+    return bits;
+  }();
   std::array<T, (1u << N)> minors{};
   for (int j = 0; j < N; ++j) minors[1u << j] = m[j];
   for (int r = 1; r < N; ++r) {
     for (unsigned mask = 0; mask < (1u << N); ++mask) {
-      if (std::popcount(mask) != r + 1) continue;
+      if (kBits[mask] != r + 1) continue;
       T acc{};
       int position = 0;
       for (int j = 0; j < N; ++j) {

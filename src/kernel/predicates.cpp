@@ -293,20 +293,82 @@ int insphere_perturbed(const double* a, const double* b, const double* c, const 
 
 }  // namespace detail
 
+namespace {
+
+// The power test's floating-point filter: Shewchuk's in-sphere evaluation with the lifted
+// coordinate |x - e|^2 - (w - we), and the same evaluation on absolute values as the bound
+// of its rounding error (the circuit's depth is 9: 2 L u as in determinant.hpp, rounded up).
+// Returns the sign, or 2 when the bound does not certify it.
+int power_test3d_filter(const double* a, double wa, const double* b, double wb, const double* c, double wc,
+                        const double* d, double wd, const double* e, double we) noexcept {
+  const double aex = a[0] - e[0], aey = a[1] - e[1], aez = a[2] - e[2];
+  const double bex = b[0] - e[0], bey = b[1] - e[1], bez = b[2] - e[2];
+  const double cex = c[0] - e[0], cey = c[1] - e[1], cez = c[2] - e[2];
+  const double dex = d[0] - e[0], dey = d[1] - e[1], dez = d[2] - e[2];
+  const double aexbey = aex * bey, bexaey = bex * aey, bexcey = bex * cey, cexbey = cex * bey;
+  const double cexdey = cex * dey, dexcey = dex * cey, dexaey = dex * aey, aexdey = aex * dey;
+  const double aexcey = aex * cey, cexaey = cex * aey, bexdey = bex * dey, dexbey = dex * bey;
+  const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
+  const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
+  const double abc = aez * bc - bez * ac + cez * ab;
+  const double bcd = bez * cd - cez * bd + dez * bc;
+  const double cda = cez * da + dez * ac + aez * cd;
+  const double dab = dez * ab + aez * bd + bez * da;
+  const double asq = aex * aex + aey * aey + aez * aez, bsq = bex * bex + bey * bey + bez * bez;
+  const double csq = cex * cex + cey * cey + cez * cez, dsq = dex * dex + dey * dey + dez * dez;
+  const double aw = wa - we, bw = wb - we, cw = wc - we, dw = wd - we;
+  const double det = ((dsq - dw) * abc - (csq - cw) * dab) + ((bsq - bw) * cda - (asq - aw) * bcd);
+  // The same circuit on absolute values.
+  const double ab_ = std::abs(aexbey) + std::abs(bexaey), bc_ = std::abs(bexcey) + std::abs(cexbey);
+  const double cd_ = std::abs(cexdey) + std::abs(dexcey), da_ = std::abs(dexaey) + std::abs(aexdey);
+  const double ac_ = std::abs(aexcey) + std::abs(cexaey), bd_ = std::abs(bexdey) + std::abs(dexbey);
+  const double abc_ = std::abs(aez) * bc_ + std::abs(bez) * ac_ + std::abs(cez) * ab_;
+  const double bcd_ = std::abs(bez) * cd_ + std::abs(cez) * bd_ + std::abs(dez) * bc_;
+  const double cda_ = std::abs(cez) * da_ + std::abs(dez) * ac_ + std::abs(aez) * cd_;
+  const double dab_ = std::abs(dez) * ab_ + std::abs(aez) * bd_ + std::abs(bez) * da_;
+  const double permanent = (dsq + std::abs(dw)) * abc_ + (csq + std::abs(cw)) * dab_ + (bsq + std::abs(bw)) * cda_ +
+                           (asq + std::abs(aw)) * bcd_;
+  const double bound = 20.0 * detail::kUnitRoundoff * permanent + detail::kUnderflowGuard;
+  // (An infinite or NaN det, or permanent, is never trusted.)
+  if (std::abs(det) > bound && permanent <= 0x1.fffffffffffffp1023) return detail::sign_of(det);
+  return 2;
+}
+
+// The same in the plane (in-circle with lifted |x - d|^2 - (w - wd); depth 7, rounded up).
+int power_test2d_filter(const double* a, double wa, const double* b, double wb, const double* c, double wc,
+                        const double* d, double wd) noexcept {
+  const double adx = a[0] - d[0], ady = a[1] - d[1], bdx = b[0] - d[0], bdy = b[1] - d[1];
+  const double cdx = c[0] - d[0], cdy = c[1] - d[1];
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy, cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double alift = adx * adx + ady * ady - (wa - wd), blift = bdx * bdx + bdy * bdy - (wb - wd);
+  const double clift = cdx * cdx + cdy * cdy - (wc - wd);
+  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (adx * adx + ady * ady + std::abs(wa - wd)) * (std::abs(bdxcdy) + std::abs(cdxbdy)) +
+                           (bdx * bdx + bdy * bdy + std::abs(wb - wd)) * (std::abs(cdxady) + std::abs(adxcdy)) +
+                           (cdx * cdx + cdy * cdy + std::abs(wc - wd)) * (std::abs(adxbdy) + std::abs(bdxady));
+  const double bound = 16.0 * detail::kUnitRoundoff * permanent + detail::kUnderflowGuard;
+  if (std::abs(det) > bound && permanent <= 0x1.fffffffffffffp1023) return detail::sign_of(det);
+  return 2;
+}
+
+}  // namespace
+
 int power_test2d(const double* a, double wa, const double* b, double wb, const double* c,
                  double wc, const double* d, double wd) noexcept {
+  if (const int s = power_test2d_filter(a, wa, b, wb, c, wc, d, wd); s != 2) return s;
   const double* p[] = {a, b, c, d};
   const double w[] = {wa, wb, wc, wd};
-  if (const int s = detail::filtered_sign<2, true, true>(p, w); s != 2) return s;
   if (const detail::AdaptiveResult r = detail::adaptive_lifted_sign<2, true>(p, w); r.sign != 2) return r.sign;
   return detail::exact_sign<2, true, true>(p, w);
 }
 
+
 int power_test3d(const double* a, double wa, const double* b, double wb, const double* c,
                  double wc, const double* d, double wd, const double* e, double we) noexcept {
+  if (const int s = power_test3d_filter(a, wa, b, wb, c, wc, d, wd, e, we); s != 2) return s;
   const double* p[] = {a, b, c, d, e};
   const double w[] = {wa, wb, wc, wd, we};
-  if (const int s = detail::filtered_sign<3, true, true>(p, w); s != 2) return s;
   if (const detail::AdaptiveResult r = detail::adaptive_lifted_sign<3, true>(p, w); r.sign != 2) return r.sign;
   return detail::exact_sign<3, true, true>(p, w);
 }

@@ -1030,3 +1030,26 @@ INSTANTIATE_TEST_SUITE_P(Kernel, AdaptiveTailZeros, ::testing::Values(2, 3), tai
 
 }  // namespace
 }  // namespace tessera::test
+
+namespace tessera {
+namespace {
+
+// compare_power_distance: exact ties at any scale, and the sign of a one-ulp change of a
+// weight, which no floating-point evaluation of the sums sees.
+TEST(ComparePowerDistance, TiesAndOneUlpAtEveryScale) {
+  for (const int e : {-500, -200, 0, 200, 500}) {
+    const double s = std::ldexp(1.0, e), s2 = std::ldexp(1.0, 2 * e);
+    const double p3[3] = {0, 0, 0}, a3[3] = {s, 0, 0}, b3[3] = {0, 2 * s, 0};
+    EXPECT_EQ(compare_power_distance3d(p3, a3, 0.0, b3, 3 * s2), 0) << e;
+    EXPECT_EQ(compare_power_distance3d(p3, a3, 0.0, b3, std::nextafter(3 * s2, 0.0)), -1) << e;
+    EXPECT_EQ(compare_power_distance3d(p3, b3, 3 * s2, a3, 0.0), 0) << e;
+    // p off the axes, every value exact in binary: |p - a|^2 = s^2, |p - b|^2 = 4 s^2.
+    const double p2[2] = {0.25 * s, 0.5 * s}, a2[2] = {1.25 * s, 0.5 * s}, b2[2] = {0.25 * s, 2.5 * s};
+    EXPECT_EQ(compare_power_distance2d(p2, a2, 0.25 * s2, b2, 3.25 * s2), 0) << e;
+    EXPECT_EQ(compare_power_distance2d(p2, b2, 3.25 * s2, a2, std::nextafter(0.25 * s2, INFINITY)), 1) << e;
+    EXPECT_EQ(compare_power_distance2d(p2, a2, std::nextafter(0.25 * s2, INFINITY), b2, 3.25 * s2), -1) << e;
+  }
+}
+
+}  // namespace
+}  // namespace tessera
