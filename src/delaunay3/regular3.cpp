@@ -2,36 +2,21 @@
 // weighted points have: hidden points, what hides them, weights that change.
 #include "tessera/regular3.hpp"
 
-#include <algorithm>
-#include <iterator>
-
+#include "../kernel/hidden_points.hpp"
 #include "engine.hpp"
 #include "tessera/error.hpp"
 
 namespace tessera {
 
 Regular3::Regular3(std::span<const double> xyz, std::span<const double> weights, const Delaunay3Options& options)
-    : Delaunay3((weights.size() * 3 == xyz.size() || xyz.size() % 3 != 0)
-                    ? xyz
-                    : throw InputError("weighted points need one weight per point: " + std::to_string(xyz.size() / 3) +
-                                       " points, " + std::to_string(weights.size()) + " weights"),
-                weights, options) {
+    : Delaunay3((detail::check_weight_count(xyz.size(), weights.size(), 3), xyz), weights, options) {
   // (With no points the weights are empty too, and the engine is the Delaunay one: the
   // first insertion fills them.)
 }
 
-std::vector<std::uint32_t> Regular3::hidden() const {
-  std::vector<std::uint32_t> out = hidden_;
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::uint32_t> Regular3::hidden() const { return detail::sorted_hidden(state()); }
 
-bool Regular3::is_hidden(std::uint32_t id) const {
-  if (removed(id)) return false;
-  const std::uint32_t v = vertex_of_input_[id];
-  if (hidden_grid_.made()) return hidden_grid_.hidden(v);
-  return std::find(hidden_.begin(), hidden_.end(), v) != hidden_.end();
-}
+bool Regular3::is_hidden(std::uint32_t id) const { return detail::input_hidden(state(), id); }
 
 Location3 Regular3::hider_of(std::uint32_t id) const {
   if (!is_hidden(id)) throw InputError("point " + std::to_string(id) + " is not hidden");
@@ -41,19 +26,7 @@ Location3 Regular3::hider_of(std::uint32_t id) const {
 
 template <class F>
 void Regular3::noting_hidden(F&& operation) {
-  // What went into hidden_ and never out of it during the operation (an input that left and
-  // came back was hidden before; one that came and left is not hidden after).
-  hid_log_.clear();
-  unhid_log_.clear();
-  operation();
-  std::sort(unhid_log_.begin(), unhid_log_.end());
-  std::sort(hid_log_.begin(), hid_log_.end());
-  hid_log_.erase(std::unique(hid_log_.begin(), hid_log_.end()), hid_log_.end());
-  last_hidden_.clear();
-  std::set_difference(hid_log_.begin(), hid_log_.end(), unhid_log_.begin(), unhid_log_.end(),
-                      std::back_inserter(last_hidden_));
-  hid_log_.clear();
-  unhid_log_.clear();
+  detail::note_hidden(engine(), last_hidden_, operation);
 }
 
 std::uint32_t Regular3::insert(double x, double y, double z, double w) {
@@ -62,9 +35,7 @@ std::uint32_t Regular3::insert(double x, double y, double z, double w) {
 }
 
 std::uint32_t Regular3::insert(std::span<const double> xyz, std::span<const double> weights) {
-  if (weights.size() * 3 != xyz.size() && xyz.size() % 3 == 0)
-    throw InputError("weighted points need one weight per point: " + std::to_string(xyz.size() / 3) + " points, " +
-                     std::to_string(weights.size()) + " weights");
+  detail::check_weight_count(xyz.size(), weights.size(), 3);
   std::uint32_t first = 0;
   noting_hidden([&] { first = append(xyz, weights); });
   return first;

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "tessera/core.hpp"
+#include "tessera/error.hpp"
 
 namespace tessera::detail {
 
@@ -77,6 +80,48 @@ std::vector<std::uint32_t> take_hidden_near(State& dt, const double* lo, const d
   std::sort(near.begin(), near.end());  // (any order gives the same cells; this one is reproducible)
   for (const std::uint32_t id : near) unhide<D>(dt, id);
   return near;
+}
+
+// InputError unless there is one weight per point (of `dim` coordinates).
+inline void check_weight_count(std::size_t coordinates, std::size_t weights, int dim) {
+  if (coordinates % dim == 0 && weights * dim != coordinates)
+    throw InputError("weighted points need one weight per point: " + std::to_string(coordinates / dim) + " points, " +
+                     std::to_string(weights) + " weights");
+}
+
+// The hidden inputs, sorted.
+template <class State>
+std::vector<std::uint32_t> sorted_hidden(const State& dt) {
+  std::vector<std::uint32_t> out = dt.hidden_;
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Whether input `id` (live) is hidden: its vertex is.
+template <class State>
+bool input_hidden(const State& dt, std::uint32_t id) {
+  if (id >= dt.vertex_of_input_.size() || dt.vertex_of_input_[id] == kNone) return false;
+  const std::uint32_t v = dt.vertex_of_input_[id];
+  if (dt.hidden_grid_.made()) return dt.hidden_grid_.hidden(v);
+  return std::find(dt.hidden_.begin(), dt.hidden_.end(), v) != dt.hidden_.end();
+}
+
+// Runs `operation` and sets `hid` to what went into hidden_ and never out of it meanwhile (an
+// input that left and came back was hidden before; one that came and left is not hidden
+// after), sorted.
+template <class State, class F>
+void note_hidden(State& dt, std::vector<std::uint32_t>& hid, F&& operation) {
+  dt.hid_log_.clear();
+  dt.unhid_log_.clear();
+  operation();
+  std::sort(dt.unhid_log_.begin(), dt.unhid_log_.end());
+  std::sort(dt.hid_log_.begin(), dt.hid_log_.end());
+  dt.hid_log_.erase(std::unique(dt.hid_log_.begin(), dt.hid_log_.end()), dt.hid_log_.end());
+  hid.clear();
+  std::set_difference(dt.hid_log_.begin(), dt.hid_log_.end(), dt.unhid_log_.begin(), dt.unhid_log_.end(),
+                      std::back_inserter(hid));
+  dt.hid_log_.clear();
+  dt.unhid_log_.clear();
 }
 
 }  // namespace tessera::detail
