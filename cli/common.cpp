@@ -37,10 +37,19 @@ void add_input_options(CLI::App& app, InputOptions& input) {
       ->check(CLI::IsMember({2, 3}));
 }
 
+void add_weight_options(CLI::App& app, InputOptions& input) {
+  auto* weights = app.add_flag("--weights", input.weights,
+                               "Weighted points: each text line ends with a weight (x y w, x y z w); a .node file's "
+                               "first attribute is the weight (TetGen's -w). Negative weights are allowed");
+  app.add_flag("--radii", input.radii, "Weighted points whose weight column is a radius r >= 0 (the weight is r^2)")
+      ->excludes(weights);
+}
+
 PointSet read_input(const InputOptions& input) {
   ReadOptions options;
   options.format = parse_point_format(input.format).value_or(PointFormat::automatic);
   options.dimension = input.dimension;
+  options.weights = input.weight_column();
   return read_points(input.path, options);
 }
 

@@ -64,8 +64,14 @@ struct InputOptions {
   std::string path;
   std::string format = "auto";
   int dimension = 0;
+  bool weights = false, radii = false;  // weighted points: a weight (or radius) column
+  WeightColumn weight_column() const noexcept {
+    return radii ? WeightColumn::radius : weights ? WeightColumn::weight : WeightColumn::none;
+  }
 };
 void add_input_options(CLI::App& app, InputOptions& input);
+// --weights and --radii, for the commands that take weighted points.
+void add_weight_options(CLI::App& app, InputOptions& input);
 PointSet read_input(const InputOptions& input);
 
 struct OutputOptions {

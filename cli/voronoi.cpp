@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "common.hpp"
 #include "tessera/delaunay2.hpp"
+#include "tessera/regular2.hpp"
+#include "tessera/regular3.hpp"
 #include "tessera/voronoi2.hpp"
 #include "tessera/voronoi3.hpp"
 
@@ -33,29 +36,37 @@ int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& forma
   for (const OutputFormat f : formats) geometry = geometry || f != OutputFormat::txt;
   geometry = geometry || cell_format_needs_geometry(o.cell_format);
   try {
-    check_cell_format(o.cell_format, true);
+    check_cell_format(o.cell_format, true, !points.weights.empty());
   } catch (const InputError& e) {
     throw UsageError("--cell-format: " + e.reason());
   }
   const ClipRegion3 box = o.box.empty() ? default_clip_region(points.coordinates)
                                         : ClipRegion3::box(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
-  progress.stage("tetrahedralizing " + std::to_string(points.size()) + " points");
+  const bool weighted = !points.weights.empty();
+  progress.stage("tetrahedralizing " + std::to_string(points.size()) + (weighted ? " weighted" : "") + " points");
   const Stopwatch build_clock;
-  const Delaunay3 dt(points.coordinates, Delaunay3Options{.seed = 0, .threads = o.threads});
+  const Delaunay3Options build{.seed = 0, .threads = o.threads};
+  // Weighted: the regular triangulation and its power cells.
+  std::optional<Delaunay3> delaunay;
+  std::optional<Regular3> regular;
+  if (weighted) regular.emplace(points.coordinates, points.weights, build);
+  else delaunay.emplace(points.coordinates, build);
   const double build_ms = build_clock.ms();
-  progress.stage("clipping the Voronoi cells");
+  progress.stage(weighted ? "clipping the power cells" : "clipping the Voronoi cells");
   const Stopwatch cells_clock;
   Voronoi3Options options;
   options.geometry = geometry;
   options.threads = o.threads;
-  const Voronoi3 cells(dt, box, options);
+  const Voronoi3 cells = weighted ? Voronoi3(*regular, box, options) : Voronoi3(*delaunay, box, options);
   const double cells_ms = cells_clock.ms();
+  const std::size_t vertices = weighted ? regular->vertex_count() : delaunay->vertex_count();
+  const std::size_t hidden = weighted ? regular->hidden_count() : 0;
   const Stopwatch write_clock;
   for (std::size_t k = 0; k < o.output.paths.size(); ++k) {
     progress.stage("writing " + o.output.paths[k]);
     WriteOptions write;
     write.format = formats[k];
-    write_cells3(o.output.paths[k], cells, points.coordinates, o.cell_format, write);
+    write_cells3(o.output.paths[k], cells, points.coordinates, o.cell_format, write, points.weights);
   }
   const double write_ms = write_clock.ms();
   std::size_t nonempty = 0, empty = 0;
@@ -68,8 +79,9 @@ int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& forma
   }
   Stats stats;
   stats.add("command", "voronoi").add("input", o.input.path).add("input_points", points.size())
-      .add("vertices", dt.vertex_count()).add("duplicates", points.size() - dt.vertex_count())
-      .add("tetrahedra", dt.tetrahedron_count()).add("dimension", dt.dimension()).add("input_dimension", 3)
+      .add("vertices", vertices).add("duplicates", points.size() - vertices - hidden).add("hidden", hidden)
+      .add("tetrahedra", weighted ? regular->tetrahedron_count() : delaunay->tetrahedron_count())
+      .add("dimension", weighted ? regular->dimension() : delaunay->dimension()).add("input_dimension", 3)
       .add("cells", nonempty).add("empty_cells", empty).add("cell_volume", volume)
       .add("box", std::vector<double>{box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2]})
       .add_ms("read_ms", read_ms).add_ms("build_ms", build_ms).add_ms("cells_ms", cells_ms).add_ms("write_ms", write_ms)
@@ -102,28 +114,37 @@ int run_voronoi(const VoronoiOptions& o) {
   }
   const double read_ms = read_clock.ms();
 
-  progress.stage("triangulating " + std::to_string(points.size()) + " points");
+  const bool weighted = !points.weights.empty();
+  progress.stage("triangulating " + std::to_string(points.size()) + (weighted ? " weighted" : "") + " points");
   const std::vector<double> xy = points.xy();
   const Stopwatch build_clock;
-  const Delaunay2 dt(xy, Delaunay2Options{.threads = o.threads});
+  const Delaunay2Options build{.threads = o.threads};
+  // Weighted: the regular triangulation and its power cells.
+  std::optional<Delaunay2> delaunay;
+  std::optional<Regular2> regular;
+  if (weighted) regular.emplace(xy, points.weights, build);
+  else delaunay.emplace(xy, build);
   const double build_ms = build_clock.ms();
 
-  progress.stage("clipping the Voronoi cells");
+  progress.stage(weighted ? "clipping the power cells" : "clipping the Voronoi cells");
   const Stopwatch cells_clock;
   std::optional<std::array<double, 4>> box;
   ClippedCells2 cells;
   if (!polygon.empty()) {
     try {
-      cells = clip_cells(dt, polygon);
+      cells = weighted ? clip_cells(*regular, polygon) : clip_cells(*delaunay, polygon);
     } catch (const InputError& e) {
       // The polygon's problem belongs to its file.
       throw InputError("clip polygon: " + e.reason(), o.clip, 1, 1);
     }
   } else {
     box = o.box.empty() ? default_clip_box(xy) : std::array<double, 4>{o.box[0], o.box[1], o.box[2], o.box[3]};
-    cells = clip_cells(dt, (*box)[0], (*box)[1], (*box)[2], (*box)[3]);
+    cells = weighted ? clip_cells(*regular, (*box)[0], (*box)[1], (*box)[2], (*box)[3])
+                     : clip_cells(*delaunay, (*box)[0], (*box)[1], (*box)[2], (*box)[3]);
   }
   const double cells_ms = cells_clock.ms();
+  const std::size_t vertices = weighted ? regular->vertex_count() : delaunay->vertex_count();
+  const std::size_t hidden = weighted ? regular->hidden_count() : 0;
 
   CellsView view;
   view.xy = cells.xy;
@@ -151,8 +172,10 @@ int run_voronoi(const VoronoiOptions& o) {
   }
   Stats stats;
   stats.add("command", "voronoi").add("input", o.input.path).add("input_points", points.size())
-      .add("vertices", dt.vertex_count()).add("duplicates", points.size() - dt.vertex_count())
-      .add("triangles", dt.triangle_count()).add("hull_size", dt.hull().size()).add("dimension", dt.dimension())
+      .add("vertices", vertices).add("duplicates", points.size() - vertices - hidden).add("hidden", hidden)
+      .add("triangles", weighted ? regular->triangle_count() : delaunay->triangle_count())
+      .add("hull_size", weighted ? regular->hull().size() : delaunay->hull().size())
+      .add("dimension", weighted ? regular->dimension() : delaunay->dimension())
       .add("input_dimension", points.dimension).add("cells", nonempty).add("empty_cells", empty)
       .add("cell_area", area);
   if (box) stats.add("box", std::vector<double>(box->begin(), box->end()));
@@ -169,6 +192,7 @@ Command add_voronoi(CLI::App& parent) {
   auto options = std::make_shared<VoronoiOptions>();
   CLI::App* app = parent.add_subcommand("voronoi", "Voronoi cells of the points of INPUT, clipped to a box or polygon");
   add_input_options(*app, options->input);
+  add_weight_options(*app, options->input);
   add_output_options(*app, options->output, "the cells");
   add_stats_option(*app, options->stats);
   auto* box = app->add_option("--box", options->box,
@@ -179,7 +203,7 @@ Command add_voronoi(CLI::App& parent) {
   add_threads_option(*app, options->threads, "the triangulation and, x y z points, the cells");
   app->add_option("--cell-format", options->cell_format,
                   "x y z points, .txt outputs: one line per point from this voro++-style format (default "
-                  "\"%i %v %n\"): %i id, %x %y %z %q position, %v volume, %F area, %c %C centroid (relative, "
+                  "\"%i %v %n\"): %i id, %x %y %z %q position, %r radius (weighted), %v volume, %F area, %c %C centroid (relative, "
                   "global), %w vertices, %p %P their coordinates, %s faces, %n face neighbours (-1..-6: box "
                   "walls), %a face orders, %f face areas, %t face loops, %% a percent");
   app->add_option("--clip", options->clip,
@@ -189,6 +213,8 @@ Command add_voronoi(CLI::App& parent) {
                           "\"site\"; a duplicate repeats its cell, an empty cell is a null geometry), .off .ply .obj "
                           ".vtu (one polygon per distinct cell).\nx y z points (or --dimension 3) give 3D cells: .txt (one --cell-format line per "
                           "input point), .vtu (VTK polyhedra), .off .ply .obj (every face of every cell).\n"
+                          "With --weights or --radii, the power (radical) cells of the weighted points: a hidden "
+                          "point's cell is empty.\n"
                           "Without -o, prints the statistics.\n\n") +
               kExitCodeHelp);
   return {app, [options] { return run_voronoi(*options); }};

@@ -28,6 +28,8 @@
 #include "tessera/delaunay3.hpp"
 #include "tessera/error.hpp"
 #include "tessera/proximity.hpp"
+#include "tessera/regular2.hpp"
+#include "tessera/regular3.hpp"
 #include "tessera/voronoi2.hpp"
 #include "tessera/voronoi3.hpp"
 
@@ -114,11 +116,15 @@ Index checked_id(py::ssize_t i, const char* what) {
   return static_cast<Index>(std::min<py::ssize_t>(i, kNone - 1));
 }
 
-// What Triangulation2 and Triangulation3 share: the triangulation, its arrays (made once
-// per state), the queries and the changes.
+template <class DT>
+constexpr bool kWeighted = std::is_same_v<DT, Regular2> || std::is_same_v<DT, Regular3>;
+
+// What the triangulations share, Delaunay or regular (weighted): the triangulation, its
+// arrays (made once per state), the queries, the changes and the clipped cells.
 template <class DT, int D>
 class Triangulation {
 public:
+  static constexpr int kDimension = D;
   // ---- the arrays of the triangulation (cached until the next change)
   py::array points() {
     auto p = locked([&] {
@@ -148,7 +154,7 @@ public:
     return adopt(std::move(v), {ssize(v.size())});
   }
   py::array hull(bool extreme_only) {
-    auto h = locked([&] { return hull_vertices(dt_, extreme_only); });
+    auto h = locked([&] { return hull_vertices(engine(), extreme_only); });
     return adopt(std::move(h), {ssize(h.size())});
   }
   py::array coplanar() {
@@ -157,7 +163,7 @@ public:
   }
   // scipy's (indptr, indices).
   py::tuple vertex_neighbor_vertices() {
-    Adjacency a = locked([&] { return vertex_neighbors(dt_, *ensure_arrays()); });
+    Adjacency a = locked([&] { return vertex_neighbors(engine(), *ensure_arrays()); });
     const auto n = ssize(a.offsets.size()), m = ssize(a.indices.size());
     return py::make_tuple(adopt(std::move(a.offsets), {n}), adopt(std::move(a.indices), {m}));
   }
@@ -165,12 +171,26 @@ public:
   // ---- queries, vectorised over (m, D) arrays
   py::array find_simplex(const Points& xi) {
     const auto q = coordinates_of(xi, "xi", D);
-    auto out = naming("xi", [&] { return locked([&] { return find_simplices(dt_, *ensure_arrays(), q); }); });
+    auto out = naming("xi", [&] { return locked([&] { return find_simplices(engine(), *ensure_arrays(), q); }); });
     return adopt(std::move(out), {ssize(q.size() / D)});
   }
+  // Weighted: the vertex of least power distance (whose power cell holds the point).
   py::array nearest_vertex(const Points& xi) {
     const auto q = coordinates_of(xi, "xi", D);
-    auto out = naming("xi", [&] { return locked([&] { return nearest_vertices(dt_, q); }); });
+    auto out = naming("xi", [&] {
+      return locked([&] {
+        if constexpr (kWeighted<DT>) {
+          std::vector<Index> near(q.size() / D);
+          for (std::size_t i = 0; i < near.size(); ++i) {
+            if constexpr (D == 2) near[i] = dt_.nearest_power_vertex(q[2 * i], q[2 * i + 1]);
+            else near[i] = dt_.nearest_power_vertex(q[3 * i], q[3 * i + 1], q[3 * i + 2]);
+          }
+          return near;
+        } else {
+          return nearest_vertices(dt_, q);
+        }
+      });
+    });
     return adopt(std::move(out), {ssize(q.size() / D)});
   }
   // (m, k): nearest first, -1 where there are fewer than k vertices.
@@ -182,7 +202,7 @@ public:
     return adopt(std::move(out), {ssize(q.size() / D), k});
   }
 
-  // ---- changes
+  // ---- changes (unweighted; Weighted::insert_weighted takes the weights too)
   Index insert(const Points& points) {
     const auto xyz = coordinates_of(points, "points", D);
     return naming("points", [&] {
@@ -216,12 +236,101 @@ public:
     return locked([&] { return dt_.parallel_insertions(); });
   }
 
+  // Moves input point i (checked by the library) to x, y (, z).
+  void move(py::ssize_t i, double x, double y, double z) {
+    const Index id = checked_id(i, "move");
+    locked([&] {
+      changed();
+      if constexpr (D == 2) dt_.move(id, x, y);
+      else dt_.move(id, x, y, z);
+    });
+  }
+  // 2D: hull edges, (k, 2), counter-clockwise (scipy's convex_hull). 3D, dimension 3: the
+  // hull triangles, (k, 3), counter-clockwise seen from outside (outward normals);
+  // dimension 2: the planar hull edges, (k, 2); below: (0, 3).
+  py::array convex_hull() {
+    std::size_t width = D;
+    auto facets = locked([&] {
+      if constexpr (D == 2) return hull_facets(engine());
+      else return hull_facets(engine(), *ensure_arrays(), width);
+    });
+    return adopt(std::move(facets), {ssize(facets.size() / width), ssize(width)});
+  }
+  int plane_axis() {
+    return locked([&] { return dt_.plane_axis(); });
+  }
+
+  // ---- 2D: the cells (weighted: the power cells) clipped to a box (4 values) or to a
+  // convex polygon ((k, 2), counter-clockwise).
+  py::dict clip(const Points& region) {
+    ClippedCells2 cells;
+    if (region.ndim() == 1 && region.shape(0) == 4) {
+      const double* b = region.data();
+      locked([&] { cells = clip_cells(dt_, b[0], b[1], b[2], b[3]); });
+    } else if (region.ndim() == 2 && region.shape(1) == 2) {
+      const std::span<const double> polygon(region.data(), static_cast<std::size_t>(region.size()));
+      locked([&] { cells = clip_cells(dt_, polygon); });
+    } else {
+      throw py::value_error("clip must be a box (xmin, ymin, xmax, ymax) or a convex polygon of shape (k, 2), got shape " +
+                            shape_text(region));
+    }
+    const auto n = ssize(cells.size());
+    py::dict out;
+    out["xy"] = adopt(std::move(cells.xy), {ssize(cells.xy.size() / 2), 2});
+    out["offsets"] = adopt(std::move(cells.offsets), {n + 1});
+    out["areas"] = adopt(std::move(cells.area), {n});
+    out["centroids"] = adopt(std::move(cells.centroid), {n, 2});
+    out["neighbor_offsets"] = adopt(std::move(cells.neighbor_offsets), {n + 1});
+    out["neighbors"] = adopt(std::move(cells.neighbors), {ssize(cells.neighbors.size())});
+    out["representative"] = adopt(std::move(cells.representative), {n});
+    return out;
+  }
+
+  // ---- 3D: the cells (weighted: the power cells) clipped to a box (xmin, ymin, zmin,
+  // xmax, ymax, zmax): the arrays of CellArrays3 (arrays.hpp), shared; without geometry no
+  // "vertices", "vertex_offsets", "loops", "loop_offsets".
+  py::dict voronoi_cells(const Points& box, unsigned threads, bool geometry) {
+    if (box.ndim() != 1 || box.shape(0) != 6)
+      throw py::value_error("clip must be a box (xmin, ymin, zmin, xmax, ymax, zmax), got shape " + shape_text(box));
+    const double* b = box.data();
+    const ClipRegion3 region = ClipRegion3::box(b[0], b[1], b[2], b[3], b[4], b[5]);
+    auto cells = std::make_shared<CellArrays3>();
+    locked([&] {
+      Voronoi3Options options;
+      options.threads = threads;
+      options.geometry = geometry;
+      *cells = cell_arrays(Voronoi3(dt_, region, options));
+    });
+    const CellArrays3& a = *cells;
+    const auto n = ssize(a.volumes.size()), faces = ssize(a.face_neighbors.size());
+    py::dict out;
+    if (geometry) {
+      out["vertices"] = share(cells, a.vertices, {ssize(a.vertices.size() / 3), 3});
+      out["vertex_offsets"] = share(cells, a.vertex_offsets, {n + 1});
+      out["loop_offsets"] = share(cells, a.loop_offsets, {faces + 1});
+      out["loops"] = share(cells, a.loops, {ssize(a.loops.size())});
+    }
+    out["volumes"] = share(cells, a.volumes, {n});
+    out["centroids"] = share(cells, a.centroids, {n, 3});
+    out["face_offsets"] = share(cells, a.face_offsets, {n + 1});
+    out["face_neighbors"] = share(cells, a.face_neighbors, {faces});
+    out["neighbor_offsets"] = share(cells, a.neighbor_offsets, {n + 1});
+    out["neighbors"] = share(cells, a.neighbors, {ssize(a.neighbors.size())});
+    out["representative"] = share(cells, a.representative, {n});
+    return out;
+  }
+
 protected:
   // Builds the triangulation of (n, D) points.
   template <class Options>
   void build(const Points& points, const Options& options) {
     const auto xyz = coordinates_of(points, "points", D);
     naming("points", [&] { locked([&] { dt_ = DT(xyz, options); }); });
+  }
+  // The engine, for the array functions (arrays.hpp) that read triangles and points.
+  const auto& engine() const noexcept {
+    if constexpr (kWeighted<DT>) return detail::engine_of(dt_);
+    else return dt_;
   }
   // Runs f without the GIL, holding this object's mutex.
   template <class F>
@@ -232,7 +341,7 @@ protected:
   }
   // The arrays of the current state, made on first use (with the mutex held).
   std::shared_ptr<const Simplices> ensure_arrays() {
-    if (!simplices_) simplices_ = std::make_shared<const Simplices>(finite_simplices(dt_));
+    if (!simplices_) simplices_ = std::make_shared<const Simplices>(finite_simplices(engine()));
     return simplices_;
   }
   std::shared_ptr<const Simplices> arrays() {
@@ -250,16 +359,6 @@ protected:
     vertex_to_simplex_.reset();
     points_.reset();
   }
-  // Moves input point i (checked by the library) to p.
-  void move_to(py::ssize_t i, const std::array<double, D>& p) {
-    const Index id = checked_id(i, "move");
-    locked([&] {
-      changed();
-      if constexpr (D == 2) dt_.move(id, p[0], p[1]);
-      else dt_.move(id, p[0], p[1], p[2]);
-    });
-  }
-
   std::mutex mutex_;
   DT dt_;
   std::shared_ptr<const Simplices> simplices_;
@@ -278,13 +377,6 @@ public:
     }
     build(points, Delaunay2Options{.seed = seed, .algorithm = *parsed, .threads = threads});
   }
-  void move(py::ssize_t i, double x, double y) { move_to(i, {x, y}); }
-  // Hull edges, (k, 2), counter-clockwise (scipy's convex_hull).
-  py::array convex_hull() {
-    auto edges = locked([&] { return hull_facets(dt_); });
-    return adopt(std::move(edges), {ssize(edges.size() / 2), 2});
-  }
-
   // ---- the Voronoi diagram
   // vertices (f, 2): the circumcenter of simplex t is row t; ridge_points, ridge_vertices
   // (e, 2) and ridge_directions (e, 2, unit vectors of rays and lines) are strided views of
@@ -322,31 +414,6 @@ public:
     }
     return out;
   }
-  // Cells clipped to a box (4 values) or to a convex polygon ((k, 2), counter-clockwise).
-  py::dict clip(const Points& region) {
-    ClippedCells2 cells;
-    if (region.ndim() == 1 && region.shape(0) == 4) {
-      const double* b = region.data();
-      locked([&] { cells = clip_cells(dt_, b[0], b[1], b[2], b[3]); });
-    } else if (region.ndim() == 2 && region.shape(1) == 2) {
-      const std::span<const double> polygon(region.data(), static_cast<std::size_t>(region.size()));
-      locked([&] { cells = clip_cells(dt_, polygon); });
-    } else {
-      throw py::value_error("clip must be a box (xmin, ymin, xmax, ymax) or a convex polygon of shape (k, 2), got shape " +
-                            shape_text(region));
-    }
-    const auto n = ssize(cells.size());
-    py::dict out;
-    out["xy"] = adopt(std::move(cells.xy), {ssize(cells.xy.size() / 2), 2});
-    out["offsets"] = adopt(std::move(cells.offsets), {n + 1});
-    out["areas"] = adopt(std::move(cells.area), {n});
-    out["centroids"] = adopt(std::move(cells.centroid), {n, 2});
-    out["neighbor_offsets"] = adopt(std::move(cells.neighbor_offsets), {n + 1});
-    out["neighbors"] = adopt(std::move(cells.neighbors), {ssize(cells.neighbors.size())});
-    out["representative"] = adopt(std::move(cells.representative), {n});
-    return out;
-  }
-
 };
 
 class Triangulation3 : public Triangulation<Delaunay3, 3> {
@@ -354,53 +421,59 @@ public:
   Triangulation3(const Points& points, std::uint64_t seed, unsigned threads) {
     build(points, Delaunay3Options{.seed = seed, .threads = threads});
   }
-  void move(py::ssize_t i, double x, double y, double z) { move_to(i, {x, y, z}); }
-  int plane_axis() {
-    return locked([&] { return dt_.plane_axis(); });
-  }
-  // Dimension 3: the hull triangles, (k, 3), counter-clockwise seen from outside (outward
-  // normals). Dimension 2: the planar hull edges, (k, 2). Below: (0, 3).
-  py::array convex_hull() {
-    std::size_t width = 3;
-    auto facets = locked([&] { return hull_facets(dt_, *ensure_arrays(), width); });
-    return adopt(std::move(facets), {ssize(facets.size() / width), ssize(width)});
-  }
-
-  // ---- the Voronoi cells clipped to a box (xmin, ymin, zmin, xmax, ymax, zmax): the
-  // arrays of CellArrays3 (arrays.hpp), shared; without geometry no "vertices",
-  // "vertex_offsets", "loops", "loop_offsets".
-  py::dict voronoi_cells(const Points& box, unsigned threads, bool geometry) {
-    if (box.ndim() != 1 || box.shape(0) != 6)
-      throw py::value_error("clip must be a box (xmin, ymin, zmin, xmax, ymax, zmax), got shape " + shape_text(box));
-    const double* b = box.data();
-    const ClipRegion3 region = ClipRegion3::box(b[0], b[1], b[2], b[3], b[4], b[5]);
-    auto cells = std::make_shared<CellArrays3>();
-    locked([&] {
-      Voronoi3Options options;
-      options.threads = threads;
-      options.geometry = geometry;
-      *cells = cell_arrays(Voronoi3(dt_, region, options));
-    });
-    const CellArrays3& a = *cells;
-    const auto n = ssize(a.volumes.size()), faces = ssize(a.face_neighbors.size());
-    py::dict out;
-    if (geometry) {
-      out["vertices"] = share(cells, a.vertices, {ssize(a.vertices.size() / 3), 3});
-      out["vertex_offsets"] = share(cells, a.vertex_offsets, {n + 1});
-      out["loop_offsets"] = share(cells, a.loop_offsets, {faces + 1});
-      out["loops"] = share(cells, a.loops, {ssize(a.loops.size())});
-    }
-    out["volumes"] = share(cells, a.volumes, {n});
-    out["centroids"] = share(cells, a.centroids, {n, 3});
-    out["face_offsets"] = share(cells, a.face_offsets, {n + 1});
-    out["face_neighbors"] = share(cells, a.face_neighbors, {faces});
-    out["neighbor_offsets"] = share(cells, a.neighbor_offsets, {n + 1});
-    out["neighbors"] = share(cells, a.neighbors, {ssize(a.neighbors.size())});
-    out["representative"] = share(cells, a.representative, {n});
-    return out;
-  }
-
 };
+
+// The regular triangulation of weighted points (w = r^2), and its power cells.
+template <class RT, int D>
+class Weighted : public Triangulation<RT, D> {
+public:
+  Weighted(const Points& points, const Points& weights, std::uint64_t seed, unsigned threads) {
+    const auto xyz = coordinates_of(points, "points", D);
+    const auto w = weights_of(weights, xyz.size() / D);
+    if constexpr (D == 2) {
+      naming("points", [&] { this->locked([&] { this->dt_ = RT(xyz, w, Delaunay2Options{.seed = seed, .threads = threads}); }); });
+    } else {
+      naming("points", [&] { this->locked([&] { this->dt_ = RT(xyz, w, Delaunay3Options{.seed = seed, .threads = threads}); }); });
+    }
+  }
+  py::array weights() {
+    auto w = this->locked([&] { return std::vector<double>(this->dt_.weights().begin(), this->dt_.weights().end()); });
+    return adopt(std::move(w), {ssize(w.size())});
+  }
+  // The hidden input points, ascending.
+  py::array hidden() {
+    auto h = this->locked([&] { return this->dt_.hidden(); });
+    return adopt(std::move(h), {ssize(h.size())});
+  }
+  Index insert_weighted(const Points& points, const Points& weights) {
+    const auto xyz = coordinates_of(points, "points", D);
+    const auto w = weights_of(weights, xyz.size() / D);
+    return naming("points", [&] {
+      return this->locked([&] {
+        this->changed();
+        return this->dt_.insert(xyz, w);
+      });
+    });
+  }
+  void set_weight(py::ssize_t i, double w) {
+    const Index id = checked_id(i, "reweight");
+    this->locked([&] {
+      this->changed();
+      this->dt_.set_weight(id, w);
+    });
+  }
+
+private:
+  static std::span<const double> weights_of(const Points& weights, std::size_t n) {
+    if (weights.ndim() != 1 || static_cast<std::size_t>(weights.shape(0)) != n)
+      throw py::value_error("weights must have shape (" + std::to_string(n) + ",), one per point, got shape " +
+                            shape_text(weights));
+    return {weights.data(), n};
+  }
+};
+
+using Weighted2 = Weighted<Regular2, 2>;
+using Weighted3 = Weighted<Regular3, 3>;
 
 }  // namespace
 }  // namespace tessera::python
@@ -483,6 +556,49 @@ py::tuple largest_empty_circle(const Points& points) {
 
 }  // namespace tessera::python
 
+namespace tessera::python {
+
+// The methods every triangulation class has; by dimension, its cells and moves.
+template <class T>
+void bind_common(py::class_<T>& c) {
+  c.def("points", &T::points)
+      .def("simplices", &T::simplices)
+      .def("neighbors", &T::neighbors)
+      .def("vertex_to_simplex", &T::vertex_to_simplex)
+      .def("vertex_of_input", &T::vertex_of_input)
+      .def("hull", &T::hull, py::arg("extreme_only") = false)
+      .def("convex_hull", &T::convex_hull)
+      .def("coplanar", &T::coplanar)
+      .def("vertex_neighbor_vertices", &T::vertex_neighbor_vertices)
+      .def("find_simplex", &T::find_simplex, py::arg("xi"))
+      .def("nearest_vertex", &T::nearest_vertex, py::arg("xi"))
+      .def("remove", &T::remove, py::arg("i"))
+      .def("validate", &T::validate)
+      .def("dimension", &T::dimension)
+      .def("npoints", &T::npoints)
+      .def("vertex_count", &T::vertex_count)
+      .def("parallel_insertions", &T::parallel_insertions);
+  if constexpr (T::kDimension == 2) {
+    c.def("move", [](T& t, py::ssize_t i, double x, double y) { t.move(i, x, y, 0.0); }, py::arg("i"), py::arg("x"),
+          py::arg("y"))
+        .def("clip", &T::clip, py::arg("region"));
+  } else {
+    c.def("move", &T::move, py::arg("i"), py::arg("x"), py::arg("y"), py::arg("z"))
+        .def("plane_axis", &T::plane_axis)
+        .def("voronoi_cells", &T::voronoi_cells, py::arg("clip"), py::arg("threads") = 0, py::arg("geometry") = true);
+  }
+}
+
+template <class T>
+void bind_weighted(py::class_<T>& c) {
+  c.def("weights", &T::weights)
+      .def("hidden", &T::hidden)
+      .def("insert", &T::insert_weighted, py::arg("points"), py::arg("weights"))
+      .def("set_weight", &T::set_weight, py::arg("i"), py::arg("w"));
+}
+
+}  // namespace tessera::python
+
 PYBIND11_MODULE(_tessera, m) {
   using tessera::python::Triangulation2;
   using tessera::python::Triangulation3;
@@ -503,56 +619,31 @@ PYBIND11_MODULE(_tessera, m) {
   m.attr("__version__") = TESSERA_VERSION;
   m.attr("max_points") = tessera::Delaunay2::kMaxPoints;
   m.attr("max_points3") = tessera::Delaunay3::kMaxPoints;
-  py::class_<Triangulation2>(m, "Triangulation2")
-      .def(py::init<const tessera::python::Points&, std::uint64_t, const std::string&, unsigned>(), py::arg("points"),
-           py::arg("seed") = 0, py::arg("algorithm") = "incremental", py::arg("threads") = 0)
-      .def("points", &Triangulation2::points)
-      .def("simplices", &Triangulation2::simplices)
-      .def("neighbors", &Triangulation2::neighbors)
-      .def("vertex_to_simplex", &Triangulation2::vertex_to_simplex)
-      .def("vertex_of_input", &Triangulation2::vertex_of_input)
-      .def("hull", &Triangulation2::hull, py::arg("extreme_only") = false)
-      .def("convex_hull", &Triangulation2::convex_hull)
-      .def("coplanar", &Triangulation2::coplanar)
-      .def("vertex_neighbor_vertices", &Triangulation2::vertex_neighbor_vertices)
-      .def("find_simplex", &Triangulation2::find_simplex, py::arg("xi"))
-      .def("nearest_vertex", &Triangulation2::nearest_vertex, py::arg("xi"))
-      .def("nearest_vertices", &Triangulation2::nearest_k, py::arg("xi"), py::arg("k"))
-      .def("insert", &Triangulation2::insert, py::arg("points"))
-      .def("remove", &Triangulation2::remove, py::arg("i"))
-      .def("move", &Triangulation2::move, py::arg("i"), py::arg("x"), py::arg("y"))
-      .def("validate", &Triangulation2::validate)
-      .def("dimension", &Triangulation2::dimension)
-      .def("npoints", &Triangulation2::npoints)
-      .def("vertex_count", &Triangulation2::vertex_count)
-      .def("parallel_insertions", &Triangulation2::parallel_insertions)
-      .def("voronoi", &Triangulation2::voronoi)
-      .def("regions", &Triangulation2::regions)
-      .def("clip", &Triangulation2::clip, py::arg("region"));
-  py::class_<Triangulation3>(m, "Triangulation3")
-      .def(py::init<const tessera::python::Points&, std::uint64_t, unsigned>(), py::arg("points"), py::arg("seed") = 0,
-           py::arg("threads") = 0)
-      .def("points", &Triangulation3::points)
-      .def("simplices", &Triangulation3::simplices)
-      .def("neighbors", &Triangulation3::neighbors)
-      .def("vertex_to_simplex", &Triangulation3::vertex_to_simplex)
-      .def("vertex_of_input", &Triangulation3::vertex_of_input)
-      .def("hull", &Triangulation3::hull, py::arg("extreme_only") = false)
-      .def("convex_hull", &Triangulation3::convex_hull)
-      .def("coplanar", &Triangulation3::coplanar)
-      .def("vertex_neighbor_vertices", &Triangulation3::vertex_neighbor_vertices)
-      .def("find_simplex", &Triangulation3::find_simplex, py::arg("xi"))
-      .def("nearest_vertex", &Triangulation3::nearest_vertex, py::arg("xi"))
-      .def("nearest_vertices", &Triangulation3::nearest_k, py::arg("xi"), py::arg("k"))
-      .def("insert", &Triangulation3::insert, py::arg("points"))
-      .def("remove", &Triangulation3::remove, py::arg("i"))
-      .def("move", &Triangulation3::move, py::arg("i"), py::arg("x"), py::arg("y"), py::arg("z"))
-      .def("validate", &Triangulation3::validate)
-      .def("dimension", &Triangulation3::dimension)
-      .def("plane_axis", &Triangulation3::plane_axis)
-      .def("npoints", &Triangulation3::npoints)
-      .def("vertex_count", &Triangulation3::vertex_count)
-      .def("parallel_insertions", &Triangulation3::parallel_insertions)
-      .def("voronoi_cells", &Triangulation3::voronoi_cells, py::arg("clip"), py::arg("threads") = 0,
-           py::arg("geometry") = true);
+  using tessera::python::Weighted2;
+  using tessera::python::Weighted3;
+  using tessera::python::Points;
+  auto t2 = py::class_<Triangulation2>(m, "Triangulation2")
+                .def(py::init<const Points&, std::uint64_t, const std::string&, unsigned>(), py::arg("points"),
+                     py::arg("seed") = 0, py::arg("algorithm") = "incremental", py::arg("threads") = 0)
+                .def("insert", &Triangulation2::insert, py::arg("points"))
+                .def("nearest_vertices", &Triangulation2::nearest_k, py::arg("xi"), py::arg("k"))
+                .def("voronoi", &Triangulation2::voronoi)
+                .def("regions", &Triangulation2::regions);
+  auto t3 = py::class_<Triangulation3>(m, "Triangulation3")
+                .def(py::init<const Points&, std::uint64_t, unsigned>(), py::arg("points"), py::arg("seed") = 0,
+                     py::arg("threads") = 0)
+                .def("insert", &Triangulation3::insert, py::arg("points"))
+                .def("nearest_vertices", &Triangulation3::nearest_k, py::arg("xi"), py::arg("k"));
+  auto w2 = py::class_<Weighted2>(m, "Weighted2")
+                .def(py::init<const Points&, const Points&, std::uint64_t, unsigned>(), py::arg("points"),
+                     py::arg("weights"), py::arg("seed") = 0, py::arg("threads") = 0);
+  auto w3 = py::class_<Weighted3>(m, "Weighted3")
+                .def(py::init<const Points&, const Points&, std::uint64_t, unsigned>(), py::arg("points"),
+                     py::arg("weights"), py::arg("seed") = 0, py::arg("threads") = 0);
+  tessera::python::bind_common(t2);
+  tessera::python::bind_common(t3);
+  tessera::python::bind_common(w2);
+  tessera::python::bind_common(w3);
+  tessera::python::bind_weighted(w2);
+  tessera::python::bind_weighted(w3);
 }

@@ -10,8 +10,11 @@
 //            by white space or commas; '#' starts a comment; lines before the first data line
 //            whose first field is not a number are headers and skipped; a first data line
 //            holding one integer alone is a point count (CGAL's .xyz files) and must match.
+//            Weighted (ReadOptions::weights): "x y w" or "x y z w", the weight (or radius)
+//            right after the coordinates.
 //   node     .node (Triangle, TetGen): header "n dim [attributes [markers]]", then
 //            "index x y [z] [attributes] [marker]"; indices start at 0 or 1 and are consecutive.
+//            Weighted: the first attribute is the weight, as TetGen's -w reads it.
 //   geojson  .geojson .json: Point and MultiPoint geometries, bare or inside Feature,
 //            FeatureCollection and GeometryCollection (features with a null geometry are skipped).
 //   wkt      .wkt: POINT and MULTIPOINT (both "MULTIPOINT (1 2, 3 4)" and
@@ -54,6 +57,8 @@ namespace tessera {
 class Cdt2;
 class Delaunay2;
 class Delaunay3;
+class Regular2;
+class Regular3;
 class Voronoi3;
 struct Interpolated;
 
@@ -74,11 +79,19 @@ PointFormat point_format_for(std::string_view path);
 std::optional<PointFormat> parse_point_format(std::string_view name);
 std::string_view point_format_name(PointFormat format);
 
+// What a weighted point file carries after the coordinates (text) or as its first
+// attribute (.node): nothing, the weight w itself, or a radius r >= 0 (w = r^2).
+enum class WeightColumn { none, weight, radius };
+
 struct ReadOptions {
   PointFormat format = PointFormat::automatic;
-  // 0: from the data (2 or 3 values per point, the same for every point). 2 or 3: take that
-  // many leading values of each point and ignore the rest (for example x y of x y z files).
+  // 0: from the data (2 or 3 values per point, the same for every point; weighted, 3 or 4
+  // values: the last is the weight). 2 or 3: take that many leading values of each point
+  // (and, weighted, the weight after them) and ignore the rest (for example x y of x y z
+  // files).
   int dimension = 0;
+  // Weighted points (text and .node files; GeoJSON and WKT have no weights: InputError).
+  WeightColumn weights = WeightColumn::none;
 };
 
 struct PointSet {
@@ -86,6 +99,9 @@ struct PointSet {
   int dimension = 2;                // 2 or 3
   // The number of the first point in the file: 0 or 1 for .node files, 0 for the others.
   std::uint32_t first_index = 0;
+  // One weight per point when ReadOptions::weights asked for them (radii squared); empty
+  // otherwise.
+  std::vector<double> weights;
 
   std::size_t size() const noexcept { return coordinates.size() / static_cast<std::size_t>(dimension); }
   // x0, y0, x1, y1, ...: the points in the plane (z dropped).
@@ -97,7 +113,9 @@ struct PointSet {
 // Reads a whole file. Throws InputError (with file, line and column) on every problem: a
 // missing or unreadable file (reported at 1:1), no points, a field that is not a number, NaN
 // or infinity (also spelled "nan", "inf"), a number beyond the double range, a wrong number
-// of values, a .node count that disagrees with its lines, values outside the kernel's range.
+// of values, a .node count that disagrees with its lines, values outside the kernel's range
+// (weights by their square root), a missing weight column or .node attribute, a negative
+// radius or one whose square overflows.
 PointSet read_points(const std::string& path, const ReadOptions& options = {});
 // The same on text already in memory; `name` is the file name used in messages and, with
 // PointFormat::automatic, to choose the format.
@@ -219,6 +237,9 @@ struct WriteOptions {
 // in Shewchuk's sign). For coplanar points (dimension 2) the planar triangles take the place
 // of the hull triangles and there are no tetrahedra. Throws OutputError.
 void write_tetrahedralization(const std::string& path, const Delaunay3& dt, const WriteOptions& options = {});
+// The regular triangulation of weighted points, in the same formats: vertex ids are input
+// indices, so hidden points appear as unused vertices, as merged duplicates do.
+void write_tetrahedralization(const std::string& path, const Regular3& rt, const WriteOptions& options = {});
 
 // Voronoi cells, one per input point (the layout of ClippedCells2 in voronoi2.hpp), as plain
 // arrays so that the writers need nothing from the Voronoi code.
@@ -241,13 +262,15 @@ struct CellsView {
 // Writes 3D Voronoi cells (voronoi3.hpp; `xyz` the input points): txt (one line per input
 // point, `cell_format` expanded as format_cell does), off ply ply-binary obj (every face of
 // every distinct non-empty cell as a polygon, property "site"), vtu (VTK polyhedra, type 42,
-// cell data "site"). All but txt need the cells' geometry. Throws OutputError, InputError
-// for a bad cell format.
+// cell data "site"). All but txt need the cells' geometry. `weights`: of power cells, for
+// %r. Throws OutputError, InputError for a bad cell format.
 void write_cells3(const std::string& path, const Voronoi3& cells, std::span<const double> xyz,
-                  std::string_view cell_format, const WriteOptions& options = {});
+                  std::string_view cell_format, const WriteOptions& options = {},
+                  std::span<const double> weights = {});
 // Writes the finite triangles of `dt` (and for Triangle's .node all its input points) in the
 // format of `options.format` or of the path's extension. Throws OutputError.
 void write_triangulation(const std::string& path, const Delaunay2& dt, const WriteOptions& options = {});
+void write_triangulation(const std::string& path, const Regular2& rt, const WriteOptions& options = {});
 // Writes Voronoi cells: svg, geojson (one feature per input point, duplicates repeating the
 // cell they share, empty cells as null geometries), off, ply, obj, vtu (one polygon per
 // distinct non-empty cell, with its input index as property "site"). Triangle's formats hold triangulations only: OutputError.

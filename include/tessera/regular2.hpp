@@ -24,6 +24,14 @@
 
 namespace tessera {
 
+class Regular2;
+namespace detail {
+// The engine under rt, read-only, for the library's own power cells, writers and bindings
+// (its triangles and points are rt's). Not for users: its Delaunay-only queries
+// (validate, nearest_vertex) do not know the weights.
+const Delaunay2& engine_of(const Regular2& rt) noexcept;
+}  // namespace detail
+
 class Regular2 : private Delaunay2 {
 public:
   Regular2() = default;
@@ -88,6 +96,7 @@ public:
 
 private:
   friend Validation validate(const Regular2& rt);
+  friend const Delaunay2& detail::engine_of(const Regular2& rt) noexcept;
   template <class F>
   void noting_hidden(F&& operation);
   const detail::Triangulation2& state() const noexcept { return *this; }

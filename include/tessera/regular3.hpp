@@ -26,6 +26,14 @@
 
 namespace tessera {
 
+class Regular3;
+namespace detail {
+// The engine under rt, read-only, for the library's own power cells, writers and bindings
+// (its cells and points are rt's). Not for users: its Delaunay-only queries (validate,
+// nearest_vertex) do not know the weights.
+const Delaunay3& engine_of(const Regular3& rt) noexcept;
+}  // namespace detail
+
 class Regular3 : private Delaunay3 {
 public:
   Regular3() = default;
@@ -96,6 +104,7 @@ public:
 
 private:
   friend Validation validate(const Regular3& rt);
+  friend const Delaunay3& detail::engine_of(const Regular3& rt) noexcept;
   // Runs an operation and records in last_hidden_ what it hid.
   template <class F>
   void noting_hidden(F&& operation);

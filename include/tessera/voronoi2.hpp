@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "tessera/delaunay2.hpp"
+#include "tessera/regular2.hpp"
 
 namespace tessera {
 
@@ -123,6 +124,15 @@ ClippedCells2 clip_cells(const Delaunay2& dt, double xmin, double ymin, double x
 // finite, or the polygon is not strictly convex and counter-clockwise (three consecutive
 // collinear vertices are refused too).
 ClippedCells2 clip_cells(const Delaunay2& dt, std::span<const double> convex_polygon_xy);
+
+// The power cells of a regular triangulation (seed 000: the power diagram, its dual), the
+// same way: the cell of weighted point p is where its power distance |x - p|^2 - w_p is the
+// least, a polygon of the power centers of p's triangles (the centers of their orthogonal
+// circles, bit-identical where the exact power test says two triangles share one), closed
+// far away beyond the hull. A site may lie outside its own cell; a hidden point (and an
+// input merged onto it) has an empty cell.
+ClippedCells2 clip_cells(const Regular2& rt, double xmin, double ymin, double xmax, double ymax);
+ClippedCells2 clip_cells(const Regular2& rt, std::span<const double> convex_polygon_xy);
 
 // The largest empty circle: the largest circle with no point inside whose center lies in the
 // convex hull (seed 000). Its center is a Voronoi vertex inside the hull, or a point where a

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "tessera/delaunay3.hpp"
+#include "tessera/regular3.hpp"
 
 namespace tessera {
 
@@ -109,6 +110,14 @@ public:
   // Throws InputError unless the region's bounds are finite with lo < hi on every axis, every
   // half-space has a finite non-zero normal and a finite offset, and the region is not empty.
   Voronoi3(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options = {});
+  // The power cells of a regular triangulation (seed 000: the power diagram, its dual): the
+  // cell of a weighted point p is where its power distance |x - p|^2 - w_p is the least,
+  // bounded by the radical planes of its neighbours in rt. Built as above, with the radical
+  // plane in place of the bisector, cut in the order of the planes' distance to the site
+  // (voro++'s radical mode), and the exact power test in place of insphere. A site may lie
+  // outside its own cell; a hidden point (and an input merged onto it) has an empty cell.
+  // The cells of the live, non-hidden points partition the region as the Voronoi cells do.
+  Voronoi3(const Regular3& rt, const ClipRegion3& region, const Voronoi3Options& options = {});
 
   // One cell per input point, in input order.
   std::size_t size() const noexcept { return volume_.size(); }
@@ -131,6 +140,8 @@ public:
 
 private:
   friend struct Voronoi3Builder;
+  void build(const Delaunay3& dt, std::span<const double> weights, const ClipRegion3& region,
+             const Voronoi3Options& options);
   // Per vertex (representative): where its cell is stored. Cells are stored in the order
   // they are computed (spatial), so the records point into the arrays.
   struct Record {
@@ -154,19 +165,22 @@ private:
 // The cells clipped to a region, beside voronoi2.hpp's clip_cells: the same as constructing
 // the Voronoi3.
 Voronoi3 clip_cells(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options = {});
+Voronoi3 clip_cells(const Regular3& rt, const ClipRegion3& region, const Voronoi3Options& options = {});
 
 // A line of text per cell from a voro++-style format string, with voro++'s meanings:
-//   %i id   %x %y %z %q position ("%x %y %z")   %v volume   %F surface area
+//   %i id   %x %y %z %q position ("%x %y %z")   %r radius, sqrt(w) (power cells; nan for
+//   w < 0)   %v volume   %F surface area
 //   %c centroid relative to the site, %C in global coordinates ("x y z")
 //   %w number of vertices   %p / %P vertices "(x,y,z) ..." relative to the site / global
 //   %s number of faces   %n face neighbours (negative: walls)   %a face orders
 //   %f face areas   %t face loops "(0,1,2) ..." (0-based indices into %p/%P)   %% a percent
-// `xyz` are the input points. Vertex and face entries need geometry (InputError without;
-// so does an unknown % sequence).
+// `xyz` are the input points, `weights` their weights (power cells: rt.weights(); %r needs
+// them). Vertex and face entries need geometry (InputError without; so does an unknown %
+// sequence).
 std::string format_cell(const Voronoi3& cells, std::span<const double> xyz, std::size_t i,
-                        std::string_view format);
+                        std::string_view format, std::span<const double> weights = {});
 // Throws InputError for a format that format_cell would refuse (checked once, up front).
-void check_cell_format(std::string_view format, bool geometry);
+void check_cell_format(std::string_view format, bool geometry, bool weighted = false);
 // Whether a format uses per-vertex or per-face entries (needs Voronoi3Options::geometry).
 bool cell_format_needs_geometry(std::string_view format);
 

@@ -37,6 +37,8 @@ __version__ = _tessera.__version__
 # The C++ triangulation class per dimension of the points; every class below dispatches
 # through this table.
 _TRIANGULATIONS = {2: _tessera.Triangulation2, 3: _tessera.Triangulation3}
+# Of weighted points: the regular triangulations.
+_WEIGHTED = {2: _tessera.Weighted2, 3: _tessera.Weighted3}
 
 
 def _as_array(values, name, ndim=None):
@@ -59,10 +61,26 @@ def _threads(threads):
     return t
 
 
-def _triangulation(points, who, seed=0, algorithm="incremental", threads=None):
-    """The C++ triangulation of an (n, d) array, for the dimension d."""
+def _weights(weights, n, name="weights"):
+    """One float64 weight per point, or None."""
+    if weights is None:
+        return None
+    w = _as_array(weights, name, 1)
+    if w.shape[0] != n:
+        raise ValueError(f"{name} must have shape ({n},), one per point, got {w.shape}")
+    return w
+
+
+def _triangulation(points, who, seed=0, algorithm="incremental", threads=None, weights=None):
+    """The C++ triangulation of an (n, d) array, for the dimension d (weighted: regular)."""
     threads = _threads(threads)
     d = points.shape[1]
+    if weights is not None:
+        if d not in _WEIGHTED:
+            raise ValueError(f"tessera.{who}: points must have shape (n, 2) or (n, 3), got {points.shape}")
+        if algorithm != "incremental":
+            raise ValueError(f"tessera.{who}: weighted points are triangulated by the incremental algorithm only")
+        return _WEIGHTED[d](points, _weights(weights, points.shape[0]), seed=seed, threads=threads)
     if d == 2:
         return _TRIANGULATIONS[2](points, seed=seed, algorithm=algorithm, threads=threads)
     if d == 3:
@@ -103,6 +121,11 @@ class Delaunay:
         Threads of the build (None or 0: one per core; 2D: of the incremental algorithm,
         the others are sequential); the triangulation is the same for every count (its
         simplices may be listed in another order).
+    weights : None or (npoints,) array_like of float
+        Weighted points (w = r^2, negative allowed): the regular (weighted Delaunay)
+        triangulation, the dual of the power diagram. Points whose power cell is empty are
+        in no simplex: ``hidden`` lists them. ``nearest_vertex`` is then the vertex of least
+        power distance; ``nearest_vertices`` raises NotImplementedError.
 
     Attributes
     ----------
@@ -141,13 +164,31 @@ class Delaunay:
     """
 
     def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
-                 *, seed=0, algorithm="incremental", threads=None):
+                 *, seed=0, algorithm="incremental", threads=None, weights=None):
         _check_furthest_site(furthest_site, "Delaunay")
         points = _as_array(points, "points", 2)
-        self._core = _triangulation(points, "Delaunay", seed=seed, algorithm=algorithm, threads=threads)
+        self._core = _triangulation(points, "Delaunay", seed=seed, algorithm=algorithm, threads=threads,
+                                    weights=weights)
         self.ndim = points.shape[1]
         self.furthest_site = False
         self._cache = {}
+
+    @property
+    def weighted(self):
+        return isinstance(self._core, tuple(_WEIGHTED.values()))
+
+    @property
+    def weights(self):
+        """(npoints,) float64: the weights of a weighted triangulation; None otherwise."""
+        return self._core.weights() if self.weighted else None
+
+    @property
+    def hidden(self):
+        """(nhidden,) int32, ascending: the input points in no simplex because their power
+        cell is empty (weighted points; always empty without weights)."""
+        if not self.weighted:
+            return np.zeros(0, dtype=np.int32)
+        return self._cached("hidden", self._core.hidden)
 
     # ---- scipy's attributes
     @property
@@ -230,12 +271,24 @@ class Delaunay:
             raise ValueError(f"xi must have shape (..., {self.ndim}), got {xi.shape}")
         return self._core.find_simplex(xi.reshape(-1, self.ndim)).reshape(xi.shape[:-1])
 
-    def add_points(self, points, restart=False):
-        """Inserts points (shape (m, ndim)); their ids continue the input indices."""
+    def add_points(self, points, restart=False, *, weights=None):
+        """Inserts points (shape (m, ndim)), with their weights if the triangulation is
+        weighted; their ids continue the input indices."""
         points = _as_array(points, "points", 2)
         if points.shape[1] != self.ndim:
             raise ValueError(f"points must have shape (m, {self.ndim}), got {points.shape}")
-        self._change(self._core.insert, points)
+        if self.weighted != (weights is not None):
+            raise ValueError("weights are needed exactly when the triangulation is weighted")
+        if weights is None:
+            self._change(self._core.insert, points)
+        else:
+            self._change(self._core.insert, points, _weights(weights, points.shape[0]))
+
+    def set_weight(self, i, w):
+        """Gives input point i (of a weighted triangulation) the weight w, keeping its place."""
+        if not self.weighted:
+            raise ValueError("set_weight: the triangulation is not weighted")
+        self._change(self._core.set_weight, _index(i), float(w))
 
     def close(self):
         """For scipy's incremental interface: nothing to release."""
@@ -254,7 +307,8 @@ class Delaunay:
 
     def nearest_vertex(self, xi):
         """The vertex nearest to each point of xi (shape (ndim,) gives an int, (..., ndim) an
-        array); among equidistant vertices the smallest id."""
+        array); among equidistant vertices the smallest id. Weighted: the vertex of least
+        power distance |x - p|^2 - w (whose power cell holds the point)."""
         xi = _as_array(xi, "xi")
         if xi.ndim == 0 or xi.shape[-1] != self.ndim:
             raise ValueError(f"xi must have shape (..., {self.ndim}), got {xi.shape}")
@@ -265,6 +319,9 @@ class Delaunay:
         """The k vertices nearest to xi, nearest first (ties: smaller id first). For one
         point (shape (ndim,)) an array of at most k ids; for (m, ndim) an (m, k) array padded
         with -1 when there are fewer than k vertices."""
+        if self.weighted:
+            raise NotImplementedError("tessera.Delaunay.nearest_vertices: not for weighted points "
+                                      "(nearest_vertex gives the least power distance)")
         xi = _as_array(xi, "xi")
         if xi.ndim == 0 or xi.shape[-1] != self.ndim:
             raise ValueError(f"xi must have shape (..., {self.ndim}), got {xi.shape}")
@@ -276,8 +333,8 @@ class Delaunay:
 
     def validate(self):
         """The library's exact check (orientation, empty circles or spheres, convex hull,
-        Euler counts, every input point accounted for): the list of problems, empty when
-        valid."""
+        Euler counts, every input point accounted for; weighted: the power test and every
+        hidden point hidden): the list of problems, empty when valid."""
         return self._core.validate()
 
     def __repr__(self):
@@ -319,6 +376,12 @@ class Voronoi:
         3D: False computes only ``volumes``, ``centroids``, ``neighbors_of`` and the faces'
         neighbours (``faces_of(i)[1]``), which is faster; the cells' vertices and faces then
         raise ValueError. 2D: must stay True.
+    weights : None or (npoints,) array_like of float
+        Weighted points (w = r^2): the power (radical) cells, clipped as the Voronoi cells
+        are (2D: to ``clip``, by default the points' grown bounding box). A hidden point
+        (``hidden``) has an empty cell; a site may lie outside its own cell. scipy's
+        vertices, ridges and regions are not given for weighted points
+        (NotImplementedError); the cells are.
 
     3D (the cells clipped to the box, always computed; their vertices and faces unless
     geometry=False): ``cells`` (per input point its
@@ -347,10 +410,11 @@ class Voronoi:
     """
 
     def __init__(self, points, furthest_site=False, incremental=False, qhull_options=None,
-                 *, clip=None, threads=None, geometry=True):
+                 *, clip=None, threads=None, geometry=True, weights=None):
         _check_furthest_site(furthest_site, "Voronoi")
         points = _as_array(points, "points", 2)
-        self.delaunay = _DelaunayView(_triangulation(points, "Voronoi", threads=threads), points.shape[1])
+        self.delaunay = _DelaunayView(_triangulation(points, "Voronoi", threads=threads, weights=weights),
+                                      points.shape[1])
         self._core = self.delaunay._core
         self.ndim = points.shape[1]
         self.furthest_site = False
@@ -362,9 +426,18 @@ class Voronoi:
             self._cells = self._core.voronoi_cells(self.clip, _threads(threads), bool(geometry))
         elif not geometry:
             raise ValueError("tessera.Voronoi: geometry=False is for 3D points")
-        elif clip is not None:
-            self.clip = _as_array(clip, "clip")
+        elif clip is not None or weights is not None:
+            self.clip = _tessera.default_clip_box(points) if clip is None else _as_array(clip, "clip")
             self._cells = self._core.clip(self.clip)
+
+    @property
+    def weights(self):
+        return self.delaunay.weights
+
+    @property
+    def hidden(self):
+        """The input points with an empty power cell (weighted points), ascending."""
+        return self.delaunay.hidden
 
     @property
     def points(self):
@@ -375,6 +448,9 @@ class Voronoi:
         return self._core.npoints()
 
     def _diagram(self):
+        if self.delaunay.weighted:
+            raise NotImplementedError("tessera.Voronoi: weighted points give the power cells clipped to a region "
+                                      "(cells, areas or volumes, neighbors_of), not scipy's ridges")
         if self.ndim == 3:
             raise NotImplementedError("tessera.Voronoi: 3D points give the cells clipped to a box (cells, "
                                       "volumes, neighbors_of, faces_of), not scipy's ridges")
@@ -416,6 +492,8 @@ class Voronoi:
             o = self.cell_offsets.tolist()
             self._cache["regions"] = [list(range(o[i], o[i + 1])) for i in range(len(o) - 1)]
         if "regions" not in self._cache:
+            if self.delaunay.weighted:
+                self._diagram()  # NotImplementedError, as for the ridges
             # A million small lists: the cyclic collector would rescan them as they are made.
             enabled = gc.isenabled()
             gc.disable()

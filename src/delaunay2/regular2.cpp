@@ -58,4 +58,6 @@ Validation validate(const Regular2& rt) {
   return state.weights_.empty() ? detail::validate2<InCircle2>(state) : detail::validate2<PowerTest2>(state);
 }
 
+const Delaunay2& detail::engine_of(const Regular2& rt) noexcept { return rt; }
+
 }  // namespace tessera

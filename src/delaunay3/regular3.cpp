@@ -64,4 +64,6 @@ Validation validate(const Regular3& rt) {
   return state.weights_.empty() ? detail::validate3<InSphere3>(state) : detail::validate3<PowerTest3>(state);
 }
 
+const Delaunay3& detail::engine_of(const Regular3& rt) noexcept { return rt; }
+
 }  // namespace tessera

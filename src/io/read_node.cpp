@@ -83,6 +83,9 @@ void parse_node(const Source& source, int forced_dimension, Values& values) {
     source.fail(header.fields[1].start, "the file holds " + std::to_string(dimension) + "D points, " +
                                             std::to_string(forced_dimension) + "D requested");
   values.dimension = forced_dimension != 0 ? forced_dimension : static_cast<int>(dimension);
+  if (values.weighted() && attributes == 0)
+    source.fail(header.fields.size() > 2 ? header.fields[2].start : header.fields.back().start + header.fields.back().size,
+                "weighted points need an attribute per point (the first is the weight), found none");
   const std::size_t width = 1 + dimension + attributes + markers;
   const std::string layout = "number, " + std::to_string(dimension) + " coordinates" +
                              (attributes ? ", " + std::to_string(attributes) + " attributes" : "") +
@@ -105,6 +108,7 @@ void parse_node(const Source& source, int forced_dimension, Values& values) {
       if (status != NumberStatus::ok) source.fail(f.start, number_problem(status, field_text(source, f)));
       values.add(value, f.start);
     }
+    if (values.weighted()) values.add_weight(source, fields[1 + dimension]);  // the first attribute
     ++row;
   }
   if (row != header.count) count_mismatch(source, header, "points", row);

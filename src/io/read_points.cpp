@@ -86,23 +86,31 @@ PointSet parse_points(std::string_view text, const std::string& name, const Read
   if (std::all_of(source.text.begin(), source.text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
     source.fail(source.text.size(), source.text.empty() ? "no points: the file is empty" : "no points: the file is blank");
 
+  if (options.weights != WeightColumn::none && (format == PointFormat::geojson || format == PointFormat::wkt))
+    source.fail(0, "weighted points are read from text and .node files; " + std::string(point_format_name(format)) +
+                       " has no weight column");
+
   io_detail::Values values;
+  values.weight_column = options.weights;
   run_parser(format, source, options.dimension, values);
   if (values.coordinates.empty()) source.fail(source.text.size(), "no points in the file");
 
   // The range is a property of the whole data set (the spread of magnitudes), so it is
   // checked after parsing; the parse is repeated, recording offsets, only to place a problem.
-  if (const auto issue = find_range_issue(values.coordinates, values.dimension)) {
-    std::vector<std::size_t> offsets;
+  if (const auto issue = find_range_issue(values.coordinates, values.dimension, values.weights)) {
+    std::vector<std::size_t> offsets, weight_offsets;
     io_detail::Values again;
+    again.weight_column = options.weights;
     again.offsets = &offsets;
+    again.weight_offsets = &weight_offsets;
     run_parser(format, source, options.dimension, again);
-    source.fail(offsets.at(issue->index), issue->message);
+    source.fail((issue->in_weights ? weight_offsets : offsets).at(issue->index), issue->message);
   }
   PointSet result;
   result.coordinates = std::move(values.coordinates);
   result.dimension = values.dimension;
   result.first_index = values.first_index;
+  result.weights = std::move(values.weights);
   return result;
 }
 

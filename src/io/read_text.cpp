@@ -1,6 +1,7 @@
 // Plain text points: .xy, .xyz, .txt, .csv. One point per line, fields separated by white
 // space or commas, '#' comments, header lines before the first data line, and an optional
-// count line (CGAL's .xyz files start with the number of points).
+// count line (CGAL's .xyz files start with the number of points). Weighted points carry
+// their weight (or radius) right after the coordinates.
 #include <algorithm>
 #include <optional>
 
@@ -45,15 +46,18 @@ void parse_text(const Source& source, int forced_dimension, Values& values) {
     // A line that is not numbers at all reads better as that than as a wrong field count.
     if (const NumberStatus first = parse_number(field(0), value); first != NumberStatus::ok)
       source.fail(tokens[0].start, number_problem(first, field(0)));
-    const int count = static_cast<int>(tokens.size());
+    // Weighted, the weight follows the coordinates: the point has one value less.
+    const int count = static_cast<int>(tokens.size()) - (values.weighted() ? 1 : 0);
+    const char* what = values.weighted() ? "line before its weight" : "line";
+    if (count < 1) source.fail(tokens.back().start + tokens.back().size, "expected the coordinates and then the weight");
     if (consistent == 0 ? (forced_dimension == 0 ? (count != 2 && count != 3) : count < forced_dimension)
                         : count != consistent) {
       const int expected = consistent != 0 ? consistent : forced_dimension != 0 ? forced_dimension : count < 2 ? 2 : 3;
       const std::size_t at = count > expected ? tokens[static_cast<std::size_t>(expected)].start
                                               : tokens.back().start + tokens.back().size;
-      checked_point_width(source, at, count, forced_dimension, consistent, values, "line");
+      checked_point_width(source, at, count, forced_dimension, consistent, values, what);
     }
-    const int width = checked_point_width(source, tokens[0].start, count, forced_dimension, consistent, values, "line");
+    const int width = checked_point_width(source, tokens[0].start, count, forced_dimension, consistent, values, what);
     if (rows == 0) {
       // Room for as many lines as the first one's length suggests: growing by copies costs
       // a tenth of the parse of a large file.
@@ -66,6 +70,7 @@ void parse_text(const Source& source, int forced_dimension, Values& values) {
       if (status != NumberStatus::ok) source.fail(tokens[kk].start, number_problem(status, field(kk)));
       values.add(value, tokens[kk].start);
     }
+    if (values.weighted()) values.add_weight(source, tokens[static_cast<std::size_t>(width)]);
     ++rows;
   }
 

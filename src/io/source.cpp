@@ -177,3 +177,22 @@ int checked_point_width(const Source& source, std::size_t offset, int count, int
 }
 
 }  // namespace tessera::io_detail
+
+namespace tessera::io_detail {
+
+void Values::add_weight(const Source& source, const Field& field) {
+  const std::string_view token = source.text.substr(field.start, field.size);
+  double value = 0;
+  const NumberStatus status = parse_number(token, value);
+  if (status != NumberStatus::ok) source.fail(field.start, number_problem(status, token));
+  if (weight_column == WeightColumn::radius) {
+    if (value < 0) source.fail(field.start, "the radius " + std::string(token) + " is negative");
+    if (!std::isfinite(value * value))
+      source.fail(field.start, "the radius " + std::string(token) + " is too large: its square overflows");
+    value *= value;
+  }
+  weights.push_back(value);
+  if (weight_offsets) weight_offsets->push_back(field.start);
+}
+
+}  // namespace tessera::io_detail

@@ -52,6 +52,11 @@ NumberStatus parse_number(std::string_view token, double& value);
 // The error message for a token that did not parse; empty for NumberStatus::ok.
 std::string number_problem(NumberStatus status, std::string_view token);
 
+// One field of a line: its offset and size.
+struct Field {
+  std::size_t start, size;
+};
+
 // The parsed values of one reader, and optionally the offset of each, which is only
 // recorded in a second pass, to place a range problem found after parsing.
 // A polygon ring read by the WKT or GeoJSON parser: points first .. end-1 of the values.
@@ -66,6 +71,10 @@ struct Values {
   int dimension = 0;  // 2 or 3 once known
   std::uint32_t first_index = 0;
   std::vector<std::size_t>* offsets = nullptr;
+  // Weighted points: what the weight column holds, the weights and (second pass) where each is.
+  WeightColumn weight_column = WeightColumn::none;
+  std::vector<double> weights;
+  std::vector<std::size_t>* weight_offsets = nullptr;
   // Set: polygons are read too (POLYGON/MULTIPOLYGON, Polygon/MultiPolygon), their rings listed here.
   std::vector<Ring>* rings = nullptr;
 
@@ -73,6 +82,9 @@ struct Values {
     coordinates.push_back(value);
     if (offsets) offsets->push_back(offset);
   }
+  bool weighted() const noexcept { return weight_column != WeightColumn::none; }
+  // The weight field at `field` (a weight, or a radius that must be >= 0 and is squared).
+  void add_weight(const Source& source, const Field& field);
 };
 
 // How many values of a point with `count` values to keep: checks the count against the
@@ -81,10 +93,7 @@ struct Values {
 int checked_point_width(const Source& source, std::size_t offset, int count, int forced_dimension,
                         int& consistent, Values& values, const char* what_is_a_point);
 
-// One field of a line: its offset and size.
-struct Field {
-  std::size_t start, size;
-};
+
 // Reads the line that starts at `pos` and later ones up to the first with a field, splits it
 // into fields (white space or commas; '#' starts a comment) and moves `pos` past it. False
 // at the end of the text. Consecutive commas, or a comma at either end of a line, leave an

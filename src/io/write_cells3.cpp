@@ -12,14 +12,14 @@
 namespace tessera {
 
 void write_cells3(const std::string& path, const Voronoi3& cells, std::span<const double> xyz,
-                  std::string_view cell_format, const WriteOptions& options) {
+                  std::string_view cell_format, const WriteOptions& options, std::span<const double> weights) {
   const OutputFormat format = output_format(path, options.format, Content::cells3);
   const std::size_t n = cells.size();
   auto distinct = [&](std::size_t i) { return cells.representative()[i] == i && !cells.neighbors(i).empty(); };
   if (format == OutputFormat::txt) {
-    check_cell_format(cell_format, cells.has_geometry());
+    check_cell_format(cell_format, cells.has_geometry(), !weights.empty());
     io_detail::AtomicFile out(path);
-    for (std::size_t i = 0; i < n; ++i) out.text(format_cell(cells, xyz, i, cell_format)).ch('\n');
+    for (std::size_t i = 0; i < n; ++i) out.text(format_cell(cells, xyz, i, cell_format, weights)).ch('\n');
     out.commit();
     return;
   }

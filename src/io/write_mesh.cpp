@@ -8,6 +8,7 @@
 
 #include "atomic_file.hpp"
 #include "tessera/delaunay2.hpp"
+#include "tessera/regular2.hpp"
 #include "writers.hpp"
 
 namespace tessera {
@@ -260,6 +261,10 @@ void write_cells(const std::string& path, const CellsView& cells, const WriteOpt
       return io_detail::write_polygon_mesh(path, format, mesh);
     }
   }
+}
+
+void write_triangulation(const std::string& path, const Regular2& rt, const WriteOptions& options) {
+  write_triangulation(path, detail::engine_of(rt), options);
 }
 
 }  // namespace tessera

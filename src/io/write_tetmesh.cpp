@@ -4,6 +4,7 @@
 
 #include "atomic_file.hpp"
 #include "tessera/delaunay3.hpp"
+#include "tessera/regular3.hpp"
 #include "tessera/io.hpp"
 #include "writers.hpp"
 
@@ -115,6 +116,10 @@ void write_tetrahedralization(const std::string& path, const Delaunay3& dt, cons
     }
     default: break;  // output_format refused the others
   }
+}
+
+void write_tetrahedralization(const std::string& path, const Regular3& rt, const WriteOptions& options) {
+  write_tetrahedralization(path, detail::engine_of(rt), options);
 }
 
 }  // namespace tessera

@@ -22,15 +22,20 @@ constexpr double kLargeDifference = 0x1p300;
 // The formula with every operation exact (expansions), rounded once at the end: the
 // circumcenter relative to a is (cy |b'|^2 - by |c'|^2, bx |c'|^2 - cx |b'|^2) / (2 det),
 // for b' = b - a, c' = c - a and det = bx cy - by cx. Scaled by 2^-e to stay in range.
-void circumcenter_exact(const double* a, const double* b, const double* c, int e,
+// Weighted (w non-null: wa, wb, wc), the power center: |b'|^2 + wa - wb in place of |b'|^2.
+void circumcenter_exact(const double* a, const double* b, const double* c, const double* w, int e,
                         double* center) {
   const double s = std::ldexp(1.0, -e);
   const Expansion bx = Expansion::difference(b[0], a[0]) * s;
   const Expansion by = Expansion::difference(b[1], a[1]) * s;
   const Expansion cx = Expansion::difference(c[0], a[0]) * s;
   const Expansion cy = Expansion::difference(c[1], a[1]) * s;
-  const Expansion b2 = bx * bx + by * by;
-  const Expansion c2 = cx * cx + cy * cy;
+  Expansion b2 = bx * bx + by * by;
+  Expansion c2 = cx * cx + cy * cy;
+  if (w != nullptr) {
+    b2 = b2 + Expansion::difference(w[0], w[1]) * s * s;
+    c2 = c2 + Expansion::difference(w[0], w[2]) * s * s;
+  }
   const double det = (bx * cy - by * cx).estimate();
   const double ux = (cy * b2 - by * c2).estimate() / (2.0 * det);
   const double uy = (bx * c2 - cx * b2).estimate() / (2.0 * det);
@@ -54,6 +59,10 @@ std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t t) {
 }  // namespace
 
 void circumcenter(const double* a, const double* b, const double* c, double* center) noexcept {
+  power_center(a, b, c, nullptr, center);
+}
+
+void power_center(const double* a, const double* b, const double* c, const double* w, double* center) noexcept {
   double bx, by, cx, cy, ebx, eby, ecx, ecy;
   two_sum(b[0], -a[0], bx, ebx);
   two_sum(b[1], -a[1], by, eby);
@@ -78,13 +87,18 @@ void circumcenter(const double* a, const double* b, const double* c, double* cen
   const double det = left - right;
   if (!(std::abs(det) > kFlatTriangle * spread * (std::abs(left) + std::abs(right)))) {
     try {
-      circumcenter_exact(a, b, c, e, center);
+      circumcenter_exact(a, b, c, w, e, center);
       return;
     } catch (...) {
       // Only an allocation failure of a long expansion: keep the double result below.
     }
   }
-  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  if (w != nullptr) {
+    const double s2 = e == 0 ? 1.0 : std::ldexp(1.0, -2 * e);
+    b2 += (w[0] - w[1]) * s2;
+    c2 += (w[0] - w[2]) * s2;
+  }
   const double half_inverse = 0.5 / det;
   const double ux = (cy * b2 - by * c2) * half_inverse;
   const double uy = (bx * c2 - cx * b2) * half_inverse;
@@ -92,7 +106,7 @@ void circumcenter(const double* a, const double* b, const double* c, double* cen
   center[1] = a[1] + (e == 0 ? uy : std::ldexp(uy, e));
 }
 
-std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt) {
+std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt, std::span<const double> weights) {
   const auto points = dt.points();
   const Tds2& tds = dt.tds();
   const auto tri = tds.raw_triangles();
@@ -100,6 +114,7 @@ std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt) {
   auto centers = std::make_unique_for_overwrite<double[]>(2 * slots);
   advise_huge_pages(centers.get(), 2 * slots * sizeof(double));
   auto point = [&](std::uint32_t v) { return points.data() + 2 * std::size_t{v}; };
+  const bool weighted = !weights.empty();
   // Triangles joined across an edge whose four points are exactly cocircular have the same
   // circumcircle; union-find (root = smallest slot, which is also the first in
   // dt.triangles() order) gives the group one computed value, so that the zero-length
@@ -122,16 +137,25 @@ std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt) {
       }
     }
     if (!tds.is_finite(t)) continue;
-    const double* a = point(tri[3 * std::size_t{t}]);
-    const double* b = point(tri[3 * std::size_t{t} + 1]);
-    const double* c = point(tri[3 * std::size_t{t} + 2]);
-    circumcenter(a, b, c, &centers[2 * std::size_t{t}]);
+    const std::uint32_t* v = &tri[3 * std::size_t{t}];
+    const double* a = point(v[0]);
+    const double* b = point(v[1]);
+    const double* c = point(v[2]);
+    if (weighted) {
+      const double w[3] = {weights[v[0]], weights[v[1]], weights[v[2]]};
+      power_center(a, b, c, w, &centers[2 * std::size_t{t}]);
+    } else {
+      circumcenter(a, b, c, &centers[2 * std::size_t{t}]);
+    }
     for (std::uint32_t i = 0; i < 3; ++i) {
       const HalfEdge h = tds.twin({t, i});
       const std::uint32_t u = h.cell();
       if (u < t || !tds.is_finite(u)) continue;
       // The twin is the same edge: u's vertex opposite it is the fourth point.
-      if (incircle(a, b, c, point(tds.vertex(u, h.index()))) != 0) continue;
+      const std::uint32_t d = tds.vertex(u, h.index());
+      const int side = weighted ? power_test2d(a, weights[v[0]], b, weights[v[1]], c, weights[v[2]], point(d), weights[d])
+                                : incircle(a, b, c, point(d));
+      if (side != 0) continue;
       if (parent.empty()) {
         parent.resize(slots);
         for (std::uint32_t k = 0; k < slots; ++k) parent[k] = k;

@@ -15,11 +15,15 @@ namespace tessera::detail {
 
 // Circumcenter of the counter-clockwise, non-collinear triangle a, b, c.
 void circumcenter(const double* a, const double* b, const double* c, double* center) noexcept;
+// Its power center (the center of the circle orthogonal to the three weighted points; w
+// holds their weights): the circumcenter for w == nullptr.
+void power_center(const double* a, const double* b, const double* c, const double* w, double* center) noexcept;
 
 // Two coordinates per raw triangle slot of dt (dimension 2): the circumcenters of the finite
-// triangles (other slots are left uninitialised). Triangles with one circumcircle (joined
-// across edges whose four points are exactly cocircular) all take the value of the first.
-std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt);
+// triangles (other slots are left uninitialised); with weights (one per input), their power
+// centers. Triangles with one circumcircle (joined across edges whose four points are
+// exactly cocircular; weighted, whose power test is 0) all take the value of the first.
+std::unique_ptr<double[]> slot_circumcenters(const Delaunay2& dt, std::span<const double> weights = {});
 
 }  // namespace tessera::detail
 

@@ -255,8 +255,10 @@ void far_point(const double* c, const double* from, const double* to, const Regi
 // Far point of the cell of hull vertex v between its two rays (hull edges p -> v -> q):
 // along the outward bisector of v's normal cone, every point of which is in v's cell
 // (seed 000: for y = v + n with n . (w - v) <= 0 for every site w, v is a nearest site).
-// Splitting the far closure there keeps each of its steps under a right angle.
-void far_apex(const double* p, const double* v, const double* q, const Region& region,
+// Splitting the far closure there keeps each of its steps under a right angle. A power
+// cell holds those points only far enough out (its site need not be in it): `reach` is
+// at least the distance of the rays' starting points from the region's center.
+void far_apex(const double* p, const double* v, const double* q, const Region& region, double reach,
               double* out) {
   double d1[2], d2[2], u[2];
   detail::right_normal(p, v, d1);
@@ -265,8 +267,8 @@ void far_apex(const double* p, const double* v, const double* q, const Region& r
   // well-conditioned one (perpendicular to the bisector).
   if (d1[0] * d2[0] + d1[1] * d2[1] >= 0.0) detail::unit_vector(d1[0] + d2[0], d1[1] + d2[1], u);
   else detail::unit_vector(d2[1] - d1[1], d1[0] - d2[0], u);
-  const double r = kFarFactor * (std::max(std::abs(v[0] - region.center_x()),
-                                          std::abs(v[1] - region.center_y())) + region.size());
+  const double r = kFarFactor * (std::max({std::abs(v[0] - region.center_x()),
+                                           std::abs(v[1] - region.center_y()), reach}) + region.size());
   out[0] = v[0] + r * u[0];
   out[1] = v[1] + r * u[1];
 }
@@ -276,9 +278,9 @@ void far_apex(const double* p, const double* v, const double* q, const Region& r
 // Delaunay triangles around its site, in angular order), closed far away beyond the hull.
 class CellBuilder {
 public:
-  CellBuilder(const Delaunay2& dt, const double* centers, const Region& region)
+  CellBuilder(const Delaunay2& dt, const double* centers, const Region& region, bool weighted)
       : points_(dt.points()), tri_(dt.tds().raw_triangles()), centers_(centers), region_(region),
-        stars_(dt.tds(), dt.input_size()) {}
+        stars_(dt.tds(), dt.input_size()), weighted_(weighted) {}
 
   // Called a few vertices ahead of build(v): their loads go to random places.
   void prefetch(std::uint32_t v) const noexcept { stars_.prefetch(v, centers_); }
@@ -306,7 +308,11 @@ public:
       const std::uint32_t q = tri_[3 * std::size_t{head.slot} + (head.corner + 1) % 3];
       double far_out[2], apex[2], far_in[2];
       far_point(center(last.slot), point(p), point(v), region_, far_out);
-      far_apex(point(p), point(v), point(q), region_, apex);
+      double reach = 0.0;
+      if (weighted_)
+        for (const double* c : {center(last.slot), center(head.slot)})
+          reach = std::max({reach, 2 * std::abs(c[0] - region_.center_x()), 2 * std::abs(c[1] - region_.center_y())});
+      far_apex(point(p), point(v), point(q), region_, reach, apex);
       far_point(center(head.slot), point(v), point(q), region_, far_in);
       poly.push(far_out, kFarEdge);
       poly.push(apex, kFarEdge);
@@ -326,12 +332,21 @@ private:
   const double* centers_;
   const Region& region_;
   VertexStars stars_;
+  bool weighted_;
   std::vector<VertexStars::Corner> star_, scratch_;
 };
 
-void clip_dimension2(const Delaunay2& dt, const Region& region, CellWriter& writer) {
-  const std::unique_ptr<double[]> centers = detail::slot_circumcenters(dt);
-  CellBuilder builder(dt, centers.get(), region);
+// Weighted: the power cells (weights and, per vertex, whether it is hidden: its cell is
+// empty).
+struct Weights {
+  std::span<const double> weights;
+  std::vector<bool> hidden;
+};
+
+void clip_dimension2(const Delaunay2& dt, const Weights* weighted, const Region& region, CellWriter& writer) {
+  const std::unique_ptr<double[]> centers =
+      detail::slot_circumcenters(dt, weighted != nullptr ? weighted->weights : std::span<const double>{});
+  CellBuilder builder(dt, centers.get(), region, weighted != nullptr);
   CellPolygon poly, scratch;
   std::vector<signed char> sides;
   const auto representative = dt.vertex_of_input();
@@ -341,7 +356,8 @@ void clip_dimension2(const Delaunay2& dt, const Region& region, CellWriter& writ
       builder.prefetch(representative[i + kLookAhead]);
     const std::uint32_t v = writer.begin(i);
     if (v == kNone) continue;
-    if (!builder.build(v, poly)) region.clip(poly, scratch, sides);
+    if (weighted != nullptr && weighted->hidden[v]) poly.clear();
+    else if (!builder.build(v, poly)) region.clip(poly, scratch, sides);
     writer.add(poly);
   }
 }
@@ -437,11 +453,11 @@ void clip_dimension1(const Delaunay2& dt, const Region& region, CellWriter& writ
   }
 }
 
-ClippedCells2 clip_to_region(const Delaunay2& dt, const Region& region) {
+ClippedCells2 clip_to_region(const Delaunay2& dt, const Weights* weighted, const Region& region) {
   ClippedCells2 out;
   CellWriter writer(dt, out);
   if (dt.dimension() == 2) {
-    clip_dimension2(dt, region, writer);
+    clip_dimension2(dt, weighted, region, writer);
   } else if (dt.dimension() == 1) {
     clip_dimension1(dt, region, writer);
   } else if (dt.dimension() == 0) {
@@ -453,18 +469,16 @@ ClippedCells2 clip_to_region(const Delaunay2& dt, const Region& region) {
   return out;
 }
 
-}  // namespace
-
-ClippedCells2 clip_cells(const Delaunay2& dt, double xmin, double ymin, double xmax, double ymax) {
+Region box_region(double xmin, double ymin, double xmax, double ymax) {
   if (!(std::isfinite(xmin) && std::isfinite(ymin) && std::isfinite(xmax) && std::isfinite(ymax)))
     throw InputError("clip_cells: the box bounds must be finite");
   if (!(xmin < xmax && ymin < ymax))
     throw InputError("clip_cells: empty box [" + std::to_string(xmin) + ", " + std::to_string(xmax) +
                      "] x [" + std::to_string(ymin) + ", " + std::to_string(ymax) + "]");
-  return clip_to_region(dt, Region(xmin, ymin, xmax, ymax));
+  return Region(xmin, ymin, xmax, ymax);
 }
 
-ClippedCells2 clip_cells(const Delaunay2& dt, std::span<const double> convex_polygon_xy) {
+Region polygon_region(std::span<const double> convex_polygon_xy) {
   if (convex_polygon_xy.size() % 2 != 0)
     throw InputError("clip_cells: the polygon needs an even number of coordinates, got " +
                      std::to_string(convex_polygon_xy.size()));
@@ -488,7 +502,33 @@ ClippedCells2 clip_cells(const Delaunay2& dt, std::span<const double> convex_pol
   for (std::size_t k = 1; k + 1 < m; ++k)
     if (orient2d(c(0), c(k), c(k + 1)) <= 0)
       throw InputError("clip_cells: the polygon winds more than once (at vertex " + std::to_string(k) + ")");
-  return clip_to_region(dt, Region(std::move(corners)));
+  return Region(std::move(corners));
+}
+
+Weights weights_of(const Regular2& rt) {
+  Weights w{rt.weights(), std::vector<bool>(rt.input_size(), false)};
+  for (const std::uint32_t h : rt.hidden()) w.hidden[h] = true;
+  return w;
+}
+
+}  // namespace
+
+ClippedCells2 clip_cells(const Delaunay2& dt, double xmin, double ymin, double xmax, double ymax) {
+  return clip_to_region(dt, nullptr, box_region(xmin, ymin, xmax, ymax));
+}
+
+ClippedCells2 clip_cells(const Delaunay2& dt, std::span<const double> convex_polygon_xy) {
+  return clip_to_region(dt, nullptr, polygon_region(convex_polygon_xy));
+}
+
+ClippedCells2 clip_cells(const Regular2& rt, double xmin, double ymin, double xmax, double ymax) {
+  const Weights w = weights_of(rt);
+  return clip_to_region(detail::engine_of(rt), &w, box_region(xmin, ymin, xmax, ymax));
+}
+
+ClippedCells2 clip_cells(const Regular2& rt, std::span<const double> convex_polygon_xy) {
+  const Weights w = weights_of(rt);
+  return clip_to_region(detail::engine_of(rt), &w, polygon_region(convex_polygon_xy));
 }
 
 }  // namespace tessera

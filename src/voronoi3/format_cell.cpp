@@ -29,7 +29,7 @@ bool is_geometry_entry(char c) {
 }
 
 bool is_known_entry(char c) {
-  static constexpr std::string_view kKnown = "ixyzqvFcCwpPsnaft%";
+  static constexpr std::string_view kKnown = "ixyzqrvFcCwpPsnaft%";
   return kKnown.find(c) != std::string_view::npos;
 }
 
@@ -61,7 +61,7 @@ bool cell_format_needs_geometry(std::string_view format) {
   return false;
 }
 
-void check_cell_format(std::string_view format, bool geometry) {
+void check_cell_format(std::string_view format, bool geometry, bool weighted) {
   for (std::size_t k = 0; k < format.size(); ++k) {
     if (format[k] != '%') continue;
     if (k + 1 == format.size()) throw InputError("cell format: a lone % at the end of \"" + std::string(format) + "\"");
@@ -70,12 +70,14 @@ void check_cell_format(std::string_view format, bool geometry) {
       throw InputError(std::string("cell format: unknown entry %") + c + " in \"" + std::string(format) + "\"");
     if (is_geometry_entry(c) && !geometry)
       throw InputError(std::string("cell format: %") + c + " needs the cells' vertices and faces (Voronoi3Options::geometry)");
+    if (c == 'r' && !weighted) throw InputError("cell format: %r (the radius) needs weighted points (power cells)");
     ++k;
   }
 }
 
-std::string format_cell(const Voronoi3& cells, std::span<const double> xyz, std::size_t i, std::string_view format) {
-  check_cell_format(format, cells.has_geometry());
+std::string format_cell(const Voronoi3& cells, std::span<const double> xyz, std::size_t i, std::string_view format,
+                        std::span<const double> weights) {
+  check_cell_format(format, cells.has_geometry(), !weights.empty());
   std::string out;
   const double* site = &xyz[3 * i];
   const Cell3 cell = cells.has_geometry() ? cells.cell(i) : Cell3{};
@@ -111,6 +113,7 @@ std::string format_cell(const Voronoi3& cells, std::span<const double> xyz, std:
         append_real(out, site[0]), out.push_back(' '), append_real(out, site[1]), out.push_back(' ');
         append_real(out, site[2]);
         break;
+      case 'r': append_real(out, std::sqrt(weights[i])); break;  // NaN for a negative weight
       case 'v': append_real(out, cells.volume(i)); break;
       case 'F': append_real(out, cells.area(i)); break;
       case 'c': centroid(true); break;

@@ -89,8 +89,9 @@ struct CellSink {
 // order of the vertices and (without geometry) the circumcenters. Set up once; the cells are
 // then made by CellMakers, one per thread.
 struct Voronoi3Builder {
-  Voronoi3Builder(const Delaunay3& dt, const ClipRegion3& region, Voronoi3& out)
-      : dt_(dt), region_(region), out_(out), tet_(dt.tds().raw_tetrahedra()) {
+  // `weights`: empty for Voronoi cells, one per input for power cells.
+  Voronoi3Builder(const Delaunay3& dt, std::span<const double> weights, const ClipRegion3& region, Voronoi3& out)
+      : dt_(dt), weights_(weights), region_(region), out_(out), tet_(dt.tds().raw_tetrahedra()) {
     // Local coordinates are in units of 2^e near the region's size: no underflow of the
     // squared distances at 1e-200, no overflow at 1e200.
     double size = 0.0;
@@ -103,6 +104,12 @@ struct Voronoi3Builder {
 
   void run(unsigned threads);
   class CellMaker;
+
+  bool weighted() const noexcept { return !weights_.empty(); }
+  // The weight of vertex v in local units (squared); 0 unweighted and for the apex.
+  double local_weight(std::uint32_t v) const noexcept {
+    return weighted() && v < kApex ? weights_[v] * unit_ * unit_ : 0.0;
+  }
 
   struct LocalPlane {
     double n[3], c, norm;  // n . x <= c in local units relative to the region's center
@@ -199,7 +206,14 @@ struct Voronoi3Builder {
       const double ux = (b[0] - a[0]) * unit_, uy = (b[1] - a[1]) * unit_, uz = (b[2] - a[2]) * unit_;
       const double vx = (d[0] - a[0]) * unit_, vy = (d[1] - a[1]) * unit_, vz = (d[2] - a[2]) * unit_;
       const double wx = (e[0] - a[0]) * unit_, wy = (e[1] - a[1]) * unit_, wz = (e[2] - a[2]) * unit_;
-      const double u2 = ux * ux + uy * uy + uz * uz, v2 = vx * vx + vy * vy + vz * vz, w2 = wx * wx + wy * wy + wz * wz;
+      double u2 = ux * ux + uy * uy + uz * uz, v2 = vx * vx + vy * vy + vz * vz, w2 = wx * wx + wy * wy + wz * wz;
+      if (weighted()) {
+        // The power center (orthocenter) solves 2 x . (b - a) = |b - a|^2 + w_a - w_b.
+        const double wa = local_weight(c[0]);
+        u2 += wa - local_weight(c[1]);
+        v2 += wa - local_weight(c[2]);
+        w2 += wa - local_weight(c[3]);
+      }
       const double vwx = vy * wz - vz * wy, vwy = vz * wx - vx * wz, vwz = vx * wy - vy * wx;
       const double wux = wy * uz - wz * uy, wuy = wz * ux - wx * uz, wuz = wx * uy - wy * ux;
       const double uvx = uy * vz - uz * vy, uvy = uz * vx - ux * vz, uvz = ux * vy - uy * vx;
@@ -219,6 +233,7 @@ struct Voronoi3Builder {
   }
 
   const Delaunay3& dt_;
+  std::span<const double> weights_;
   const ClipRegion3& region_;
   Voronoi3& out_;
   std::span<const std::uint32_t> tet_;
@@ -269,8 +284,10 @@ public:
   }
 
 private:
+  // A candidate face: the plane x . d <= offset (d = w - v, local units, relative to v)
+  // and the order of the cuts, nearest plane first.
   struct Neighbour {
-    double distance2;
+    double order, offset;
     std::uint32_t vertex;
   };
 
@@ -309,6 +326,7 @@ private:
     r.face_begin = sink_->face_neighbor.size();
     r.face_count = 0;
     double volume6 = 0.0, area2 = 0.0, cen[3] = {0.0, 0.0, 0.0};
+    const double size2 = b_.weighted() ? cell_size2(v) : 0.0;
     // Each edge (v, w) once: w is listed when its ring is done (a short list, searched:
     // cheaper than a mark per vertex, whose ids are scattered in memory).
     done_.clear();
@@ -344,9 +362,18 @@ private:
         // edge), as the cut drops it.
         // (Measured against the squared distance to a vertex of the face: at least a quarter
         // of |v - w|^2, and no load of w's coordinates.)
-        if (face_area2 <= kMarginal * (a0[0] * a0[0] + a0[1] * a0[1] + a0[2] * a0[2]) && zero_area_face(w)) continue;
-        // The ring runs either way around the edge: orient every face outwards.
-        const double sign = face6 < 0.0 ? -1.0 : 1.0;
+        // Weighted, the site need not lie in its cell, so the scale is the cell's.
+        const double scale2 = std::max(a0[0] * a0[0] + a0[1] * a0[1] + a0[2] * a0[2], size2);
+        if (face_area2 <= kMarginal * scale2 && zero_area_face(w)) continue;
+        // The ring runs either way around the edge: orient every face outwards, which for a
+        // Voronoi cell (the site inside) is to make its fan volumes positive; a power
+        // cell's site may lie outside, so there the face normal must point along w - v.
+        double sign = face6 < 0.0 ? -1.0 : 1.0;
+        if (b_.weighted()) {
+          const double* q = point(w);
+          const double* p = site;
+          sign = n[0] * (q[0] - p[0]) + n[1] * (q[1] - p[1]) + n[2] * (q[2] - p[2]) < 0.0 ? -1.0 : 1.0;
+        }
         volume6 += sign * face6;
         for (int a = 0; a < 3; ++a) cen[a] += sign * fc[a];
         area2 += face_area2;
@@ -361,20 +388,52 @@ private:
     return true;
   }
 
+  // A quarter of the squared distance from the site to its nearest neighbour in the star
+  // (local units): a scale of the cell.
+  double cell_size2(std::uint32_t v) const noexcept {
+    double best = std::numeric_limits<double>::infinity();
+    const double* p = point(v);
+    for (const std::uint32_t t : star_) {
+      const std::uint32_t* c = cell(t);
+      for (int i = 0; i < 4; ++i) {
+        if (c[i] == v || c[i] >= kApex) continue;
+        const double* q = point(c[i]);
+        const double dx = (q[0] - p[0]) * unit_, dy = (q[1] - p[1]) * unit_, dz = (q[2] - p[2]) * unit_;
+        best = std::min(best, dx * dx + dy * dy + dz * dz);
+      }
+    }
+    return 0.25 * best;
+  }
+
   void add_neighbour(std::uint32_t v, std::uint32_t w) {
     const double* p = point(v);
     const double* q = point(w);
     const double dx = (q[0] - p[0]) * unit_, dy = (q[1] - p[1]) * unit_, dz = (q[2] - p[2]) * unit_;
-    neighbours_.push_back({dx * dx + dy * dy + dz * dz, w});
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    // The bisector x . d <= |d|^2 / 2; the radical plane x . d <= (|d|^2 + w_v - w_w) / 2
+    // (|x|^2 - w_v <= |x - d|^2 - w_w). Ordered by the signed distance offset / |d| (as
+    // offset |offset| / |d|^2, without a root): for Voronoi cells, by |d|.
+    const double offset = 0.5 * (d2 + (b_.local_weight(v) - b_.local_weight(w)));
+    neighbours_.push_back({offset * std::abs(offset) / d2, offset, w});
   }
 
-  // Whether every vertex of cell c lies on the sphere through the cell s (exact).
+  // Whether every vertex of cell c lies on the sphere through the cell s (weighted: on the
+  // sphere orthogonal to it, power distance 0), exactly.
   bool on_sphere(const std::uint32_t* s, const std::uint32_t* c) const {
-    for (int k = 0; k < 4; ++k)
-      if (!has(s, c[k]) && insphere(point(s[0]), point(s[1]), point(s[2]), point(s[3]), point(c[k])) != 0)
-        return false;
+    for (int k = 0; k < 4; ++k) {
+      if (has(s, c[k])) continue;
+      const int side = b_.weighted()
+                           ? power_test3d(point(s[0]), weight(s[0]), point(s[1]), weight(s[1]), point(s[2]),
+                                          weight(s[2]), point(s[3]), weight(s[3]), point(c[k]), weight(c[k]))
+                           : insphere(point(s[0]), point(s[1]), point(s[2]), point(s[3]), point(c[k]));
+      if (side != 0) return false;
+    }
     return true;
   }
+  // The weight of a vertex in true units (the apex, off the plane of a planar
+  // triangulation, has weight 0: the sphere orthogonal to a planar triangle's three and
+  // through the apex meets the plane in the triangle's orthogonal circle).
+  double weight(std::uint32_t v) const noexcept { return v < kApex ? b_.weights_[v] : 0.0; }
 
   // Whether the Voronoi face of v and w, before clipping, has zero area; decided exactly from
   // the cells around their Delaunay edge (in v's star). In space: the face is the polygon
@@ -423,14 +482,12 @@ private:
   void build_cell(std::uint32_t v) {
     const double* site = point(v);
     std::sort(neighbours_.begin(), neighbours_.end(),
-              [](const Neighbour& a, const Neighbour& b) { return a.distance2 < b.distance2; });
+              [](const Neighbour& a, const Neighbour& b) { return a.order < b.order; });
     poly_.load(b_.region_shape_, site, unit_);
     for (const Neighbour& nb : neighbours_) {
       const double* q = point(nb.vertex);
-      // The bisector: x . d <= |d|^2 / 2 for d = q - site (local units).
       const double d[3] = {(q[0] - site[0]) * unit_, (q[1] - site[1]) * unit_, (q[2] - site[2]) * unit_};
-      const double c = 0.5 * nb.distance2;
-      // The plane is at distance |d| / 2 from the site: beyond the farthest vertex, no cut.
+      const double c = nb.offset;
       const double tolerance = kMarginal * (std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2])) * poly_.extent();
       const int how = poly_.classify(d, c, tolerance, kSnap / kMarginal * tolerance);
       if (how == 0) continue;
@@ -606,13 +663,23 @@ void Voronoi3Builder::run(unsigned threads) {
 }
 
 Voronoi3::Voronoi3(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options) {
+  build(dt, {}, region, options);
+}
+
+Voronoi3::Voronoi3(const Regular3& rt, const ClipRegion3& region, const Voronoi3Options& options) {
+  build(detail::engine_of(rt), rt.weights(), region, options);
+}
+
+void Voronoi3::build(const Delaunay3& dt, std::span<const double> weights, const ClipRegion3& region,
+                     const Voronoi3Options& options) {
   check_region(region);
   geometry_ = options.geometry;
-  Voronoi3Builder builder(dt, region, *this);
+  Voronoi3Builder builder(dt, weights, region, *this);
   const unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
   builder.run(std::clamp(threads, 1u, 256u));
   // Duplicates share their representative's record (neighbors() reads it through
-  // representative_); their measures are copied.
+  // representative_); their measures are copied. Hidden points (and the inputs merged onto
+  // them) have no star: their records stay empty.
   for (std::size_t i = 0; i < representative_.size(); ++i) {
     const std::uint32_t v = representative_[i];
     if (v == i || v == kNone) continue;  // (a removed point keeps its empty cell)
@@ -636,6 +703,10 @@ Cell3 Voronoi3::cell(std::size_t i) const {
 
 Voronoi3 clip_cells(const Delaunay3& dt, const ClipRegion3& region, const Voronoi3Options& options) {
   return Voronoi3(dt, region, options);
+}
+
+Voronoi3 clip_cells(const Regular3& rt, const ClipRegion3& region, const Voronoi3Options& options) {
+  return Voronoi3(rt, region, options);
 }
 
 }  // namespace tessera

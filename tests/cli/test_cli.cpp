@@ -447,6 +447,43 @@ TEST_F(Cli, VoronoiCells3D) {
   EXPECT_NE(out_.find("\"input_dimension\": 2"), std::string::npos) << out_;
 }
 
+TEST_F(Cli, WeightedPointsGiveRegularTriangulationsAndPowerCells) {
+  // Four corners of a square and a heavy center that hides a light point near it.
+  const std::string square = write("w.xy", "x y w\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 0.2\n0.55 0.5 0\n");
+  ASSERT_EQ(run("delaunay " + square + " --weights -o " + path("out/t.ele") + " -o " + path("out/t.svg") + " --stats json"),
+            0)
+      << err_;
+  EXPECT_NE(out_.find("\"hidden\": 1"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"triangles\": 4"), std::string::npos) << out_;
+  const tessera::TriangleSet tris = tessera::read_ele(path("out/t.ele"), 6);
+  EXPECT_EQ(std::count(tris.triangles.begin(), tris.triangles.end(), 5u), 0);  // the hidden point
+  // Power cells: the heavy center's cell is larger than a quarter of the box.
+  ASSERT_EQ(run("voronoi " + square + " --weights --box 0 0 1 1 -o " + path("out/c.geojson") + " --stats json"), 0)
+      << err_;
+  EXPECT_NE(out_.find("\"hidden\": 1"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"cell_area\": 1"), std::string::npos) << out_;
+  EXPECT_NE(slurp(path("out/c.geojson")).find("null"), std::string::npos);  // the hidden point's empty cell
+  // Radii in 3D, with %r; the cells split the cube at the radical plane x = 0.5625.
+  const std::string balls = write("b.xyz", "0.25 0.5 0.5 0.25\n0.75 0.5 0.5 0\n0.5 0.5 9 0\n0.5 9 0.5 0\n");
+  ASSERT_EQ(run("voronoi " + balls + " --radii --box 0 0 0 1 1 1 --cell-format '%i %r %v' -o " + path("out/b.txt")), 0)
+      << err_;
+  EXPECT_EQ(slurp(path("out/b.txt")).substr(0, 20), "0 0.25 0.5625\n1 0 0.") << slurp(path("out/b.txt"));
+  ASSERT_EQ(run("delaunay " + balls + " --radii -o " + path("out/b.ele")), 0) << err_;
+  // Bad weighted input: exit 3 at the weight, nothing written; %r without weights: usage.
+  EXPECT_EQ(run("delaunay " + write("bad.xy", "0 0 1\n1 0 nan\n") + " --weights -o " + path("out/bad.ele")), 3);
+  expect_one_error_line(path("bad.xy") + ":2:5: ");
+  EXPECT_EQ(run("voronoi " + write("neg.xyz", "0 0 0 1\n1 0 0 -1\n") + " --radii -o " + path("out/bad.txt")), 3);
+  EXPECT_NE(err_.find("negative"), std::string::npos) << err_;
+  EXPECT_EQ(run("voronoi " + write("two.xy", "0 0 1\n1 0\n") + " --weights -o " + path("out/bad.svg")), 3);
+  const std::string tetrahedron = write("t.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
+  EXPECT_EQ(run("voronoi " + tetrahedron + " --cell-format '%r' -o " + path("out/bad.txt")), 2);
+  EXPECT_NE(err_.find("%r (the radius) needs weighted points"), std::string::npos) << err_;
+  EXPECT_EQ(run("delaunay " + square + " --weights --radii"), 2);
+  EXPECT_FALSE(fs::exists(path("out/bad.ele")));
+  EXPECT_FALSE(fs::exists(path("out/bad.txt")));
+  EXPECT_FALSE(fs::exists(path("out/bad.svg")));
+}
+
 // ---------------------------------------------------------------------------------------
 // tessera cdt, mesh and triangle (planar straight-line graphs)
 

@@ -231,6 +231,80 @@ TEST(ReadNode, BadRecords) {
   EXPECT_INPUT_ERROR("2 2 0 0\n0 1e300 0\n1 1e-300 0\n", "in.node", 3, 3, "too small next to");
 }
 
+// ------------------------------------------------------------------------------- weights
+
+PointSet parse_weighted(std::string_view text, const std::string& name, WeightColumn column = WeightColumn::weight,
+                        int dimension = 0) {
+  ReadOptions options;
+  options.weights = column;
+  options.dimension = dimension;
+  return parse_points(text, name, options);
+}
+
+InputError weighted_error_of(std::string_view text, const std::string& name, WeightColumn column = WeightColumn::weight) {
+  try {
+    parse_weighted(text, name, column);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError for " << name << ": " << text;
+  return InputError("none");
+}
+
+#define EXPECT_WEIGHTED_ERROR(text, name, kind, line_, column_, words)                        \
+  do {                                                                                         \
+    const InputError e_ = weighted_error_of(text, name, kind);                               \
+    EXPECT_EQ(e_.line(), std::size_t{line_}) << e_.what();                                     \
+    EXPECT_EQ(e_.column(), std::size_t{column_}) << e_.what();                                 \
+    EXPECT_NE(std::string(e_.what()).find(words), std::string::npos) << e_.what();             \
+  } while (0)
+
+TEST(ReadWeights, TextColumnsAfterTheCoordinates) {
+  const PointSet a = parse_weighted("x y w\n1 2 0.5\n3 4 -1\n", "in.xy");
+  EXPECT_EQ(a.dimension, 2);
+  EXPECT_EQ(a.coordinates, (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(a.weights, (std::vector<double>{0.5, -1}));
+  const PointSet b = parse_weighted("1 2 3 0.25\n4 5 6 0\n", "in.xyz");
+  EXPECT_EQ(b.dimension, 3);
+  EXPECT_EQ(b.weights, (std::vector<double>{0.25, 0}));
+  // Radii are squared; a forced dimension takes the weight right after the coordinates.
+  EXPECT_EQ(parse_weighted("1 2 3 0.5\n", "in.xyz", WeightColumn::radius).weights, (std::vector<double>{0.25}));
+  const PointSet c = parse_weighted("1 2 3 9 9\n", "in.xyz", WeightColumn::weight, 2);
+  EXPECT_EQ(c.coordinates, (std::vector<double>{1, 2}));
+  EXPECT_EQ(c.weights, (std::vector<double>{3}));
+  // Without the option no weights are read.
+  EXPECT_TRUE(parse("1 2 3\n").weights.empty());
+}
+
+TEST(ReadWeights, NodeFirstAttribute) {
+  const PointSet p = parse_weighted("2 3 2 1\n1 0 0 0 0.5 7 1\n2 1 1 1 0.75 7 0\n", "in.node");
+  EXPECT_EQ(p.dimension, 3);
+  EXPECT_EQ(p.weights, (std::vector<double>{0.5, 0.75}));
+  EXPECT_WEIGHTED_ERROR("2 2 0 0\n0 0 0\n1 1 0\n", "in.node", WeightColumn::weight, 1, 5, "need an attribute");
+  EXPECT_WEIGHTED_ERROR("2 2\n0 0 0\n1 1 0\n", "in.node", WeightColumn::weight, 1, 4, "need an attribute");
+  EXPECT_WEIGHTED_ERROR("1 2 1\n0 0 0 nan\n", "in.node", WeightColumn::weight, 2, 7, "not a finite number");
+}
+
+TEST(ReadWeights, BadWeights) {
+  const auto w = WeightColumn::weight, r = WeightColumn::radius;
+  EXPECT_WEIGHTED_ERROR("1 2 0.5\n3 4 nan\n", "in.xy", w, 2, 5, "not a finite number: 'nan'");
+  EXPECT_WEIGHTED_ERROR("1 2 0.5\n3 4 inf\n", "in.xy", w, 2, 5, "not a finite number");
+  EXPECT_WEIGHTED_ERROR("1 2 0.5\n3 4 x\n", "in.xy", w, 2, 5, "not a number: 'x'");
+  // A missing weight column: the first line fixes 2 coordinates and a weight.
+  EXPECT_WEIGHTED_ERROR("1 2 0.5\n3 4\n", "in.xy", w, 2, 4, "found 1");
+  EXPECT_WEIGHTED_ERROR("1 2\n", "in.xy", w, 1, 4, "coordinates per line before its weight, found 1");
+  EXPECT_WEIGHTED_ERROR("0.5\n", "in.xy", w, 1, 4, "then the weight");
+  // An extra column.
+  EXPECT_WEIGHTED_ERROR("1 2 0.5\n3 4 5 6\n", "in.xy", w, 2, 5, "expected 2 values per line before its weight");
+  EXPECT_WEIGHTED_ERROR("1 2 3 4 5 6\n", "in.xy", w, 1, 7, "expected 2 or 3 coordinates");
+  // Radii: negative, or overflowing when squared; weights whose root leaves the range.
+  EXPECT_WEIGHTED_ERROR("1 2 0.5\n3 4 -0.5\n", "in.xy", r, 2, 5, "negative");
+  EXPECT_WEIGHTED_ERROR("1 2 1e200\n", "in.xy", r, 1, 5, "its square overflows");
+  EXPECT_WEIGHTED_ERROR("1 2 0.5\n3 4 1e-300\n", "in.xy", w, 2, 5, "too small next to");
+  // GeoJSON and WKT carry no weights.
+  EXPECT_WEIGHTED_ERROR("POINT (1 2)", "in.wkt", w, 1, 1, "no weight column");
+}
+
 // ------------------------------------------------------------------------------- GeoJSON
 
 TEST(ReadGeoJson, FeaturesAndGeometries) {

@@ -1,18 +1,22 @@
 // Voronoi2 and clip_cells on generated inputs: the clipped cells partition the clip region,
 // contain their sites and centroids, have symmetric neighbours; the Voronoi vertices are
-// equidistant from their triangle's sites and the rays leave the hull.
+// equidistant from their triangle's sites and the rays leave the hull. The power cells of
+// Regular2 the same, with power distances, hidden points' cells empty.
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <set>
 
 #include "point_sets.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/error.hpp"
+#include "tessera/predicates.hpp"
+#include "tessera/regular2.hpp"
 #include "tessera/voronoi2.hpp"
 
 namespace tessera::test {
@@ -129,10 +133,11 @@ double magnitude(std::span<const double> xy) {
   return m;
 }
 
-// Every property of the issue on one clip region (a box or a convex polygon).
-void check_cells(const Delaunay2& dt, const ClippedCells2& cells, const std::vector<double>& region,
-                 const std::string& what, bool compare_library_area) {
-  const std::size_t n = dt.input_size();
+// Every property of the issue on one clip region (a box or a convex polygon). With weights
+// (power cells): distances are power distances, and the site need not lie in its cell.
+void check_cells(std::span<const double> points, const ClippedCells2& cells, const std::vector<double>& region,
+                 const std::string& what, bool compare_library_area, std::span<const double> weights = {}) {
+  const std::size_t n = points.size() / 2;
   ASSERT_EQ(cells.size(), n) << what;
   ASSERT_EQ(cells.offsets.size(), n + 1) << what;
   ASSERT_EQ(cells.neighbor_offsets.size(), n + 1) << what;
@@ -141,7 +146,7 @@ void check_cells(const Delaunay2& dt, const ClippedCells2& cells, const std::vec
   const long double region_area = polygon_area(region, f);
   // Tolerance, in frame units: relative 1e-9 of the region, plus the rounding of absolute
   // coordinates (near 1e6 an ulp is 1e-10, as large as the whole data set there).
-  const double ulp = std::max(magnitude(region), magnitude(dt.points())) * 0x1p-52;
+  const double ulp = std::max(magnitude(region), magnitude(points)) * 0x1p-52;
   const long double tolerance = 1e-9L + 16 * std::ldexp(static_cast<long double>(ulp), -f.exponent);
 
   long double sum = 0;
@@ -150,7 +155,7 @@ void check_cells(const Delaunay2& dt, const ClippedCells2& cells, const std::vec
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t r = cells.representative[i];
     const auto poly = cells.cell_xy(i);
-    const double* site = &dt.points()[2 * i];
+    const double* site = &points[2 * i];
     if (r != i) {
       // Duplicates: the very same cell as their representative.
       ASSERT_LT(r, i);
@@ -169,17 +174,22 @@ void check_cells(const Delaunay2& dt, const ClippedCells2& cells, const std::vec
       EXPECT_NEAR(cells.area[i] / (scale * scale), static_cast<double>(a), 1e-9 * static_cast<double>(region_area))
           << what << ": cell " << i;
     }
-    // The site is in its cell whenever it is in the region.
-    if (in_convex(region, site, f, 0)) {
+    // The site is in its cell whenever it is in the region (Voronoi cells).
+    if (weights.empty() && in_convex(region, site, f, 0)) {
       EXPECT_TRUE(contains(poly, site, f, tolerance)) << what << ": site " << i << " not in its cell";
     }
     // The cell is the right region: its vertices are nearest to its site (a sample of the
-    // cells against every site).
+    // cells against every site). Power cells: the power distance, as a length (the root of
+    // its excess over the least possible value, so that the tolerance reads the same).
     if (i % 23 == 0) {
-      const auto pts = dt.points();
+      long double least = 0;
+      for (std::size_t j = 0; j < weights.size(); ++j)
+        least = std::max(least, std::ldexp(static_cast<long double>(weights[j]), -2 * f.exponent));
       for (std::size_t k = 0; k < poly.size(); k += 2) {
         auto distance = [&](std::size_t j) {
-          return std::hypot(f.x(poly[k]) - f.x(pts[2 * j]), f.y(poly[k + 1]) - f.y(pts[2 * j + 1]));
+          const long double dx = f.x(poly[k]) - f.x(points[2 * j]), dy = f.y(poly[k + 1]) - f.y(points[2 * j + 1]);
+          if (weights.empty()) return std::hypot(dx, dy);
+          return std::sqrt(dx * dx + dy * dy - std::ldexp(static_cast<long double>(weights[j]), -2 * f.exponent) + least);
         };
         const long double own = distance(i);
         for (std::size_t j = 0; j < n; ++j)
@@ -352,7 +362,7 @@ TEST(Voronoi2, CellsPartitionABox) {
     const Delaunay2 dt(set.xy);
     const Box b = box_around(set.xy);
     const ClippedCells2 cells = clip_cells(dt, b.xmin, b.ymin, b.xmax, b.ymax);
-    check_cells(dt, cells, box_polygon(b), set.name + " (box)", areas_representable(b));
+    check_cells(dt.points(), cells, box_polygon(b), set.name + " (box)", areas_representable(b));
   }
 }
 
@@ -362,7 +372,7 @@ TEST(Voronoi2, CellsPartitionAConvexPolygon) {
     const Box b = box_around(set.xy);
     const std::vector<double> polygon = dodecagon(b);
     const ClippedCells2 cells = clip_cells(dt, polygon);
-    check_cells(dt, cells, polygon, set.name + " (12-gon)", areas_representable(b));
+    check_cells(dt.points(), cells, polygon, set.name + " (12-gon)", areas_representable(b));
   }
 }
 
@@ -374,7 +384,7 @@ TEST(Voronoi2, WindowInsideThePointSet) {
     const double w = outer.xmax - outer.xmin, h = outer.ymax - outer.ymin;
     const Box b{outer.xmin + 0.37 * w, outer.ymin + 0.41 * h, outer.xmin + 0.58 * w, outer.ymin + 0.55 * h};
     const ClippedCells2 cells = clip_cells(dt, b.xmin, b.ymin, b.xmax, b.ymax);
-    check_cells(dt, cells, box_polygon(b), set.name + " (window)", areas_representable(b));
+    check_cells(dt.points(), cells, box_polygon(b), set.name + " (window)", areas_representable(b));
   }
 }
 
@@ -402,7 +412,7 @@ TEST(Voronoi2, CollinearPointsGiveSlabs) {
   EXPECT_EQ(nb(3), (std::set<std::uint32_t>{1, 0}));
   EXPECT_EQ(nb(0), (std::set<std::uint32_t>{3, 2}));
   EXPECT_EQ(nb(2), (std::set<std::uint32_t>{0}));
-  check_cells(dt, cells, box_polygon({-1, -2, 9, 2}), "collinear", true);
+  check_cells(dt.points(), cells, box_polygon({-1, -2, 9, 2}), "collinear", true);
   // Slanted line, exactly: (3 + 2t, 5t - 1) / 64 for integers t, clipped by a polygon.
   std::vector<double> slanted;
   for (int t : {4, -3, 0, 9, 1, 1, -7, 5}) {
@@ -412,7 +422,7 @@ TEST(Voronoi2, CollinearPointsGiveSlabs) {
   const Delaunay2 line(slanted);
   ASSERT_EQ(line.dimension(), 1);
   const std::vector<double> polygon = dodecagon(box_around(slanted));
-  check_cells(line, clip_cells(line, polygon), polygon, "slanted", true);
+  check_cells(line.points(), clip_cells(line, polygon), polygon, "slanted", true);
 }
 
 TEST(Voronoi2, CoincidentPointsShareTheWholeRegion) {
@@ -454,9 +464,9 @@ TEST(Voronoi2, ThreePointsAllUnbounded) {
                          std::vector<double>{0, 0, 1e-3, 1, -1e-3, 1}}) {
     const Delaunay2 dt(xy);
     const Box b = box_around(xy);
-    check_cells(dt, clip_cells(dt, b.xmin, b.ymin, b.xmax, b.ymax), box_polygon(b), "three", true);
+    check_cells(dt.points(), clip_cells(dt, b.xmin, b.ymin, b.xmax, b.ymax), box_polygon(b), "three", true);
     const std::vector<double> polygon = dodecagon(b);
-    check_cells(dt, clip_cells(dt, polygon), polygon, "three (12-gon)", true);
+    check_cells(dt.points(), clip_cells(dt, polygon), polygon, "three (12-gon)", true);
   }
 }
 
@@ -507,6 +517,139 @@ TEST(Voronoi2, RejectsBadRegions) {
   // A closing copy of the first vertex is fine.
   const ClippedCells2 cells = clip_cells(dt, std::vector<double>{-1, -1, 2, -1, 2, 2, -1, 2, -1, -1});
   EXPECT_NEAR(cells.area[0] + cells.area[1] + cells.area[2], 9.0, 1e-12);
+}
+
+// ---- Power cells (Regular2).
+
+// Weights uniform in [lo, hi] times the square of the points' extent; empty where such
+// weights would leave the double range.
+std::vector<double> weights_for(std::span<const double> xy, double lo, double hi, std::uint64_t seed) {
+  const Box b = box_around(xy);
+  const double extent = std::max(b.xmax - b.xmin, b.ymax - b.ymin);
+  if (!(extent > 1e-100 && extent < 1e100)) return {};
+  Random rng(seed);
+  std::vector<double> w(xy.size() / 2);
+  for (double& x : w) x = rng.uniform(lo, hi) * extent * extent;
+  return w;
+}
+
+TEST(PowerCells2, PartitionABoxAndAPolygon) {
+  for (const auto& set : standard_point_sets_2d(1000, 12)) {
+    for (const auto& [lo, hi] : {std::pair{0.0, 1e-4}, std::pair{0.0, 0.01}, std::pair{-0.005, 0.002}}) {
+      const std::vector<double> w = weights_for(set.xy, lo, hi, 5);
+      if (w.empty()) continue;
+      const std::string what = set.name + " weights in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+      std::unique_ptr<Regular2> rt;
+      try {
+        rt = std::make_unique<Regular2>(set.xy, w);
+      } catch (const Error&) {
+        continue;  // weighted points on a line: not supported
+      }
+      const Box b = box_around(set.xy);
+      const ClippedCells2 cells = clip_cells(*rt, b.xmin, b.ymin, b.xmax, b.ymax);
+      check_cells(set.xy, cells, box_polygon(b), what + " (box)", areas_representable(b), w);
+      const std::vector<double> polygon = dodecagon(b);
+      check_cells(set.xy, clip_cells(*rt, polygon), polygon, what + " (12-gon)", areas_representable(b), w);
+      for (const std::uint32_t h : rt->hidden()) {
+        EXPECT_TRUE(cells.cell_xy(h).empty()) << what;
+        EXPECT_EQ(cells.area[h], 0.0) << what;
+        EXPECT_TRUE(cells.cell_neighbors(h).empty()) << what;
+      }
+    }
+  }
+}
+
+TEST(PowerCells2, EqualWeightsGiveTheVoronoiCells) {
+  for (const auto& set : standard_point_sets_2d(1000, 14)) {
+    const Box b = box_around(set.xy);
+    const double extent = std::max(b.xmax - b.xmin, b.ymax - b.ymin);
+    if (!(extent > 1e-100 && extent < 1e100)) continue;
+    const std::vector<double> w(set.xy.size() / 2, 0.3 * extent * extent);
+    std::unique_ptr<Regular2> rt;
+    try {
+      rt = std::make_unique<Regular2>(set.xy, w);
+    } catch (const Error&) {
+      continue;
+    }
+    const ClippedCells2 power = clip_cells(*rt, b.xmin, b.ymin, b.xmax, b.ymax);
+    const ClippedCells2 voronoi = clip_cells(Delaunay2(set.xy), b.xmin, b.ymin, b.xmax, b.ymax);
+    ASSERT_EQ(power.size(), voronoi.size());
+    const double area = (b.xmax - b.xmin) * (b.ymax - b.ymin);
+    for (std::size_t i = 0; i < power.size(); ++i) {
+      EXPECT_NEAR(power.area[i], voronoi.area[i], 1e-12 * area) << set.name << " cell " << i;
+      const auto p = power.cell_neighbors(i), v = voronoi.cell_neighbors(i);
+      std::set<std::uint32_t> a(p.begin(), p.end()), c(v.begin(), v.end());
+      EXPECT_EQ(a, c) << set.name << " cell " << i;
+    }
+  }
+}
+
+TEST(PowerCells2, AgreesWithTheRadicalLines) {
+  // 40 weighted points: each cell's vertices lie on the radical lines of the neighbours
+  // of its edges (equal power distance to both sites), and a fine sample of the box is
+  // in the cell of its least power distance (by the exact comparison).
+  Random rng(31);
+  std::vector<double> xy, w;
+  for (int i = 0; i < 40; ++i) {
+    xy.push_back(rng.uniform());
+    xy.push_back(rng.uniform());
+    w.push_back(rng.uniform(-0.01, 0.03));
+  }
+  const Regular2 rt(xy, w);
+  ASSERT_GT(rt.hidden_count(), 0u);
+  const ClippedCells2 cells = clip_cells(rt, 0, 0, 1, 1);
+  const Frame f = frame_of(box_polygon({0, 0, 1, 1}));
+  for (int gx = 0; gx < 50; ++gx)
+    for (int gy = 0; gy < 50; ++gy) {
+      const double p[2] = {(gx + 0.5) / 50, (gy + 0.5) / 50};
+      std::uint32_t best = 0;
+      for (std::uint32_t j = 1; j < 40; ++j)
+        if (compare_power_distance2d(p, &xy[2 * j], w[j], &xy[2 * best], w[best]) < 0) best = j;
+      // Sample points within rounding of a cell boundary may fall either way.
+      if (!contains(cells.cell_xy(best), p, f, 1e-9)) ADD_FAILURE() << "sample " << gx << ", " << gy << " not in cell " << best;
+    }
+  for (std::uint32_t i = 0; i < 40; ++i) {
+    const auto poly = cells.cell_xy(i);
+    if (rt.is_hidden(i)) {
+      EXPECT_TRUE(poly.empty());
+      continue;
+    }
+    for (std::size_t k = 0; k < poly.size(); k += 2) {
+      const long double dx = poly[k] - xy[2 * i], dy = poly[k + 1] - xy[2 * i + 1];
+      const long double own = dx * dx + dy * dy - w[i];
+      for (std::uint32_t j : cells.cell_neighbors(i)) {
+        const long double ex = poly[k] - xy[2 * j], ey = poly[k + 1] - xy[2 * j + 1];
+        EXPECT_GE(ex * ex + ey * ey - w[j] + 1e-12L, own) << "cell " << i << " vertex " << k / 2;
+      }
+    }
+  }
+}
+
+TEST(PowerCells2, HeavyPointsPushCellsOffTheirSites) {
+  // A heavy disk at the center hides what it covers; its neighbours' cells lie beyond
+  // their sites, on the far side of their radical lines.
+  Random rng(33);
+  std::vector<double> xy = {0.5, 0.5}, w = {0.09};
+  for (int i = 0; i < 500; ++i) {
+    xy.push_back(rng.uniform());
+    xy.push_back(rng.uniform());
+    w.push_back(rng.uniform(0.0, 1e-4));
+  }
+  // A lighter copy of point 1 (hidden) and an equal copy of point 2 (merged onto it).
+  xy.insert(xy.end(), {xy[2], xy[3], xy[4], xy[5]});
+  w.push_back(w[1] / 2);
+  w.push_back(w[2]);
+  const Regular2 rt(xy, w);
+  const ClippedCells2 cells = clip_cells(rt, 0, 0, 1, 1);
+  EXPECT_GT(rt.hidden_count(), 10u);
+  EXPECT_TRUE(rt.is_hidden(501));
+  EXPECT_EQ(cells.representative[502], 2u);
+  check_cells(xy, cells, box_polygon({0, 0, 1, 1}), "heavy center", true, w);
+  std::size_t outside = 0;
+  const Frame f = frame_of(box_polygon({0, 0, 1, 1}));
+  for (std::uint32_t i = 1; i < 501; ++i)
+    if (!rt.is_hidden(i) && !cells.cell_xy(i).empty() && !contains(cells.cell_xy(i), &xy[2 * i], f, 0)) ++outside;
+  EXPECT_GT(outside, 0u);
 }
 
 }  // namespace
