@@ -38,6 +38,12 @@ endif()
 add_subdirectory(src)
 add_subdirectory(cli)
 
+# CGAL is never a dependency of the library: the benchmarks compare with it and one test takes
+# it as its oracle. Found once here, so that both directories see its CMake modules.
+if(TESSERA_BUILD_TESTS OR TESSERA_BUILD_BENCH)
+  find_package(CGAL QUIET)
+endif()
+
 if(TESSERA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

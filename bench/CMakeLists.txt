@@ -1,7 +1,6 @@
 # Benchmarks (Google Benchmark). CGAL is optional and used here only, as the reference the
 # predicates are compared with; the library itself never depends on it.
 find_package(benchmark REQUIRED)
-find_package(CGAL QUIET)
 
 add_executable(bench_predicates bench_predicates.cpp)
 target_link_libraries(bench_predicates PRIVATE tessera benchmark::benchmark)

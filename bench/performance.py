@@ -3,7 +3,7 @@
 
 Usage (scripts/bench runs this):
     scripts/bench [--only REGEX] [--runs N] [--build DIR] [--output FILE]
-    scripts/bench --render-only bench/results/DATE.json [--output FILE]
+    scripts/bench --render-only bench/results/DATE.json [MORE.json ...] [--output FILE]
     scripts/bench --list
 
 Every case (one Google Benchmark benchmark of one binary in build/release/bench, one
@@ -15,7 +15,10 @@ runs, a ratio the median of the ratios of the runs paired round by round, and th
 bench/results/<YYYY-MM-DD>.json (-2, -3, ... when that day has one already), written after
 every case, and docs/performance.md is rendered from it and bench/performance.md.in. Cases
 that were not run (not chosen by --only, not in this build, failed) are rendered as "not
-run" rows, never with numbers of another run.
+run" rows, never with numbers of another run. --render-only with several results files
+renders each table from the last of them that ran any of its cases (each table's numbers
+come from one run; the page says which run gave which tables): after `--only` runs of
+some tables, the page keeps the others' last full measurement.
 
 --only REGEX runs the cases whose id (`--list` prints them, e.g.
 bench_delaunay2:tessera_build/uniform/1000000) matches, with the cases their rows compare
@@ -405,6 +408,29 @@ def facts_python(results):
     return out
 
 
+def facts_weighted(results):
+    out = []
+    hidden = []
+    for label, case in (("Regular2", "bench_regular:tessera_regular2/1000000"),
+                        ("CGAL RT2", "bench_regular:cgal_regular2/1000000"),
+                        ("Regular3", "bench_regular:tessera_regular3/1000000"),
+                        ("CGAL RT3", "bench_regular:cgal_regular3/1000000")):
+        run = last_run(results, case)
+        if run:
+            hidden.append(f"{label} {int(run['benchmarks'][0].get('hidden', -1)):,}")
+    if hidden:
+        out.append("Hidden points: " + ", ".join(hidden) + ".")
+    run = last_run(results, "bench_voronoi3:power_agreement/10000/iterations:1")
+    if run:
+        b = run["benchmarks"][0]
+        out.append(f"Power cells of 10^4 of the points against voro++'s container_poly, cell by cell: largest "
+                   f"relative volume difference {b.get('max_relative_volume_difference', float('nan')):.2g}, "
+                   f"{int(b.get('neighbour_mismatches', -1))} cells with other neighbours, "
+                   f"{int(b.get('tessera_empty_cells', -1))} empty cells here and "
+                   f"{int(b.get('voropp_empty_cells', -1))} in voro++.")
+    return [" ".join(out)] if out else []
+
+
 def facts_voronoi3(results):
     out = []
     for label, case in (("voro++", "bench_voronoi3:voropp/1000000/real_time"),
@@ -449,6 +475,10 @@ v2_build = gbench("bench_voronoi2", "delaunay_build/1000000")
 voropp = gbench("bench_voronoi3", "voropp/1000000/real_time")
 v3_total1 = gbench("bench_voronoi3", "tessera_total/1000000/1/real_time")
 mesh_cgal = gbench("bench_cdt2", "mesh/cgal/iterations:1")
+r3_build1 = gbench("bench_regular", "tessera_regular3/1000000")
+voropp_poly = gbench("bench_voronoi3", "voropp_poly/1000000/real_time")
+power_total1 = gbench("bench_voronoi3", "power_total/1000000/1/real_time")
+power_agreement = gbench("bench_voronoi3", "power_agreement/10000/iterations:1")
 queries = Ratio("value", None, "M queries/s", metric=lambda run: per_second(run) / 1e6)
 
 TABLES = [
@@ -511,6 +541,29 @@ TABLES = [
         Row("tessera: the cells alone, 2 threads", gbench("bench_voronoi3", "tessera_cells/1000000/2/real_time"),
             fmt=fmt_s, anchor=voropp, ratios=[Ratio("over", voropp, "× voro++")]),
     ], facts=facts_voronoi3),
+    Table("weighted", "^(bench_regular|bench_voronoi3:(voropp_poly|power_)|memory_delaunay3:.*weighted)", "10^6 points, weights in [0, 1e-4]",
+          "CGAL (Regular_triangulation_2/3) / voro++ (container_poly)", [
+        Row("Regular2 build, 1 thread", gbench("bench_regular", "tessera_regular2/1000000"),
+            anchor=gbench("bench_regular", "cgal_regular2/1000000"), fmt=fmt_s,
+            ratios=[Ratio("over", "bench_regular:cgal_regular2/1000000", "× CGAL", ("<=", 0.5, "≤ 0.5 × CGAL"))]),
+        Row("Regular3 build, 1 thread", r3_build1, anchor=gbench("bench_regular", "cgal_regular3/1000000"), fmt=fmt_s,
+            ratios=[Ratio("over", "bench_regular:cgal_regular3/1000000", "× CGAL", ("<=", 0.5, "≤ 0.5 × CGAL"))]),
+        Row("Regular3 build, 2 threads (wall time)",
+            gbench("bench_regular", "tessera_regular3_2threads/1000000/real_time"), fmt=fmt_s,
+            ratios=[Ratio("speedup", r3_build1, "× faster than our 1 thread", (">=", 1.6, "≥ 1.6 ×"))]),
+        Row("Regular3 peak memory, 1 thread", memory("memory_delaunay3", "1000000", "1", "weighted"),
+            metric=bytes_per_point(0), fmt=fmt_bpp, target=("<=", 260.0, "≤ 260 B/point")),
+        Row("Regular3 + power cells (volumes, neighbours), 1 thread", power_total1, fmt=fmt_s, anchor=voropp_poly,
+            ratios=[Ratio("over", voropp_poly, "× voro++", ("<=", 0.5, "≤ 0.5 × voro++"))]),
+        Row("the same, 2 threads", gbench("bench_voronoi3", "power_total/1000000/2/real_time"), fmt=fmt_s,
+            anchor=voropp_poly, ratios=[Ratio("over", voropp_poly, "× voro++", ("<=", 0.5, "≤ 0.5 × voro++")),
+                                        Ratio("speedup", power_total1, "× faster than 1 thread")]),
+        Row("the power cells alone, 1 thread", gbench("bench_voronoi3", "power_cells/1000000/1/real_time"), fmt=fmt_s,
+            anchor=voropp_poly, ratios=[Ratio("over", voropp_poly, "× voro++")]),
+        Row("10^4 of the points, cell by cell against voro++: largest relative volume difference", power_agreement,
+            metric=counter("max_relative_volume_difference"), fmt=lambda v: f"{v:.1e}",
+            target=("<=", 1e-9, "≤ 1e-9")),
+    ], facts=facts_weighted),
     Table("cdt2", "^bench_cdt2:", "case", "CGAL", [
         Row("mesh: unit square with a circular hole of 1,000 segments, minimum angle 20.7° (CGAL's bound 0.125), "
             "longest edge 1.6e-3 (CGAL) / the area of that equilateral triangle (tessera)",
@@ -747,7 +800,28 @@ def describe(run_result):
 # ---------------------------------------------------------------------------------------------
 # Rendering.
 
-def render_machine(results, source):
+def render_sources(sources, chosen):
+    """The machine section of a page made from several results files: each file's machine and
+    the tables it gave (`chosen`: table key -> index into sources)."""
+    lines = []
+    for k, (source, results) in enumerate(sources):
+        keys = [key for key, i in chosen.items() if i == k]
+        if not keys:
+            continue
+        lines.append(f"Tables {', '.join(keys)}: " + render_machine(results, source, brief=True))
+        lines.append("")
+    not_run = [c for t in TABLES for c in table_cases(t) if c not in sources[chosen[t.key]][1]["cases"]]
+    if not_run:
+        lines.append(f"**Not run in these measurements: {len(not_run)} of {len(all_cases())} cases** (their rows say "
+                     f"\"not run\"; `scripts/bench` with no `--only` runs them all).")
+    return "\n".join(lines).rstrip()
+
+
+def table_cases(table):
+    return list(PREDICATE_CASES.values()) if table.key == "predicates" else table.cases()
+
+
+def render_machine(results, source, brief=False):
     m = results
     dirty = " with uncommitted changes" if m.get("commit_dirty") else ""
     packages = ", ".join(f"{k} {v}" for k, v in m.get("packages", {}).items())
@@ -762,6 +836,8 @@ def render_machine(results, source):
     ]
     if m.get("finished") is None:
         lines.append("**This run did not finish**: the cases it had not reached are rendered as not run.")
+    if brief:
+        return " ".join(lines)
     not_run = [c for c in all_cases() if c in m.get("missing", {}) or c not in m["cases"]]
     if not_run:
         reasons = {}
@@ -800,7 +876,14 @@ def render_table(table, results, build):
 HAND_FIGURE = re.compile(r"\b\d[\d.,]*\s?(ns|µs|us|ms|s|B/point|MB|GB|%)(?![\w/])|\b\d+\.\d+\s?×")
 
 
-def render(results, source, output, build):
+def render(sources, output, build):
+    """The page from one results file, or from several (each table from the last that ran it)."""
+    chosen = {}
+    for t in TABLES:
+        chosen[t.key] = 0
+        for k, (_, results) in enumerate(sources):
+            if any(c in results["cases"] for c in table_cases(t)):
+                chosen[t.key] = k
     with open(TEMPLATE, encoding="utf-8") as f:
         template = f.read()
     prose = re.sub(r"\{\{[^}]*\}\}|[≤≥<>]\s?\d[\d.,]*\s?\S*", "", template)  # placeholders, targets
@@ -814,17 +897,19 @@ def render(results, source, output, build):
     def fill(m):
         key = m.group(1).strip()
         if key == "machine":
-            return render_machine(results, source)
+            return render_machine(sources[0][1], sources[0][0]) if len(sources) == 1 else render_sources(sources, chosen)
         if key.startswith("table "):
-            return render_table(TABLES_BY_KEY[key[6:].strip()], results, build)
+            table_key = key[6:].strip()
+            return render_table(TABLES_BY_KEY[table_key], sources[chosen[table_key]][1], build)
         raise SystemExit(f"scripts/bench: unknown placeholder {{{{{key}}}}} in {TEMPLATE}")
 
     text = re.sub(r"\{\{([^}]*)\}\}", fill, template)
-    header = (f"<!-- Written by scripts/bench from {os.path.relpath(source, ROOT)} and bench/performance.md.in: "
+    names = ", ".join(os.path.relpath(source, ROOT) for source, _ in sources)
+    header = (f"<!-- Written by scripts/bench from {names} and bench/performance.md.in: "
               f"edit the template, not this file. -->\n")
     with open(output, "w", encoding="utf-8") as f:
         f.write(header + text)
-    print(f"scripts/bench: {os.path.relpath(output, ROOT)} from {os.path.relpath(source, ROOT)}", file=sys.stderr)
+    print(f"scripts/bench: {os.path.relpath(output, ROOT)} from {names}", file=sys.stderr)
 
 
 def main():
@@ -833,7 +918,9 @@ def main():
                                      epilog="\n\n".join(__doc__.split("\n\n")[1:]))
     parser.add_argument("--only", metavar="REGEX", help="run the cases whose id matches (and their anchors)")
     parser.add_argument("--runs", type=int, default=3, metavar="N", help="runs per case, the median shown (default 3)")
-    parser.add_argument("--render-only", metavar="FILE.json", help="render docs/performance.md from stored results")
+    parser.add_argument("--render-only", metavar="FILE.json", nargs="+",
+                        help="render docs/performance.md from stored results (several: each table from the last "
+                             "that ran it)")
     parser.add_argument("--build", default=os.path.join(os.environ.get("TESSERA_BUILD_DIR", os.path.join(ROOT, "build")),
                                                         "release"), help="the Release build (default build/release)")
     parser.add_argument("--output", default=OUTPUT, help="the page to write (default docs/performance.md)")
@@ -847,14 +934,14 @@ def main():
     if args.render_only:
         if args.only:
             sys.exit("scripts/bench: --render-only runs nothing; --only does not apply")
-        source = os.path.abspath(args.render_only)
-        with open(source, encoding="utf-8") as f:
-            results = json.load(f)
+        files = [os.path.abspath(f) for f in args.render_only]
     else:
-        source = run(args)
+        files = [run(args)]
+    sources = []
+    for source in files:
         with open(source, encoding="utf-8") as f:
-            results = json.load(f)
-    render(results, source, os.path.abspath(args.output), os.path.abspath(args.build))
+            sources.append((source, json.load(f)))
+    render(sources, os.path.abspath(args.output), os.path.abspath(args.build))
 
 
 if __name__ == "__main__":

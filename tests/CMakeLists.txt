@@ -55,6 +55,14 @@ tessera_test(test_engine3 delaunay3/test_engine3.cpp)
 tessera_test(test_regular3 delaunay3/test_regular3.cpp)
 tessera_test(test_engine2 delaunay2/test_engine2.cpp)
 tessera_test(test_regular2 delaunay2/test_regular2.cpp)
+# CGAL's regular triangulations are the oracle of Regular2/3 (test-only, as GMP is for the
+# predicates): built where CGAL is found (scripts/deps installs libcgal-dev).
+if(CGAL_FOUND)
+  tessera_test(test_regular_cgal delaunay3/test_regular_cgal.cpp)
+  target_link_libraries(test_regular_cgal PRIVATE CGAL::CGAL)
+else()
+  message(STATUS "test_regular_cgal: CGAL not found, not built")
+endif()
 # Real data from the project's shared folder (tests skip what is not there).
 foreach(test test_engine2 test_engine3)
   target_compile_definitions(${test} PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
@@ -85,5 +93,6 @@ gtest_discover_tests(test_refine_adversarial DISCOVERY_TIMEOUT 60 PROPERTIES LAB
 # End-to-end tests of the `tessera` command: the built binary run on files.
 tessera_test(test_cli cli/test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE TESSERA_CLI_PATH="$<TARGET_FILE:tessera_cli>"
-                           TESSERA_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+                           TESSERA_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                           TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 add_dependencies(test_cli tessera_cli)

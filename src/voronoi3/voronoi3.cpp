@@ -412,9 +412,9 @@ private:
     const double d2 = dx * dx + dy * dy + dz * dz;
     // The bisector x . d <= |d|^2 / 2; the radical plane x . d <= (|d|^2 + w_v - w_w) / 2
     // (|x|^2 - w_v <= |x - d|^2 - w_w). Ordered by the signed distance offset / |d| (as
-    // offset |offset| / |d|^2, without a root): for Voronoi cells, by |d|.
+    // offset |offset| / |d|^2, without a root); for Voronoi cells that is by |d|^2 itself.
     const double offset = 0.5 * (d2 + (b_.local_weight(v) - b_.local_weight(w)));
-    neighbours_.push_back({offset * std::abs(offset) / d2, offset, w});
+    neighbours_.push_back({b_.weighted() ? offset * std::abs(offset) / d2 : d2, offset, w});
   }
 
   // Whether every vertex of cell c lies on the sphere through the cell s (weighted: on the

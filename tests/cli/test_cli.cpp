@@ -484,6 +484,24 @@ TEST_F(Cli, WeightedPointsGiveRegularTriangulationsAndPowerCells) {
   EXPECT_FALSE(fs::exists(path("out/bad.svg")));
 }
 
+TEST_F(Cli, WeightedRealData) {
+  // ../shared/data: caffeine's 23 atoms (x y z, weight = squared radius) and the fin's 206
+  // weighted points (a count line, then x y w). The power cells tile their boxes.
+  const fs::path data = fs::path(TESSERA_SHARED_DATA) / "weighted";
+  if (!fs::exists(data / "caffeine.xyzw")) GTEST_SKIP() << data << " not found";
+  ASSERT_EQ(run("voronoi " + (data / "caffeine.xyzw").string() + " --weights --box -5 -5 -5 5 5 5 --stats json"), 0)
+      << err_;
+  EXPECT_NE(out_.find("\"input_points\": 23"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"cell_volume\": 1000"), std::string::npos) << out_;
+  ASSERT_EQ(run("voronoi " + (data / "fin_weighted.xyw").string() + " --weights --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"input_points\": 206"), std::string::npos) << out_;
+  ASSERT_EQ(run("delaunay " + (data / "fin_weighted.xyw").string() + " --weights -o " + path("out/fin.off") +
+                " --stats json"),
+            0)
+      << err_;
+  EXPECT_NE(out_.find("\"hidden\": "), std::string::npos) << out_;
+}
+
 // ---------------------------------------------------------------------------------------
 // tessera cdt, mesh and triangle (planar straight-line graphs)
 
