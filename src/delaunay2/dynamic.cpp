@@ -139,7 +139,9 @@ bool Delaunay2::is_hidden_vertex(std::uint32_t v) {
 }
 
 void Delaunay2::remove(std::uint32_t id) {
-  const std::uint32_t v = detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_);
+  // (Hidden points are inputs that are their own vertex too.)
+  const std::uint32_t v =
+      detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_ + hidden_.size());
   if (weighted() && is_hidden_vertex(v)) {
     detail::unhide<2>(engine(), v);  // in no triangle: nothing else changes
     return;
@@ -393,7 +395,8 @@ void Delaunay2::relocate(std::uint32_t id, const double* xy, const double* weigh
   detail::track_weight_magnitudes(new_weight, smallest_magnitude_, largest_magnitude_);
   const std::uint32_t v = vertex_of_input_[id];
   // Take the point out alone: other inputs merged onto its vertex stay where they are.
-  const std::uint32_t heir = detail::heir_of(vertex_of_input_, id, v, live_inputs_, vertex_count_);
+  const std::uint32_t heir =
+      detail::heir_of(vertex_of_input_, id, v, live_inputs_, vertex_count_ + hidden_.size());
   if (v != id) {
     vertex_of_input_[id] = kNone;  // a merged duplicate: its vertex stays
     --live_inputs_;

@@ -51,7 +51,9 @@ OrientedFacet oriented_facet(const std::uint32_t* c, std::uint32_t i, std::uint3
 }  // namespace
 
 void Delaunay3::remove(std::uint32_t id) {
-  const std::uint32_t v = detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_);
+  // (Hidden points are inputs that are their own vertex too.)
+  const std::uint32_t v =
+      detail::remove_inputs_of(vertex_of_input_, id, live_inputs_, vertex_count_ + hidden_.size());
   if (weighted() && is_hidden_vertex(v)) {
     detail::unhide<3>(engine(), v);  // in no cell: nothing else changes
     return;
@@ -321,7 +323,8 @@ void Delaunay3::relocate(std::uint32_t id, const double* xyz, const double* weig
   // Take the point out alone: other inputs merged onto its vertex stay, under the
   // smallest of their ids.
   const std::uint32_t v = vertex_of_input_[id];
-  const std::uint32_t heir = detail::heir_of(vertex_of_input_, id, v, live_inputs_, vertex_count_);
+  const std::uint32_t heir =
+      detail::heir_of(vertex_of_input_, id, v, live_inputs_, vertex_count_ + hidden_.size());
   if (v != id) {
     vertex_of_input_[id] = kNone;
     --live_inputs_;

@@ -76,8 +76,9 @@ inline void track_weight_magnitudes(std::span<const double> weights, double& sma
 }
 
 // Removal of input `id`: its vertex and every input merged onto it become kNone (a scan only
-// when duplicates exist: live inputs outnumber the vertices). Returns the vertex; `live`
-// counts the inputs left. Throws InputError for an unknown or removed id.
+// when duplicates exist: live inputs outnumber the inputs that are their own vertex,
+// `vertex_count`, which counts hidden points too). Returns the vertex; `live` counts the
+// inputs left. Throws InputError for an unknown or removed id.
 inline std::uint32_t remove_inputs_of(std::vector<std::uint32_t>& vertex_of_input, std::uint32_t id,
                                       std::size_t& live, std::size_t vertex_count) {
   if (id >= vertex_of_input.size()) throw InputError("no point " + std::to_string(id) + " to remove");

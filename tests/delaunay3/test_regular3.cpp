@@ -286,6 +286,71 @@ TEST(Regular3, ExtremeMagnitudesWithMatchingWeights) {
   }
 }
 
+TEST(Regular3, HidingChainComesBackOneByOne) {
+  // Ten nested balls, each inside the one before (0.01 apart, radii 0.02 smaller), among a
+  // grid of light points: all but the first are hidden, and removing the largest each time
+  // brings back exactly the next, as a fresh build of the rest does.
+  Weighted s;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k) {
+        s.xyz.insert(s.xyz.end(), {0.25 * i, 0.25 * j, 0.25 * k});
+        s.w.push_back(0.0);
+      }
+  const auto first = static_cast<std::uint32_t>(s.w.size());
+  for (int c = 0; c < 10; ++c) {
+    s.xyz.insert(s.xyz.end(), {0.5 + 0.01 * c, 0.5, 0.5});
+    const double r = 0.3 - 0.02 * c;
+    s.w.push_back(r * r);
+  }
+  Regular3 rt(s.xyz, s.w);
+  for (std::uint32_t c = 0; c < 10; ++c) {
+    SCOPED_TRACE(c);
+    ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+    expect_as_fresh_build(rt);
+    EXPECT_FALSE(rt.is_hidden(first + c));
+    for (std::uint32_t later = c + 1; later < 10; ++later) EXPECT_TRUE(rt.is_hidden(first + later)) << later;
+    rt.remove(first + c);
+    if (c + 1 < 10) {
+      EXPECT_FALSE(rt.is_hidden(first + c + 1));
+    }
+  }
+  expect_as_fresh_build(rt);
+}
+
+TEST(Regular3, EveryPowerTestDegenerate) {
+  // Weights that put every lifted point |p|^2 - w on one plane: every power test is 0, and
+  // the perturbation alone decides. The result is valid, the same for any thread count and
+  // insertion order, and dynamic changes keep it the fresh build's.
+  Random rng(51);
+  Weighted s;
+  for (int i = 0; i < 400; ++i) {
+    for (int k = 0; k < 3; ++k) s.xyz.push_back(rng.uniform());
+    const double* p = &s.xyz[s.xyz.size() - 3];
+    // |p|^2 - w = 0.3 x - 0.2 y + 0.1 z + 0.05: affine, so every lifted point is on one plane.
+    s.w.push_back(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - (0.3 * p[0] - 0.2 * p[1] + 0.1 * p[2] + 0.05));
+  }
+  const Regular3 one(s.xyz, s.w, {.threads = 1});
+  ASSERT_TRUE(validate(one).ok()) << problems(validate(one));
+  const Regular3 other(s.xyz, s.w, {.seed = 7, .threads = 2});
+  EXPECT_EQ(canonical_tetrahedra(one.tetrahedra()), canonical_tetrahedra(other.tetrahedra()));
+  EXPECT_EQ(one.hidden(), other.hidden());
+  Regular3 rt(s.xyz, s.w);
+  for (std::uint32_t id = 0; id < 40; id += 3) rt.remove(id);
+  ASSERT_TRUE(validate(rt).ok()) << problems(validate(rt));
+  expect_as_fresh_build(rt);
+  // The same on an integer grid, where the points are degenerate too.
+  Weighted g;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k) {
+        g.xyz.insert(g.xyz.end(), {double(i), double(j), double(k)});
+        g.w.push_back(i * i + j * j + k * k - (i + 2.0 * j - k));
+      }
+  const Regular3 grid(g.xyz, g.w);
+  ASSERT_TRUE(validate(grid).ok()) << problems(validate(grid));
+}
+
 TEST(Regular3, BadInput) {
   const std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
   EXPECT_THROW(Regular3(xyz, std::vector<double>{0, 0, 0}), InputError);

@@ -625,6 +625,21 @@ TEST(PowerCells2, AgreesWithTheRadicalLines) {
   }
 }
 
+TEST(PowerCells2, EveryPowerTestDegenerate) {
+  // |p|^2 - w affine in p: all radical lines pass through x0 = (0.15, -0.1) and every power
+  // test is 0. The cells are wedges from x0 (the others' have no area); they tile the box.
+  Random rng(53);
+  std::vector<double> xy, w;
+  for (int i = 0; i < 300; ++i) {
+    xy.push_back(rng.uniform());
+    xy.push_back(rng.uniform());
+    w.push_back(xy[2 * i] * xy[2 * i] + xy[2 * i + 1] * xy[2 * i + 1] - (0.3 * xy[2 * i] - 0.2 * xy[2 * i + 1] + 0.05));
+  }
+  const Regular2 rt(xy, w);
+  for (const Box& b : {Box{0, 0, 1, 1}, Box{-0.5, -0.5, 1.5, 1.5}})
+    check_cells(xy, clip_cells(rt, b.xmin, b.ymin, b.xmax, b.ymax), box_polygon(b), "lifted plane", true, w);
+}
+
 TEST(PowerCells2, HeavyPointsPushCellsOffTheirSites) {
   // A heavy disk at the center hides what it covers; its neighbours' cells lie beyond
   // their sites, on the far side of their radical lines.

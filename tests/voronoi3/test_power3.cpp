@@ -259,6 +259,21 @@ TEST(PowerCells3, CheapPathAndThreadsGiveTheSameCells) {
   }
 }
 
+TEST(PowerCells3, EveryPowerTestDegenerate) {
+  // |p|^2 - w affine in p: all radical planes pass through one point, x0 = (0.15, -0.1,
+  // 0.05) here, and every power test is 0. The cells are cones from x0: the hull points'
+  // fill the region, the others' have no volume. They still tile the region exactly.
+  Random rng(52);
+  std::vector<double> xyz, w;
+  for (int i = 0; i < 300; ++i) {
+    for (int a = 0; a < 3; ++a) xyz.push_back(rng.uniform());
+    const double* p = &xyz[xyz.size() - 3];
+    w.push_back(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - (0.3 * p[0] - 0.2 * p[1] + 0.1 * p[2] + 0.05));
+  }
+  for (const auto& region : {ClipRegion3::box(0, 0, 0, 1, 1, 1), ClipRegion3::box(-0.5, -0.5, -0.5, 1.5, 1.5, 1.5)})
+    check_cells("lifted plane", xyz, region, region_volume(region, Frame(region)), true, w);
+}
+
 TEST(PowerCells3, RadiusInFormatStrings) {
   // Two points in the box, and two far outside it whose planes miss it.
   const std::vector<double> xyz = {0.25, 0.5, 0.5, 0.75, 0.5, 0.5, 0.5, 0.5, 9.0, 0.5, 9.0, 0.5};
