@@ -33,9 +33,9 @@ PointSet parse(std::string_view text, const std::string& name = "in.xy", int dim
 }
 
 // The InputError that parsing `text` throws.
-InputError error_of(std::string_view text, const std::string& name = "in.xy", int dimension = 0) {
+InputError error_of(std::string_view text, const std::string& name = "in.xy", const ReadOptions& options = {}) {
   try {
-    parse(text, name, dimension);
+    parse_points(text, name, options);
   } catch (const InputError& e) {
     return e;
   }
@@ -241,19 +241,11 @@ PointSet parse_weighted(std::string_view text, const std::string& name, WeightCo
   return parse_points(text, name, options);
 }
 
-InputError weighted_error_of(std::string_view text, const std::string& name, WeightColumn column = WeightColumn::weight) {
-  try {
-    parse_weighted(text, name, column);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for " << name << ": " << text;
-  return InputError("none");
-}
-
 #define EXPECT_WEIGHTED_ERROR(text, name, kind, line_, column_, words)                        \
   do {                                                                                         \
-    const InputError e_ = weighted_error_of(text, name, kind);                               \
+    ReadOptions options_;                                                                      \
+    options_.weights = kind;                                                                   \
+    const InputError e_ = error_of(text, name, options_);                                     \
     EXPECT_EQ(e_.line(), std::size_t{line_}) << e_.what();                                     \
     EXPECT_EQ(e_.column(), std::size_t{column_}) << e_.what();                                 \
     EXPECT_NE(std::string(e_.what()).find(words), std::string::npos) << e_.what();             \

@@ -290,4 +290,52 @@ inline long double brute_force_volume(const std::vector<Plane>& planes, std::vec
 }
 
 
+// The planes bounding cell i: the region's box walls, and the bisector (weighted: the
+// radical plane |x - p|^2 - w_p <= |x - q|^2 - w_q) of every other point.
+inline std::vector<Plane> brute_force_planes(const ClipRegion3& region, std::span<const double> xyz, std::size_t i,
+                                             std::span<const double> weights = {}) {
+  std::vector<Plane> planes;
+  for (int a = 0; a < 3; ++a) {
+    Plane lo{{0, 0, 0}, -region.lo[a]}, hi{{0, 0, 0}, region.hi[a]};
+    lo.n[a] = -1;
+    hi.n[a] = 1;
+    planes.push_back(lo);
+    planes.push_back(hi);
+  }
+  const double* p = &xyz[3 * i];
+  for (std::size_t j = 0; j < xyz.size() / 3; ++j) {
+    if (j == i) continue;
+    const double* q = &xyz[3 * j];
+    Plane h{};
+    long double c = weights.empty() ? 0 : (static_cast<long double>(weights[i]) - weights[j]) / 2;
+    for (int a = 0; a < 3; ++a) {
+      h.n[a] = static_cast<long double>(q[a]) - p[a];
+      c += (static_cast<long double>(q[a]) * q[a] - static_cast<long double>(p[a]) * p[a]) / 2;
+    }
+    h.c = c;
+    planes.push_back(h);
+  }
+  return planes;
+}
+
+// The cell's vertices and the brute force's are the same points (the library's may repeat
+// a vertex of degree > 3 within rounding).
+inline void expect_same_vertices(const Cell3& c, const std::vector<std::array<long double, 3>>& vertices,
+                                 std::size_t i) {
+  auto distance = [&](std::size_t k, const std::array<long double, 3>& y) {
+    return std::abs(c.vertices[3 * k] - y[0]) + std::abs(c.vertices[3 * k + 1] - y[1]) +
+           std::abs(c.vertices[3 * k + 2] - y[2]);
+  };
+  for (const auto& y : vertices) {
+    long double best = 1;
+    for (std::size_t k = 0; k < c.vertex_count(); ++k) best = std::min(best, distance(k, y));
+    EXPECT_LT(best, 1e-12L) << "cell " << i;
+  }
+  for (std::size_t k = 0; k < c.vertex_count(); ++k) {
+    long double best = 1;
+    for (const auto& y : vertices) best = std::min(best, distance(k, y));
+    EXPECT_LT(best, 1e-12L) << "cell " << i;
+  }
+}
+
 }  // namespace tessera::test

@@ -106,29 +106,7 @@ TEST(PowerCells3, AgreesWithBruteForce) {
   std::vector<std::array<long double, 3>> vertices;
   const std::size_t n = w.size();
   for (std::size_t i = 0; i < n; ++i) {
-    std::vector<Plane> planes;
-    for (int a = 0; a < 3; ++a) {
-      Plane lo{{0, 0, 0}, -region.lo[a]}, hi{{0, 0, 0}, region.hi[a]};
-      lo.n[a] = -1;
-      hi.n[a] = 1;
-      planes.push_back(lo);
-      planes.push_back(hi);
-    }
-    const double* p = &xyz[3 * i];
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const double* q = &xyz[3 * j];
-      // |x - p|^2 - w_p <= |x - q|^2 - w_q.
-      Plane h{};
-      long double c = (static_cast<long double>(w[i]) - w[j]) / 2;
-      for (int a = 0; a < 3; ++a) {
-        h.n[a] = static_cast<long double>(q[a]) - p[a];
-        c += (static_cast<long double>(q[a]) * q[a] - static_cast<long double>(p[a]) * p[a]) / 2;
-      }
-      h.c = c;
-      planes.push_back(h);
-    }
-    const long double volume = brute_force_volume(planes, vertices);
+    const long double volume = brute_force_volume(brute_force_planes(region, xyz, i, w), vertices);
     EXPECT_NEAR_L(cells.volume(i), volume, 1e-12) << "cell " << i;
     if (rt.is_hidden(static_cast<std::uint32_t>(i))) {
       EXPECT_EQ(cells.volume(i), 0.0);
@@ -137,14 +115,7 @@ TEST(PowerCells3, AgreesWithBruteForce) {
       EXPECT_TRUE(vertices.empty()) << "cell " << i;
       continue;
     }
-    const Cell3 c = cells.cell(i);
-    for (const auto& y : vertices) {
-      long double best = 1;
-      for (std::size_t k = 0; k < c.vertex_count(); ++k)
-        best = std::min(best, std::abs(c.vertices[3 * k] - y[0]) + std::abs(c.vertices[3 * k + 1] - y[1]) +
-                                  std::abs(c.vertices[3 * k + 2] - y[2]));
-      EXPECT_LT(best, 1e-12L) << "cell " << i;
-    }
+    expect_same_vertices(cells.cell(i), vertices, i);
   }
 }
 

@@ -121,45 +121,9 @@ TEST(Voronoi3, AgreesWithBruteForce) {
   std::vector<std::array<long double, 3>> vertices;
   const std::size_t n = xyz.size() / 3;
   for (std::size_t i = 0; i < n; ++i) {
-    std::vector<Plane> planes;
-    for (int a = 0; a < 3; ++a) {
-      Plane lo{{0, 0, 0}, -region.lo[a]}, hi{{0, 0, 0}, region.hi[a]};
-      lo.n[a] = -1;
-      hi.n[a] = 1;
-      planes.push_back(lo);
-      planes.push_back(hi);
-    }
-    const double* p = &xyz[3 * i];
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const double* q = &xyz[3 * j];
-      Plane h{};
-      long double c = 0;
-      for (int a = 0; a < 3; ++a) {
-        h.n[a] = static_cast<long double>(q[a]) - p[a];
-        c += (static_cast<long double>(q[a]) * q[a] - static_cast<long double>(p[a]) * p[a]) / 2;
-      }
-      h.c = c;
-      planes.push_back(h);
-    }
-    const long double volume = brute_force_volume(planes, vertices);
+    const long double volume = brute_force_volume(brute_force_planes(region, xyz, i), vertices);
     EXPECT_NEAR_L(cells.volume(i), volume, 1e-12) << "cell " << i;
-    const Cell3 c = cells.cell(i);
-    // The same vertices (the library's may repeat a vertex of degree > 3 within rounding).
-    for (const auto& y : vertices) {
-      long double best = 1;
-      for (std::size_t k = 0; k < c.vertex_count(); ++k)
-        best = std::min(best, std::abs(c.vertices[3 * k] - y[0]) + std::abs(c.vertices[3 * k + 1] - y[1]) +
-                                  std::abs(c.vertices[3 * k + 2] - y[2]));
-      EXPECT_LT(best, 1e-12L) << "cell " << i;
-    }
-    for (std::size_t k = 0; k < c.vertex_count(); ++k) {
-      long double best = 1;
-      for (const auto& y : vertices)
-        best = std::min(best, std::abs(c.vertices[3 * k] - y[0]) + std::abs(c.vertices[3 * k + 1] - y[1]) +
-                                  std::abs(c.vertices[3 * k + 2] - y[2]));
-      EXPECT_LT(best, 1e-12L) << "cell " << i;
-    }
+    expect_same_vertices(cells.cell(i), vertices, i);
   }
 }
 
