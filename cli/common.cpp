@@ -7,6 +7,9 @@
 
 #include <unistd.h>
 
+#include "tessera/regular2.hpp"
+#include "tessera/regular3.hpp"
+
 namespace tessera::cli {
 
 const char* const kExitCodeHelp =
@@ -199,5 +202,10 @@ void Progress::loop() {
     std::fflush(stderr);
   }
 }
+
+std::size_t hidden_count(const Delaunay2&) { return 0; }
+std::size_t hidden_count(const Delaunay3&) { return 0; }
+std::size_t hidden_count(const Regular2& rt) { return rt.hidden_count(); }
+std::size_t hidden_count(const Regular3& rt) { return rt.hidden_count(); }
 
 }  // namespace tessera::cli

@@ -16,7 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "tessera/io.hpp"
+#include "tessera/io.hpp"  // (declares the triangulation classes)
 
 namespace tessera::cli {
 
@@ -107,6 +107,21 @@ private:
   std::vector<std::pair<std::string, std::string>> entries_;
 };
 void add_stats_option(CLI::App& app, std::string& stats);
+
+// The hidden points of a regular triangulation; none in a Delaunay one.
+std::size_t hidden_count(const Delaunay2& dt);
+std::size_t hidden_count(const Delaunay3& dt);
+std::size_t hidden_count(const Regular2& rt);
+std::size_t hidden_count(const Regular3& rt);
+// "vertices", "duplicates" (inputs merged onto another) and "hidden" of a triangulation of
+// `inputs` points, Delaunay or regular.
+template <class Triangulation>
+Stats& add_vertex_counts(Stats& stats, const Triangulation& t, std::size_t inputs) {
+  const std::size_t hidden = hidden_count(t);
+  return stats.add("vertices", t.vertex_count())
+      .add("duplicates", inputs - t.vertex_count() - hidden)
+      .add("hidden", hidden);
+}
 
 // Milliseconds since construction.
 class Stopwatch {

@@ -23,12 +23,6 @@ struct DelaunayOptions {
   bool tin = false;  // x y z input: triangulate by x and y, keep z (a TIN)
 };
 
-// The hidden points of a regular triangulation; none in a Delaunay one.
-std::size_t hidden_count(const Delaunay2&) { return 0; }
-std::size_t hidden_count(const Delaunay3&) { return 0; }
-std::size_t hidden_count(const Regular2& rt) { return rt.hidden_count(); }
-std::size_t hidden_count(const Regular3& rt) { return rt.hidden_count(); }
-
 template <class Triangulation3>
 int report_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& formats, const PointSet& points,
                      const Triangulation3& dt, double read_ms, double build_ms, Progress& progress) {
@@ -42,9 +36,8 @@ int report_delaunay3(const DelaunayOptions& o, const std::vector<OutputFormat>& 
   }
   const double write_ms = write_clock.ms();
   Stats stats;
-  stats.add("command", "delaunay").add("input", o.input.path).add("input_points", points.size())
-      .add("vertices", dt.vertex_count()).add("duplicates", points.size() - dt.vertex_count() - hidden_count(dt))
-      .add("hidden", hidden_count(dt))
+  stats.add("command", "delaunay").add("input", o.input.path).add("input_points", points.size());
+  add_vertex_counts(stats, dt, points.size())
       .add("tetrahedra", dt.tetrahedron_count()).add("hull_triangles", dt.dimension() == 3 ? dt.hull().size() / 3 : 0)
       .add("triangles", dt.triangle_count()).add("dimension", dt.dimension()).add("input_dimension", 3)
       .add("threads", static_cast<std::size_t>(o.threads != 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency())))
@@ -74,9 +67,9 @@ int report_delaunay2(const DelaunayOptions& o, const std::vector<OutputFormat>& 
   const std::size_t edges = dt.dimension() == 2 ? (3 * triangles + hull) / 2
                             : dt.dimension() == 1 ? dt.vertex_count() - 1 : 0;
   Stats stats;
-  stats.add("command", "delaunay").add("input", o.input.path).add("input_points", points.size())
-      .add("vertices", dt.vertex_count()).add("duplicates", points.size() - dt.vertex_count() - hidden_count(dt))
-      .add("hidden", hidden_count(dt)).add("triangles", triangles).add("edges", edges).add("hull_size", hull).add("dimension", dt.dimension())
+  stats.add("command", "delaunay").add("input", o.input.path).add("input_points", points.size());
+  add_vertex_counts(stats, dt, points.size())
+      .add("triangles", triangles).add("edges", edges).add("hull_size", hull).add("dimension", dt.dimension())
       .add("input_dimension", points.dimension).add("algorithm", o.algorithm)
       .add_ms("read_ms", read_ms).add_ms("build_ms", build_ms).add_ms("write_ms", write_ms).add("outputs", o.output.paths);
   stats.print(o.stats, o.output.paths);

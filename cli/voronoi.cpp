@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <variant>
 
 #include "common.hpp"
 #include "tessera/delaunay2.hpp"
@@ -47,20 +48,18 @@ int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& forma
   const Stopwatch build_clock;
   const Delaunay3Options build{.seed = 0, .threads = o.threads};
   // Weighted: the regular triangulation and its power cells.
-  std::optional<Delaunay3> delaunay;
-  std::optional<Regular3> regular;
-  if (weighted) regular.emplace(points.coordinates, points.weights, build);
-  else delaunay.emplace(points.coordinates, build);
+  using Triangulation = std::variant<Delaunay3, Regular3>;
+  const Triangulation triangulation =
+      weighted ? Triangulation(std::in_place_type<Regular3>, points.coordinates, points.weights, build)
+               : Triangulation(std::in_place_type<Delaunay3>, points.coordinates, build);
   const double build_ms = build_clock.ms();
   progress.stage(weighted ? "clipping the power cells" : "clipping the Voronoi cells");
   const Stopwatch cells_clock;
   Voronoi3Options options;
   options.geometry = geometry;
   options.threads = o.threads;
-  const Voronoi3 cells = weighted ? Voronoi3(*regular, box, options) : Voronoi3(*delaunay, box, options);
+  const Voronoi3 cells = std::visit([&](const auto& t) { return Voronoi3(t, box, options); }, triangulation);
   const double cells_ms = cells_clock.ms();
-  const std::size_t vertices = weighted ? regular->vertex_count() : delaunay->vertex_count();
-  const std::size_t hidden = weighted ? regular->hidden_count() : 0;
   const Stopwatch write_clock;
   for (std::size_t k = 0; k < o.output.paths.size(); ++k) {
     progress.stage("writing " + o.output.paths[k]);
@@ -78,10 +77,11 @@ int run_voronoi3(const VoronoiOptions& o, const std::vector<OutputFormat>& forma
     volume += cells.volume(i);
   }
   Stats stats;
-  stats.add("command", "voronoi").add("input", o.input.path).add("input_points", points.size())
-      .add("vertices", vertices).add("duplicates", points.size() - vertices - hidden).add("hidden", hidden)
-      .add("tetrahedra", weighted ? regular->tetrahedron_count() : delaunay->tetrahedron_count())
-      .add("dimension", weighted ? regular->dimension() : delaunay->dimension()).add("input_dimension", 3)
+  stats.add("command", "voronoi").add("input", o.input.path).add("input_points", points.size());
+  std::visit([&](const auto& t) {
+    add_vertex_counts(stats, t, points.size()).add("tetrahedra", t.tetrahedron_count()).add("dimension", t.dimension());
+  }, triangulation);
+  stats.add("input_dimension", 3)
       .add("cells", nonempty).add("empty_cells", empty).add("cell_volume", volume)
       .add("box", std::vector<double>{box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2]})
       .add_ms("read_ms", read_ms).add_ms("build_ms", build_ms).add_ms("cells_ms", cells_ms).add_ms("write_ms", write_ms)
@@ -120,10 +120,9 @@ int run_voronoi(const VoronoiOptions& o) {
   const Stopwatch build_clock;
   const Delaunay2Options build{.threads = o.threads};
   // Weighted: the regular triangulation and its power cells.
-  std::optional<Delaunay2> delaunay;
-  std::optional<Regular2> regular;
-  if (weighted) regular.emplace(xy, points.weights, build);
-  else delaunay.emplace(xy, build);
+  using Triangulation = std::variant<Delaunay2, Regular2>;
+  const Triangulation triangulation = weighted ? Triangulation(std::in_place_type<Regular2>, xy, points.weights, build)
+                                               : Triangulation(std::in_place_type<Delaunay2>, xy, build);
   const double build_ms = build_clock.ms();
 
   progress.stage(weighted ? "clipping the power cells" : "clipping the Voronoi cells");
@@ -132,19 +131,17 @@ int run_voronoi(const VoronoiOptions& o) {
   ClippedCells2 cells;
   if (!polygon.empty()) {
     try {
-      cells = weighted ? clip_cells(*regular, polygon) : clip_cells(*delaunay, polygon);
+      cells = std::visit([&](const auto& t) { return clip_cells(t, polygon); }, triangulation);
     } catch (const InputError& e) {
       // The polygon's problem belongs to its file.
       throw InputError("clip polygon: " + e.reason(), o.clip, 1, 1);
     }
   } else {
     box = o.box.empty() ? default_clip_box(xy) : std::array<double, 4>{o.box[0], o.box[1], o.box[2], o.box[3]};
-    cells = weighted ? clip_cells(*regular, (*box)[0], (*box)[1], (*box)[2], (*box)[3])
-                     : clip_cells(*delaunay, (*box)[0], (*box)[1], (*box)[2], (*box)[3]);
+    cells = std::visit([&](const auto& t) { return clip_cells(t, (*box)[0], (*box)[1], (*box)[2], (*box)[3]); },
+                       triangulation);
   }
   const double cells_ms = cells_clock.ms();
-  const std::size_t vertices = weighted ? regular->vertex_count() : delaunay->vertex_count();
-  const std::size_t hidden = weighted ? regular->hidden_count() : 0;
 
   CellsView view;
   view.xy = cells.xy;
@@ -171,12 +168,12 @@ int run_voronoi(const VoronoiOptions& o) {
     area += cells.area[i];
   }
   Stats stats;
-  stats.add("command", "voronoi").add("input", o.input.path).add("input_points", points.size())
-      .add("vertices", vertices).add("duplicates", points.size() - vertices - hidden).add("hidden", hidden)
-      .add("triangles", weighted ? regular->triangle_count() : delaunay->triangle_count())
-      .add("hull_size", weighted ? regular->hull().size() : delaunay->hull().size())
-      .add("dimension", weighted ? regular->dimension() : delaunay->dimension())
-      .add("input_dimension", points.dimension).add("cells", nonempty).add("empty_cells", empty)
+  stats.add("command", "voronoi").add("input", o.input.path).add("input_points", points.size());
+  std::visit([&](const auto& t) {
+    add_vertex_counts(stats, t, points.size()).add("triangles", t.triangle_count()).add("hull_size", t.hull().size())
+        .add("dimension", t.dimension());
+  }, triangulation);
+  stats.add("input_dimension", points.dimension).add("cells", nonempty).add("empty_cells", empty)
       .add("cell_area", area);
   if (box) stats.add("box", std::vector<double>(box->begin(), box->end()));
   else stats.add("clip", o.clip);

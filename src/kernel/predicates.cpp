@@ -363,7 +363,6 @@ int power_test2d(const double* a, double wa, const double* b, double wb, const d
   return detail::exact_sign<2, true, true>(p, w);
 }
 
-
 int power_test3d(const double* a, double wa, const double* b, double wb, const double* c,
                  double wc, const double* d, double wd, const double* e, double we) noexcept {
   if (const int s = power_test3d_filter(a, wa, b, wb, c, wc, d, wd, e, we); s != 2) return s;

@@ -326,7 +326,7 @@ private:
     r.face_begin = sink_->face_neighbor.size();
     r.face_count = 0;
     double volume6 = 0.0, area2 = 0.0, cen[3] = {0.0, 0.0, 0.0};
-    const double size2 = b_.weighted() ? cell_size2(v) : 0.0;
+    double size2 = -1.0;  // weighted: the cell's scale, computed the first time a face is small
     // Each edge (v, w) once: w is listed when its ring is done (a short list, searched:
     // cheaper than a mark per vertex, whose ids are scattered in memory).
     done_.clear();
@@ -363,8 +363,12 @@ private:
         // (Measured against the squared distance to a vertex of the face: at least a quarter
         // of |v - w|^2, and no load of w's coordinates.)
         // Weighted, the site need not lie in its cell, so the scale is the cell's.
-        const double scale2 = std::max(a0[0] * a0[0] + a0[1] * a0[1] + a0[2] * a0[2], size2);
-        if (face_area2 <= kMarginal * scale2 && zero_area_face(w)) continue;
+        bool marginal = face_area2 <= kMarginal * (a0[0] * a0[0] + a0[1] * a0[1] + a0[2] * a0[2]);
+        if (!marginal && b_.weighted()) {
+          if (size2 < 0.0) size2 = cell_size2(v);
+          marginal = face_area2 <= kMarginal * size2;
+        }
+        if (marginal && zero_area_face(w)) continue;
         // The ring runs either way around the edge: orient every face outwards, which for a
         // Voronoi cell (the site inside) is to make its fan volumes positive; a power
         // cell's site may lie outside, so there the face normal must point along w - v.
