@@ -89,6 +89,9 @@ tessera_library(tessera tessera
   voronoi3/format_cell.cpp
   interp/interpolate.cpp
   interp/natural_neighbor.cpp
+  shape/alpha_complex.cpp
+  shape/alpha_shape.cpp
+  shape/alpha_persistence.cpp
 )
 target_link_libraries(tessera PUBLIC tessera_kernel)
 # OpenMP (GCC's libgomp) runs the parallel rounds of the builds (delaunay2/3 parallel.cpp).

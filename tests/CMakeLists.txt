@@ -74,6 +74,7 @@ tessera_test(test_arrays arrays/test_arrays.cpp)
 tessera_test(test_proximity proximity/test_proximity.cpp)
 tessera_test(test_interpolate interp/test_interpolate.cpp)
 tessera_test(test_quality quality/test_quality.cpp)
+tessera_test(test_alpha shape/test_alpha.cpp)
 
 tessera_test(test_io io/test_io.cpp)
 target_compile_definitions(test_io PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
