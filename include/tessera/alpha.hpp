@@ -131,9 +131,14 @@ public:
   // has none).
   double alpha_solid() const;
   // The smallest value of the spectrum (in `mode`) that is at least alpha_solid() and at
-  // which at most `components` solid components remain; +infinity when none is. The exact
-  // minimum (CGAL's find_optimal_alpha binary-searches, assuming the count decreases).
+  // which at most `components` solid components remain; +infinity when none is. Throws
+  // std::invalid_argument for components < 1.
   double optimal_alpha(std::size_t components = 1, AlphaMode mode = AlphaMode::general) const;
+  // CGAL's find_optimal_alpha step for step: from alpha_solid, a binary search of the
+  // spectrum that assumes the count of solid components never grows with alpha. It does
+  // grow at times (a new top simplex meeting the others only at an edge or a vertex), and
+  // then this can be larger than optimal_alpha(); for comparisons with CGAL.
+  double optimal_alpha_by_bisection(std::size_t components = 1, AlphaMode mode = AlphaMode::general) const;
   // The boundary of the shape at alpha2.
   AlphaBoundary boundary(double alpha2, AlphaMode mode = AlphaMode::general) const;
 

@@ -466,7 +466,7 @@ void AlphaComplex::finish() {
     while (j < total && compare(filtration_[j], filtration_[i]) == 0) run = std::max(run, upper_[source_[filtration_[j++]]]);
     double r = std::ldexp(run, -2 * scale_);
     // ldexp rounds only in the subnormal range: step up so that r stays an upper bound.
-    if (std::abs(r) < std::numeric_limits<double>::min()) r = std::nextafter(r, kInf);
+    if (std::ldexp(r, 2 * scale_) < run) r = std::nextafter(r, kInf);
     r = std::max(r, previous);
     for (std::size_t k = i; k < j; ++k) reported_[filtration_[k]] = r;
     previous = r;

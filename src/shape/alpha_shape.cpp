@@ -103,6 +103,31 @@ double AlphaComplex::optimal_alpha(std::size_t components, AlphaMode mode) const
   return kInf;
 }
 
+double AlphaComplex::optimal_alpha_by_bisection(std::size_t components, AlphaMode mode) const {
+  if (components < 1) throw std::invalid_argument("AlphaComplex::optimal_alpha: components must be at least 1");
+  const std::uint32_t solid = solid_simplex(*this, mid_top_);
+  if (solid == kNone) return kInf;
+  const std::vector<SpectrumEntry> entries = spectrum_entries(*this, mode);
+  const auto count_at = [&](std::size_t j) { return components_[entries[j].tops - 1]; };
+  std::size_t first = 0;
+  while (first < entries.size() && compare(entries[first].simplex, solid) < 0) ++first;
+  // alpha_solid is a top simplex's value: entries[first] is it.
+  if (count_at(first) == components) return reported_[entries[first].simplex];
+  std::ptrdiff_t len = static_cast<std::ptrdiff_t>(entries.size() - first) - 1;
+  while (len > 0) {
+    const std::ptrdiff_t half = len / 2;
+    const std::size_t middle = first + static_cast<std::size_t>(half);
+    if (count_at(middle) > components) {
+      first = middle + 1;
+      len = len - half - 1;
+    } else {
+      len = half;
+    }
+  }
+  if (count_at(first) <= components) return reported_[entries[first].simplex];
+  return first + 1 < entries.size() ? reported_[entries[first + 1].simplex] : kInf;
+}
+
 AlphaBoundary AlphaComplex::boundary(double alpha2, AlphaMode mode) const {
   AlphaBoundary out;
   if (dimension_ < 1) return out;
