@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "tessera/alpha.hpp"
 #include "tessera/arrays.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/delaunay3.hpp"
@@ -119,6 +120,114 @@ Index checked_id(py::ssize_t i, const char* what) {
 template <class DT>
 constexpr bool kWeighted = std::is_same_v<DT, Regular2> || std::is_same_v<DT, Regular3>;
 
+AlphaMode mode_of(const std::string& mode) {
+  if (mode == "general") return AlphaMode::general;
+  if (mode == "regularized") return AlphaMode::regularized;
+  throw py::value_error("mode must be 'general' or 'regularized', got '" + mode + "'");
+}
+
+// The alpha complex of a triangulation: immutable once built, so its const queries run
+// without the GIL and without a lock.
+class Alpha {
+public:
+  explicit Alpha(AlphaComplex&& ac) : ac_(std::make_shared<const AlphaComplex>(std::move(ac))) {}
+  int dimension() const { return ac_->dimension(); }
+  std::size_t count(int k) const { return ac_->count(k); }
+  py::array simplices(int k) const {
+    const auto s = ac_->simplices(k);
+    return view(ac_, s.data(), dtype_of<Index>(), {ssize(ac_->count(k)), k + 1});
+  }
+  py::array values(int k) const {
+    const auto v = ac_->values(k);
+    return view(ac_, v.data(), dtype_of<double>(), {ssize(v.size())});
+  }
+  py::array filtration() const {
+    const auto f = ac_->filtration();
+    return view(ac_, f.data(), dtype_of<Index>(), {ssize(f.size())});
+  }
+  std::vector<std::size_t> offsets() const {
+    std::vector<std::size_t> o;
+    for (int k = 0; k <= std::max(0, ac_->dimension() + 1) && k < 5; ++k) o.push_back(ac_->offset(k));
+    return o;
+  }
+  py::array attached(int k) const {
+    std::vector<std::uint8_t> a(ac_->dimension() > k ? ac_->count(k) : 0);
+    for (std::uint32_t i = 0; i < a.size(); ++i) a[i] = ac_->attached(k, i);
+    return adopt(std::move(a), {ssize(a.size())});
+  }
+  // Per dimension, the class of every simplex: 0 exterior, 1 singular, 2 regular, 3 interior.
+  py::list classes(double alpha2, const std::string& mode) const {
+    const AlphaMode m = mode_of(mode);
+    std::vector<std::vector<std::uint8_t>> out(static_cast<std::size_t>(ac_->dimension() + 1));
+    {
+      py::gil_scoped_release release;
+      for (int k = 0; k <= ac_->dimension(); ++k) {
+        out[k].resize(ac_->count(k));
+        for (std::uint32_t i = 0; i < out[k].size(); ++i) out[k][i] = static_cast<std::uint8_t>(ac_->classify(k, i, alpha2, m));
+      }
+    }
+    py::list l;
+    for (auto& c : out) {
+      const auto n = ssize(c.size());
+      l.append(adopt(std::move(c), {n}));
+    }
+    return l;
+  }
+  std::vector<double> spectrum(const std::string& mode) const { return ac_->spectrum(mode_of(mode)); }
+  std::size_t solid_components(double alpha2) const { return ac_->solid_components(alpha2); }
+  double alpha_solid() const { return ac_->alpha_solid(); }
+  double optimal_alpha(std::size_t k, const std::string& mode, bool bisection) const {
+    if (k < 1) throw py::value_error("components must be at least 1");
+    return bisection ? ac_->optimal_alpha_by_bisection(k, mode_of(mode)) : ac_->optimal_alpha(k, mode_of(mode));
+  }
+  py::dict boundary(double alpha2, const std::string& mode) const {
+    const AlphaMode m = mode_of(mode);
+    AlphaBoundary b;
+    {
+      py::gil_scoped_release release;
+      b = ac_->boundary(alpha2, m);
+    }
+    const auto width = ssize(std::max(1, ac_->dimension()));
+    py::dict d;
+    const auto nf = ssize(b.facets.size()) / width;
+    d["facets"] = adopt(std::move(b.facets), {nf, width});
+    d["regular_facets"] = b.regular_facets;
+    const auto ne = ssize(b.singular_edges.size() / 2);
+    d["singular_edges"] = adopt(std::move(b.singular_edges), {ne, 2});
+    const auto nv = ssize(b.singular_vertices.size());
+    d["singular_vertices"] = adopt(std::move(b.singular_vertices), {nv});
+    d["non_manifold"] = b.non_manifold;
+    d["vertices_on_boundary"] = b.vertices_on_boundary;
+    d["vertices_inside"] = b.vertices_inside;
+    return d;
+  }
+  // (dimension, birth, death) as three arrays, and the simplices (global ids).
+  py::tuple persistence(double min_persistence, bool keep_zero_length) const {
+    std::vector<PersistencePair> pairs;
+    {
+      py::gil_scoped_release release;
+      pairs = ac_->persistence(min_persistence, keep_zero_length);
+    }
+    std::vector<std::int32_t> dim;
+    std::vector<double> birth, death;
+    std::vector<Index> simplices;
+    for (const PersistencePair& p : pairs) {
+      dim.push_back(p.dimension);
+      birth.push_back(p.birth);
+      death.push_back(p.death);
+      simplices.push_back(p.birth_simplex);
+      simplices.push_back(p.death_simplex);
+    }
+    const auto n = ssize(pairs.size());
+    return py::make_tuple(adopt(std::move(dim), {n}), adopt(std::move(birth), {n}), adopt(std::move(death), {n}),
+                          adopt(std::move(simplices), {n, 2}));
+  }
+  std::array<std::size_t, 3> betti(double alpha2) const { return ac_->betti(alpha2); }
+
+private:
+  std::shared_ptr<const AlphaComplex> ac_;
+};
+
 // What the triangulations share, Delaunay or regular (weighted): the triangulation, its
 // arrays (made once per state), the queries, the changes and the clipped cells.
 template <class DT, int D>
@@ -166,6 +275,10 @@ public:
     Adjacency a = locked([&] { return vertex_neighbors(engine(), *ensure_arrays()); });
     const auto n = ssize(a.offsets.size()), m = ssize(a.indices.size());
     return py::make_tuple(adopt(std::move(a.offsets), {n}), adopt(std::move(a.indices), {m}));
+  }
+
+  Alpha alpha_complex() {
+    return Alpha(locked([&] { return AlphaComplex(dt_); }));
   }
 
   // ---- queries, vectorised over (m, D) arrays
@@ -577,7 +690,8 @@ void bind_common(py::class_<T>& c) {
       .def("dimension", &T::dimension)
       .def("npoints", &T::npoints)
       .def("vertex_count", &T::vertex_count)
-      .def("parallel_insertions", &T::parallel_insertions);
+      .def("parallel_insertions", &T::parallel_insertions)
+      .def("alpha_complex", &T::alpha_complex);
   if constexpr (T::kDimension == 2) {
     c.def("move", [](T& t, py::ssize_t i, double x, double y) { t.move(i, x, y, 0.0); }, py::arg("i"), py::arg("x"),
           py::arg("y"))
@@ -640,6 +754,23 @@ PYBIND11_MODULE(_tessera, m) {
   auto w3 = py::class_<Weighted3>(m, "Weighted3")
                 .def(py::init<const Points&, const Points&, std::uint64_t, unsigned>(), py::arg("points"),
                      py::arg("weights"), py::arg("seed") = 0, py::arg("threads") = 0);
+  using tessera::python::Alpha;
+  py::class_<Alpha>(m, "AlphaComplexCore")
+      .def("dimension", &Alpha::dimension)
+      .def("count", &Alpha::count, py::arg("k"))
+      .def("simplices", &Alpha::simplices, py::arg("k"))
+      .def("values", &Alpha::values, py::arg("k"))
+      .def("filtration", &Alpha::filtration)
+      .def("offsets", &Alpha::offsets)
+      .def("attached", &Alpha::attached, py::arg("k"))
+      .def("classes", &Alpha::classes, py::arg("alpha"), py::arg("mode"))
+      .def("spectrum", &Alpha::spectrum, py::arg("mode"))
+      .def("solid_components", &Alpha::solid_components, py::arg("alpha"))
+      .def("alpha_solid", &Alpha::alpha_solid)
+      .def("optimal_alpha", &Alpha::optimal_alpha, py::arg("components"), py::arg("mode"), py::arg("bisection"))
+      .def("boundary", &Alpha::boundary, py::arg("alpha"), py::arg("mode"))
+      .def("persistence", &Alpha::persistence, py::arg("min_persistence"), py::arg("keep_zero_length"))
+      .def("betti", &Alpha::betti, py::arg("alpha"));
   tessera::python::bind_common(t2);
   tessera::python::bind_common(t3);
   tessera::python::bind_common(w2);

@@ -98,9 +98,11 @@ public:
   int ambient_dimension() const noexcept { return ambient_; }
   bool weighted() const noexcept { return !weights_.empty(); }
 
-  // The k-simplices (0 <= k <= dimension()): k + 1 input ids each, vertices by increasing
-  // id, edges by (smaller id, larger id); top simplices positively oriented (3D) or
-  // counter-clockwise (2D).
+  // The k-simplices (0 <= k <= dimension()): k + 1 input ids each. Vertices in the order
+  // the triangulation's cells meet them (coherent in space); in space, edges by their
+  // vertices' indices (smaller first); facets of the top simplices oriented as boundary
+  // facets of the first top simplex they were met in (3D: counter-clockwise seen from it,
+  // 2D: it on their left); top simplices positively oriented (3D) or counter-clockwise (2D).
   std::size_t count(int k) const noexcept { return k >= 0 && k <= dimension_ ? counts_[k] : 0; }
   std::span<const std::uint32_t> simplices(int k) const noexcept;
   // Their critical values alpha^2, as reported doubles (see above).

@@ -31,7 +31,7 @@ import numpy as np
 
 from . import _tessera
 
-__all__ = ["Delaunay", "Voronoi", "ConvexHull", "proximity_graph", "largest_empty_circle"]
+__all__ = ["Delaunay", "Voronoi", "ConvexHull", "AlphaComplex", "proximity_graph", "largest_empty_circle"]
 __version__ = _tessera.__version__
 
 # The C++ triangulation class per dimension of the points; every class below dispatches
@@ -748,3 +748,122 @@ def largest_empty_circle(points):
     largest empty sphere centerd in the hull (four sites inside, two or three on the boundary)."""
     center, radius, sites = _tessera.largest_empty_circle(np.ascontiguousarray(points, dtype=np.float64))
     return np.array(center), radius, list(sites)
+
+
+class AlphaComplex:
+    """The alpha complex of points or weighted points in 2D or 3D (GUDHI's AlphaComplex,
+    CGAL's Alpha_shape_2/3), exact.
+
+    Every simplex of the Delaunay (weighted: regular) triangulation has a critical value,
+    a squared radius: its smallest orthogonal sphere's if that sphere is empty, else the
+    smallest value of its cofacets. ``alpha`` always means such a squared radius (GUDHI's
+    ``max_alpha_square``, CGAL's alpha); with weights (w = r^2) values can be negative.
+    Every comparison of values is exact; reported values are doubles never below the
+    exact ones, so ``shape(values[i])`` contains simplex i.
+
+        >>> import numpy as np, tessera
+        >>> ac = tessera.AlphaComplex(np.random.default_rng(1).random((500, 3)))
+        >>> dims, simplices, values = ac.filtration
+        >>> pairs = ac.persistence()           # [(dimension, (birth, death)), ...] like GUDHI
+        >>> shape = ac.shape(ac.optimal_alpha())
+
+    Parameters
+    ----------
+    points : (n, 2) or (n, 3) array_like of float
+    weights : None or (n,) array_like of float, squared radii
+    threads : None or int, threads of the triangulation's build
+
+    Attributes
+    ----------
+    dimension : int, of the complex (2 for coplanar points in space, 1 collinear, 0 one point)
+    filtration : (dims, simplices, values): in filtration order, the dimension of each
+        simplex (int8), its vertices as input indices ((n, 4) int32, -1 past the
+        dimension) and its value (float64)
+    """
+
+    def __init__(self, points, weights=None, *, threads=None):
+        points = _as_array(points, "points", 2)
+        self._core = _triangulation(points, "AlphaComplex", threads=threads, weights=weights).alpha_complex()
+        self.ndim = points.shape[1]
+
+    @property
+    def dimension(self):
+        return self._core.dimension()
+
+    def simplices(self, k):
+        """(count, k + 1) int32: the k-simplices as input indices."""
+        return self._core.simplices(k)
+
+    def values(self, k):
+        """(count,) float64: the critical values of the k-simplices."""
+        return self._core.values(k)
+
+    def attached(self, k):
+        """(count,) bool: whether each k-simplex (k < dimension) is attached, its value a
+        cofacet's."""
+        return self._core.attached(k).astype(bool)
+
+    @property
+    def filtration(self):
+        order = self._core.filtration().astype(np.int64)
+        offsets = np.asarray(self._core.offsets(), dtype=np.int64)
+        dims = (np.searchsorted(offsets, order, side="right") - 1).astype(np.int8)
+        simplices = np.full((order.size, 4), -1, dtype=np.int32)
+        values = np.empty(order.size)
+        for k in range(self.dimension + 1):
+            at = dims == k
+            local = order[at] - offsets[k]
+            simplices[at, : k + 1] = self.simplices(k)[local]
+            values[at] = self.values(k)[local]
+        return dims, simplices, values
+
+    def spectrum(self, mode="general"):
+        """The distinct values at which the shape changes (GENERAL: the top simplices' and
+        every Gabriel simplex's own; REGULARIZED: the top simplices')."""
+        return np.asarray(self._core.spectrum(mode))
+
+    def solid_components(self, alpha):
+        return self._core.solid_components(float(alpha))
+
+    def alpha_solid(self):
+        """The smallest alpha at which every vertex is in an interior top simplex."""
+        return self._core.alpha_solid()
+
+    def optimal_alpha(self, components=1, mode="general", bisection=False):
+        """The smallest spectrum value >= alpha_solid() with at most ``components`` solid
+        components (bisection=True: CGAL's find_optimal_alpha, which assumes the count never
+        grows and can answer a larger value)."""
+        if components < 1:
+            raise ValueError(f"components must be at least 1, got {components}")
+        return self._core.optimal_alpha(int(components), mode, bool(bisection))
+
+    def classes(self, alpha, mode="general"):
+        """Per dimension, each simplex's class at alpha: 0 exterior, 1 singular, 2 regular,
+        3 interior (uint8 arrays)."""
+        return self._core.classes(float(alpha), mode)
+
+    def shape(self, alpha, mode="general"):
+        """The alpha shape at alpha: a dict with ``facets`` (the boundary: 3D triangles,
+        counter-clockwise seen from outside, 2D edges with the interior on their left; the
+        first ``regular_facets`` are regular, the rest singular), ``singular_edges``,
+        ``singular_vertices``, ``non_manifold``, ``vertices_on_boundary``,
+        ``vertices_inside``, ``solid_components``."""
+        out = self._core.boundary(float(alpha), mode)
+        out["solid_components"] = self.solid_components(alpha)
+        return out
+
+    def persistence(self, min_persistence=0.0, *, arrays=False):
+        """Persistence pairs of the filtration over Z/2 (any field gives the same here):
+        GUDHI's format, [(dimension, (birth, death)), ...] sorted by dimension then birth,
+        pairs with death - birth <= min_persistence left out (-1 keeps all, as in GUDHI).
+        arrays=True gives (dimensions, births, deaths, simplices) instead, the simplices as
+        (birth, death) global ids in filtration order's numbering (-1: none)."""
+        keep = min_persistence < 0
+        dims, births, deaths, simplices = self._core.persistence(max(0.0, float(min_persistence)), keep)
+        if arrays:
+            return dims, births, deaths, simplices
+        return [(int(d), (float(b), float(e))) for d, b, e in zip(dims, births, deaths)]
+
+    def betti(self, alpha):
+        """Betti numbers (b0, b1, b2) of the complex at alpha."""
+        return tuple(self._core.betti(float(alpha)))

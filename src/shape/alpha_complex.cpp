@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include "kernel/determinant.hpp"
@@ -167,6 +168,7 @@ int AlphaComplex::compare(std::uint32_t a, std::uint32_t b) const {
 }
 
 int AlphaComplex::compare(std::uint32_t a, double alpha2) const {
+  if (std::isnan(alpha2)) throw std::invalid_argument("alpha^2 is NaN");
   const std::uint32_t s = source_[a];
   double c = std::ldexp(alpha2, 2 * scale_);
   // No critical value is within the subnormal range after scaling (the spread limit).
@@ -190,7 +192,25 @@ struct AlphaBuilder {
   // The top simplices (K + 1 input ids each) and their neighbours (local, kNone: hull).
   std::vector<std::uint32_t> tops, neighbors;
 
-  bool less(std::uint32_t a, std::uint32_t b) const { return ac.compare(a, b) < 0; }
+  // The sphere of the simplex last asked about, for the attachment tests of its cofacets.
+  std::uint32_t sphere_of = kNone;
+  detail::ApproxSphere<D> sphere;
+
+  bool less(std::uint32_t a, std::uint32_t b) const {
+    const std::uint32_t sa = ac.source_[a], sb = ac.source_[b];
+    if (sa == sb) return false;
+    if (ac.upper_[sa] < ac.lower_[sb]) return true;
+    if (ac.upper_[sb] < ac.lower_[sa]) return false;
+    return ac.compare(a, b) < 0;
+  }
+  const detail::ApproxSphere<D>& sphere_for(std::uint32_t global) {
+    if (sphere_of != global) {
+      const detail::AlphaSimplex s = ac.simplex_points(global);
+      detail::approx_sphere<D>(s.p, weighted ? s.w : nullptr, s.m, sphere);
+      sphere_of = global;
+    }
+    return sphere;
+  }
 
   // The interval of the value of simplex `global` (its own sphere), exact when the filter
   // is loose.
@@ -201,8 +221,7 @@ struct AlphaBuilder {
       ac.lower_[global] = ac.upper_[global] = v;
       return;
     }
-    OrthoFrame<Approx, D> f;
-    detail::ortho_frame<Approx, D>(s.p, weighted ? s.w : nullptr, s.m, f);
+    const detail::ApproxSphere<D>& f = sphere_for(global);
     double lo, hi;
     if (quotient_interval(f.num, f.den, lo, hi) && hi - lo <= 0x1p-40 * std::max(std::abs(lo), std::abs(hi))) {
       ac.lower_[global] = lo;
@@ -227,15 +246,12 @@ struct AlphaBuilder {
   }
 
   // Whether the vertex y is strictly inside the smallest orthogonal sphere of `global`.
-  bool attaches(std::uint32_t global, std::uint32_t y) const {
-    const detail::AlphaSimplex s = ac.simplex_points(global);
+  bool attaches(std::uint32_t global, std::uint32_t y) {
     const double* py = ac.points_.data() + std::size_t{D} * y;
     const double wy = weighted ? ac.weights_[y] : 0.0;
-    OrthoFrame<Approx, D> f;
-    detail::ortho_frame<Approx, D>(s.p, weighted ? s.w : nullptr, s.m, f);
-    const int sign = detail::certain_sign(detail::attach_polynomial<Approx, D>(f, py, wy));
+    const int sign = detail::certain_sign(detail::approx_attach<D>(sphere_for(global), py, wy));
     if (sign != 2) return sign < 0;
-    return exact_attach<D>(as_points(s), py, wy, weighted) < 0;
+    return exact_attach<D>(as_points(ac.simplex_points(global)), py, wy, weighted) < 0;
   }
 
   // Folds cofacet c (opposite vertex y, kNone on the hull side) into simplex g's aggregates.
@@ -283,17 +299,28 @@ struct AlphaBuilder {
           facet_side.push_back(t << 2 | i);
         }
     }
-    // Edges of a 3D complex: from its facets, grouped by smaller then larger vertex.
-    std::vector<std::uint32_t> edge_vertices, edge_first, edge_facets;
+    // The vertices: every id in a top simplex, numbered in the order the top simplices
+    // meet them (the triangulation's order, coherent in space: the arrays below are read
+    // by neighbourhood).
     const std::size_t inputs = ac.points_.size() / D;
+    std::vector<std::uint32_t> local(inputs, kNone);
+    for (const std::uint32_t v : tops)
+      if (local[v] == kNone) {
+        local[v] = static_cast<std::uint32_t>(ac.vertices_[0].size());
+        ac.vertices_[0].push_back(v);
+      }
+    const std::size_t nv = ac.vertices_[0].size();
+    // Edges of a 3D complex: from its facets, grouped by the vertex of smaller index, then
+    // the other's.
+    std::vector<std::uint32_t> edge_vertices, edge_first, edge_facets;
     if constexpr (K == 3) {
       const std::size_t n_facets = facet_side.size();
-      std::vector<std::uint32_t> start(inputs + 1, 0);
+      std::vector<std::uint32_t> start(nv + 1, 0);
       auto each_edge = [&](auto&& f) {
         for (std::uint32_t t = 0; t < n_facets; ++t) {
           const std::uint32_t* v = &facet_vertices[3 * std::size_t{t}];
           for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = v[k], b = v[k == 2 ? 0 : k + 1];
+            const std::uint32_t a = local[v[k]], b = local[v[k == 2 ? 0 : k + 1]];
             f(std::min(a, b), std::max(a, b), t);
           }
         }
@@ -308,31 +335,20 @@ struct AlphaBuilder {
         });
       }
       edge_facets.reserve(records.size());
-      for (std::size_t a = 0; a < inputs; ++a) {
+      for (std::size_t a = 0; a < nv; ++a) {
         const auto first = records.begin() + start[a], last = records.begin() + start[a + 1];
         std::sort(first, last);
         for (auto r = first; r != last; ++r) {
           const std::uint32_t b = static_cast<std::uint32_t>(*r >> 32);
           if (r == first || (*(r - 1) >> 32) != b) {
-            edge_vertices.push_back(static_cast<std::uint32_t>(a));
-            edge_vertices.push_back(b);
+            edge_vertices.push_back(ac.vertices_[0][a]);
+            edge_vertices.push_back(ac.vertices_[0][b]);
             edge_first.push_back(static_cast<std::uint32_t>(edge_facets.size()));
           }
           edge_facets.push_back(static_cast<std::uint32_t>(*r));
         }
       }
       edge_first.push_back(static_cast<std::uint32_t>(edge_facets.size()));
-    }
-    // The vertices: every id in a top simplex, by increasing id.
-    std::vector<std::uint32_t> local(inputs, kNone);
-    {
-      std::vector<std::uint8_t> seen(inputs, 0);
-      for (const std::uint32_t v : tops) seen[v] = 1;
-      for (std::uint32_t v = 0; v < inputs; ++v)
-        if (seen[v]) {
-          local[v] = static_cast<std::uint32_t>(ac.vertices_[0].size());
-          ac.vertices_[0].push_back(v);
-        }
     }
     if constexpr (K == 3) {
       ac.vertices_[1] = std::move(edge_vertices);
@@ -543,7 +559,7 @@ void detail::alpha_prepare(AlphaComplex& ac, std::span<const double> points, std
 
 template <int K, int D>
 void detail::alpha_build(AlphaComplex& ac, std::vector<std::uint32_t>&& tops, std::vector<std::uint32_t>&& neighbors) {
-  AlphaBuilder<K, D> builder{ac, ac.weighted(), std::move(tops), std::move(neighbors)};
+  AlphaBuilder<K, D> builder{ac, ac.weighted(), std::move(tops), std::move(neighbors), kNone, {}};
   builder.run();
 }
 

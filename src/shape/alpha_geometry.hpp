@@ -157,4 +157,94 @@ T attach_polynomial(const OrthoFrame<T, D>& f, const double* y, double wy) {
   return result;
 }
 
+// The filter's own form of the same sphere, better conditioned (cross products instead of
+// Gram determinants, whose cancellation squares the condition): V = 2 det (c - p), with det
+// = |u|^2 (m = 2), |u x v|^2 (m = 3 in space), the orientation determinant (top simplices),
+// and rho = num / den = (V.V - 4 det^2 w_p) / (4 det^2) (m = 2: (A^2 - 4 L w_p) / 4L). For
+// m <= 3 in space and m <= 2 in the plane, P(y) = det (x.x + w_p - w_y) - V.x (the
+// polynomial above, written another way).
+template <int D>
+struct ApproxSphere {
+  const double* p = nullptr;
+  double wp = 0.0;
+  int m = 0;
+  Approx det, V[D], num, den;
+};
+
+template <int D>
+void approx_sphere(const double* const* pts, const double* w, int m, ApproxSphere<D>& s) {
+  s.m = m;
+  s.p = pts[0];
+  s.wp = w ? w[0] : 0.0;
+  Approx u[3][D], A[3];
+  for (int j = 0; j + 1 < m; ++j) {
+    Approx len;
+    for (int k = 0; k < D; ++k) {
+      u[j][k] = difference_of<Approx>(pts[j + 1][k], s.p[k]);
+      len = len + u[j][k] * u[j][k];
+    }
+    A[j] = w ? len + difference_of<Approx>(w[0], w[j + 1]) : len;
+  }
+  const Approx wp{s.wp, 0.0};
+  const auto cross = [](const Approx* a, const Approx* b, Approx* out) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  if (m == 1) {
+    s.det = Approx{1.0, 0.0};
+    for (int k = 0; k < D; ++k) s.V[k] = Approx{};
+    s.num = -wp;
+    s.den = Approx{1.0, 0.0};
+    return;
+  }
+  if (m == 2) {
+    Approx L;
+    for (int k = 0; k < D; ++k) L = L + u[0][k] * u[0][k];
+    s.det = L;
+    for (int k = 0; k < D; ++k) s.V[k] = A[0] * u[0][k];
+    s.num = s.wp != 0.0 ? A[0] * A[0] - Approx{4.0, 0.0} * L * wp : A[0] * A[0];
+    s.den = Approx{4.0, 0.0} * L;
+    return;
+  }
+  if constexpr (D == 3) {
+    if (m == 3) {
+      Approx n[3], vn[3], nu[3];
+      cross(u[0], u[1], n);
+      cross(u[1], n, vn);
+      cross(n, u[0], nu);
+      s.det = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      for (int k = 0; k < 3; ++k) s.V[k] = A[0] * vn[k] + A[1] * nu[k];
+    } else {
+      Approx vt[3], tu[3], uv[3];
+      cross(u[1], u[2], vt);
+      cross(u[2], u[0], tu);
+      cross(u[0], u[1], uv);
+      s.det = u[0][0] * vt[0] + u[0][1] * vt[1] + u[0][2] * vt[2];
+      for (int k = 0; k < 3; ++k) s.V[k] = A[0] * vt[k] + A[1] * tu[k] + A[2] * uv[k];
+    }
+  } else {
+    s.det = u[0][0] * u[1][1] - u[0][1] * u[1][0];
+    s.V[0] = A[0] * u[1][1] - A[1] * u[0][1];
+    s.V[1] = A[1] * u[0][0] - A[0] * u[1][0];
+  }
+  Approx vv;
+  for (int k = 0; k < D; ++k) vv = vv + s.V[k] * s.V[k];
+  const Approx det2 = s.det * s.det;
+  s.num = s.wp != 0.0 ? vv - Approx{4.0, 0.0} * det2 * wp : vv;
+  s.den = Approx{4.0, 0.0} * det2;
+}
+
+template <int D>
+Approx approx_attach(const ApproxSphere<D>& s, const double* y, double wy) {
+  Approx xx, vx;
+  for (int k = 0; k < D; ++k) {
+    const Approx x = difference_of<Approx>(y[k], s.p[k]);
+    xx = xx + x * x;
+    vx = vx + s.V[k] * x;
+  }
+  if (s.wp != 0.0 || wy != 0.0) xx = xx + difference_of<Approx>(s.wp, wy);
+  return s.det * xx - vx;
+}
+
 }  // namespace tessera::detail

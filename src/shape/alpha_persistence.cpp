@@ -111,13 +111,14 @@ std::vector<PersistencePair> AlphaComplex::persistence(double min_persistence, b
       const std::uint32_t* v = &vertices_[2][3 * std::size_t{f}];
       column.clear();
       for (int i = 0; i < 3; ++i) {
-        const std::uint32_t a = std::min(v[i], v[(i + 1) % 3]), b = std::max(v[i], v[(i + 1) % 3]);
-        // The edge (a, b): edges are listed by (smaller, larger) id.
+        const std::uint32_t x = local[v[i]], y = local[v[(i + 1) % 3]];
+        const std::uint32_t a = std::min(x, y), b = std::max(x, y);
+        // The edge (a, b): edges are listed by their vertices' indices, smaller first.
         const auto begin = vertices_[1].begin();
         std::size_t lo = 0, hi = counts_[1];
         while (lo < hi) {
           const std::size_t mid = (lo + hi) / 2;
-          const std::uint32_t ma = begin[2 * mid], mb = begin[2 * mid + 1];
+          const std::uint32_t ma = local[begin[2 * mid]], mb = local[begin[2 * mid + 1]];
           if (std::tie(ma, mb) < std::tie(a, b)) lo = mid + 1;
           else hi = mid;
         }
