@@ -53,6 +53,7 @@ Command add_empty(CLI::App& parent);
 Command add_cdt(CLI::App& parent);
 Command add_mesh(CLI::App& parent);
 Command add_triangle(CLI::App& parent);
+Command add_alpha(CLI::App& parent);
 
 // Names as CLI11's IsMember takes them (from the library's *_names()).
 std::vector<std::string> strings(const std::vector<std::string_view>& names);

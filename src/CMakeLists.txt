@@ -115,6 +115,7 @@ tessera_library(tessera_io io
   io/write_tetmesh.cpp
   io/write_cells3.cpp
   io/write_cdt.cpp
+  io/write_alpha.cpp
   io/formats.cpp
 )
 target_link_libraries(tessera_io PUBLIC tessera)

@@ -50,6 +50,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tessera/alpha.hpp"
 #include "tessera/error.hpp"
 
 namespace tessera {
@@ -212,6 +213,8 @@ enum class Content {
   raster,                     // write_raster
   values,                     // write_interpolated
   constrained_triangulation,  // write_cdt
+  surface,                    // write_alpha_shape in space (a triangle mesh)
+  values_list,                // write_alpha_spectrum, write_persistence (text)
 };
 // "triangulations", "tetrahedralizations", "Voronoi cells", ... (for messages).
 std::string_view content_name(Content content);
@@ -335,5 +338,16 @@ struct SvgPicture {
   std::span<const std::uint32_t> graph_triangles;
 };
 void write_svg(const std::string& path, const SvgPicture& picture);
+
+// The boundary of an alpha shape (alpha.hpp) over the input points `points` (ambient
+// dimension of `ac`). In space a triangle mesh: off, ply, ply-binary, obj, vtu (face
+// property "regular": 1 for regular facets, 0 for singular ones). In the plane its edges as
+// a graph (txt, edge, obj, vtu, geojson, svg). Throws OutputError.
+void write_alpha_shape(const std::string& path, const AlphaComplex& ac, const AlphaBoundary& boundary,
+                       std::span<const double> points, const WriteOptions& options = {});
+// The spectrum, one value per line (txt), shortest round-trip decimals.
+void write_alpha_spectrum(const std::string& path, std::span<const double> values);
+// Persistence pairs, "dimension birth death" per line (death "inf" for an essential class).
+void write_persistence(const std::string& path, std::span<const PersistencePair> pairs);
 
 }  // namespace tessera

@@ -23,14 +23,14 @@ const FormatEntry kFormats[] = {
     {F::poly, "poly", {C::constrained_triangulation}},
     {F::face, "face", {C::tetrahedralization}},
     {F::mesh, "mesh", {C::tetrahedralization, C::constrained_triangulation}},
-    {F::off, "off", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::constrained_triangulation}},
-    {F::ply, "ply", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::constrained_triangulation}},
-    {F::ply_binary, "ply-binary", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::constrained_triangulation}},
-    {F::obj, "obj", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::graph, C::constrained_triangulation}},
-    {F::vtu, "vtu", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::graph, C::constrained_triangulation}},
+    {F::off, "off", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::constrained_triangulation, C::surface}},
+    {F::ply, "ply", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::constrained_triangulation, C::surface}},
+    {F::ply_binary, "ply-binary", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::constrained_triangulation, C::surface}},
+    {F::obj, "obj", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::graph, C::constrained_triangulation, C::surface}},
+    {F::vtu, "vtu", {C::triangulation, C::tetrahedralization, C::cells, C::cells3, C::graph, C::constrained_triangulation, C::surface}},
     {F::svg, "svg", {C::triangulation, C::cells, C::graph, C::constrained_triangulation}},
     {F::geojson, "geojson", {C::triangulation, C::cells, C::graph, C::constrained_triangulation}},
-    {F::txt, "txt", {C::cells3, C::graph, C::values}},
+    {F::txt, "txt", {C::cells3, C::graph, C::values, C::values_list}},
     {F::asc, "asc", {C::raster}},
     {F::png, "png", {C::raster}},
 };
@@ -93,6 +93,8 @@ std::string_view content_name(Content content) {
     case C::raster: return "rasters";
     case C::values: return "interpolated values";
     case C::constrained_triangulation: return "constrained triangulations";
+    case C::surface: return "surfaces";
+    case C::values_list: return "lists of values";
   }
   return "?";
 }

@@ -217,7 +217,7 @@ struct AlphaBuilder {
   void evaluate(std::uint32_t global) {
     const detail::AlphaSimplex s = ac.simplex_points(global);
     if (s.m == 1) {
-      const double v = -s.w[0];
+      const double v = 0.0 - s.w[0];  // +0 without a weight
       ac.lower_[global] = ac.upper_[global] = v;
       return;
     }

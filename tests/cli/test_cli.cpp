@@ -726,5 +726,65 @@ TEST_F(Cli, MalformedPslgExits3AtItsLineWithoutOutput) {
   EXPECT_EQ(outputs(), std::vector<std::string>{"bad.poly"});
 }
 
+// ---------------------------------------------------------------------------------------
+// tessera alpha
+
+TEST_F(Cli, AlphaWritesTheShapeSpectrumAndPersistence) {
+  // A unit cube's corners and centre: the 12 tetrahedra of the centre all have alpha^2 9/16
+  // (the sphere through the centre and a half face).
+  std::string cube;
+  for (int i = 0; i < 8; ++i) cube += std::to_string(i & 1) + " " + std::to_string(i >> 1 & 1) + " " + std::to_string(i >> 2) + "\n";
+  const std::string input = write("cube.xyz", cube + "0.5 0.5 0.5\n");
+  ASSERT_EQ(run("alpha " + input + " --alpha 0.75 -o " + path("out/s.off") + " -o " + path("out/s.ply") +
+                " --spectrum " + path("out/spectrum.txt") + " --persistence " + path("out/pairs.txt") +
+                " --stats json"),
+            0)
+      << err_;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"pairs.txt", "s.off", "s.ply", "spectrum.txt"}));
+  // The whole cube: its 12 boundary triangles, regular, no singular simplex, one component.
+  EXPECT_NE(out_.find("\"boundary_facets\": 12"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"singular_facets\": 0"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"solid_components\": 1"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"vertices_on_boundary\": 8"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"vertices_inside\": 1"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"betti\": [1, 0, 0]"), std::string::npos) << out_;
+  const std::string off = slurp(path("out/s.off"));
+  EXPECT_EQ(off.rfind("OFF\n9 12 0\n", 0), 0u) << off;
+  // The last value of the spectrum is the tetrahedra's; the one essential H0 class.
+  const std::string spectrum = slurp(path("out/spectrum.txt"));
+  EXPECT_EQ(spectrum.substr(spectrum.rfind('\n', spectrum.size() - 2) + 1), "0.5625\n") << spectrum;
+  EXPECT_EQ(spectrum.rfind("0\n", 0), 0u) << spectrum;
+  EXPECT_NE(slurp(path("out/pairs.txt")).find("0 0 inf\n"), std::string::npos);
+}
+
+TEST_F(Cli, AlphaOptimalOnAScanAndBadUsage) {
+  const fs::path bunny = fs::path(TESSERA_SHARED_DATA) / "points3" / "bunny_1000.txt";
+  if (!fs::exists(bunny)) GTEST_SKIP() << bunny << " not found";
+  ASSERT_EQ(run("alpha " + bunny.string() + " --optimal -o " + path("out/b.obj") + " --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"solid_components\": 1"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"vertices_on_boundary\": "), std::string::npos) << out_;
+  // Usage: a shape without an alpha, both choices, a negative squared radius, k < 1, a
+  // format that holds no surface.
+  EXPECT_EQ(run("alpha " + bunny.string() + " -o " + path("out/c.off")), 2);
+  EXPECT_EQ(run("alpha " + bunny.string() + " --alpha 1 --optimal"), 2);
+  EXPECT_EQ(run("alpha " + bunny.string() + " --alpha -1 -o " + path("out/c.off")), 2);
+  expect_one_error_line("tessera alpha: usage error:");
+  EXPECT_EQ(run("alpha " + bunny.string() + " --optimal --components 0"), 2);
+  EXPECT_EQ(run("alpha " + bunny.string() + " --alpha 1 -o " + path("out/c.svg")), 2);
+  // An alpha below every value: a valid, empty shape with a warning.
+  ASSERT_EQ(run("alpha " + bunny.string() + " --alpha 0 --mode regularized -o " + path("out/e.off")), 0) << err_;
+  EXPECT_NE(err_.find("warning"), std::string::npos) << err_;
+  EXPECT_EQ(slurp(path("out/e.off")).rfind("OFF\n1000 0 0\n", 0), 0u);
+}
+
+TEST_F(Cli, AlphaBadInputExits3WithoutOutput) {
+  const std::string input = write("bad.xyz", "0 0 0\n1 0 nan\n0 1 0\n");
+  EXPECT_EQ(run("alpha " + input + " --alpha 1 -o " + path("out/s.off")), 3);
+  expect_one_error_line(input + ":2:5:");
+  const std::string weighted = write("w.xyzw", "0 0 0 1\n1 0 0\n");
+  EXPECT_EQ(run("alpha " + weighted + " --weights --alpha 1 -o " + path("out/s.off")), 3);
+  EXPECT_TRUE(outputs().empty());
+}
+
 }  // namespace
 }  // namespace tessera::test
