@@ -96,3 +96,12 @@ if(VOROPP_INCLUDE_DIR AND VOROPP_LIBRARY)
 else()
   message(STATUS "bench_voronoi3: voro++ not found, not built")
 endif()
+
+# The alpha complex against CGAL's Alpha_shape_3 (benchmark-only dependency).
+add_executable(bench_alpha bench_alpha.cpp)
+target_link_libraries(bench_alpha PRIVATE tessera_io benchmark::benchmark tessera_options)
+target_compile_definitions(bench_alpha PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+if(CGAL_FOUND)
+  target_link_libraries(bench_alpha PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_alpha PRIVATE TESSERA_HAVE_CGAL=1)
+endif()

@@ -104,6 +104,14 @@ std::vector<PersistencePair> AlphaComplex::persistence(double min_persistence, b
     std::vector<std::vector<std::uint32_t>> columns;
     std::vector<std::uint32_t> pivot_of(counts_[1], kNone);  // by edge: the column with that low
     std::vector<std::uint32_t> column, other;
+    // Edges are listed by their vertices' indices, smaller first: the edges of each vertex
+    // (as the smaller) are a run, and a triangle's edges are found in their vertices' runs.
+    std::vector<std::uint32_t> first_edge(nv + 1, 0), other_end(counts_[1]);
+    for (std::uint32_t e = 0; e < counts_[1]; ++e) {
+      ++first_edge[local[vertices_[1][2 * e]] + 1];
+      other_end[e] = local[vertices_[1][2 * e + 1]];
+    }
+    for (std::size_t a = 0; a < nv; ++a) first_edge[a + 1] += first_edge[a];
     for (const std::uint32_t g : filtration_) {
       if (g < offsets_[2] || g >= offsets_[3]) continue;
       const std::uint32_t f = static_cast<std::uint32_t>(g - offsets_[2]);
@@ -113,16 +121,9 @@ std::vector<PersistencePair> AlphaComplex::persistence(double min_persistence, b
       for (int i = 0; i < 3; ++i) {
         const std::uint32_t x = local[v[i]], y = local[v[(i + 1) % 3]];
         const std::uint32_t a = std::min(x, y), b = std::max(x, y);
-        // The edge (a, b): edges are listed by their vertices' indices, smaller first.
-        const auto begin = vertices_[1].begin();
-        std::size_t lo = 0, hi = counts_[1];
-        while (lo < hi) {
-          const std::size_t mid = (lo + hi) / 2;
-          const std::uint32_t ma = local[begin[2 * mid]], mb = local[begin[2 * mid + 1]];
-          if (std::tie(ma, mb) < std::tie(a, b)) lo = mid + 1;
-          else hi = mid;
-        }
-        if (!negative_edge[lo]) column.push_back(position[offsets_[1] + lo]);
+        std::uint32_t e = first_edge[a];
+        while (other_end[e] != b) ++e;
+        if (!negative_edge[e]) column.push_back(position[offsets_[1] + e]);
       }
       std::sort(column.begin(), column.end());
       while (!column.empty()) {
