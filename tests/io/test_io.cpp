@@ -771,7 +771,8 @@ TEST(FormatRegistry, MessagesNameTheFormatsThatDo) {
 // docs/formats.md carries the registry's table as it is.
 TEST(FormatRegistry, DocumentedTableIsTheRegistry) {
   const Content contents[] = {Content::triangulation, Content::tetrahedralization, Content::cells, Content::cells3,
-                              Content::graph, Content::raster, Content::values, Content::constrained_triangulation};
+                              Content::graph, Content::raster, Content::values, Content::constrained_triangulation,
+                              Content::surface, Content::values_list};
   std::string table = "| format |";
   for (const Content c : contents) table.append(" ").append(content_name(c)).append(" |");
   table += "\n|---|";
