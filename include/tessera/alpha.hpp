@@ -145,9 +145,10 @@ public:
   AlphaBoundary boundary(double alpha2, AlphaMode mode = AlphaMode::general) const;
 
   // ---- Persistence (Z/2 coefficients: subcomplexes of the plane and of space have no
-  // torsion, so any field gives the same diagram). Pairs whose birth and death values are
-  // exactly equal are left out unless keep_zero_length; the rest with death - birth (as
-  // reported doubles) at most min_persistence too. Sorted by dimension, then birth, death.
+  // torsion, so any field gives the same diagram). keep_zero_length keeps every pair;
+  // otherwise pairs whose birth and death values are exactly equal are left out, and those
+  // with death - birth (as reported doubles) at most min_persistence. Sorted by dimension,
+  // then birth, death.
   std::vector<PersistencePair> persistence(double min_persistence = 0.0, bool keep_zero_length = false) const;
   // Betti numbers b0, b1, b2 of the complex at alpha2.
   std::array<std::size_t, 3> betti(double alpha2) const;

@@ -31,67 +31,58 @@ using detail::OrthoFrame;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The points (scaled) of the vertices `ids` of a simplex, and their weights.
-struct SimplexPoints {
-  const double* p[4];
-  double w[4];
-  int m = 0;
-};
-
-// Scales the points by 2^shift (weights by 2^(2 shift)) into `store`.
-template <int D>
-void scale_points(const double* const* in, const double* w, int m, int shift, double (*store)[D],
-                  const double** out, double* wout) {
-  for (int i = 0; i < m; ++i) {
-    for (int k = 0; k < D; ++k) store[i][k] = std::ldexp(in[i][k], shift);
-    out[i] = store[i];
-    if (w) wout[i] = std::ldexp(w[i], 2 * shift);
+// Points and weights for an exact evaluation: copies scaled by 2^shift (weights by
+// 2^(2 shift)), the shift chosen for a polynomial of `degree` in them (determinant.hpp), so
+// that no expansion overflows or loses bits.
+template <int D, int N>
+struct ScaledPoints {
+  double store[N][D], w[N];
+  const double* p[N];
+  int shift = 0;
+  ScaledPoints(const double* const* in, const double* win, int n, bool weights, int degree) {
+    shift = detail::scaling_exponent(in, n, D, weights ? win : nullptr, degree);
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < D; ++k) store[i][k] = std::ldexp(in[i][k], shift);
+      p[i] = store[i];
+      w[i] = std::ldexp(win[i], 2 * shift);
+    }
   }
-}
+};
 
 // The exact sign of rho(a) - rho(b), or of rho(a) - c if b.m == 0 (c scaled).
 template <int D>
-int exact_difference(const SimplexPoints& a, const SimplexPoints& b, bool weighted, double c) {
-  const double* all[9];
-  double wall[9];
+int exact_difference(const detail::AlphaSimplex& a, const detail::AlphaSimplex& b, bool weighted, double c) {
+  const double* all[8];
+  double wall[8];
   const int n = a.m + (b.m == 0 ? 1 : b.m);
   for (int i = 0; i < a.m; ++i) all[i] = a.p[i], wall[i] = a.w[i];
   if (b.m == 0) {
-    all[a.m] = a.p[0];
+    all[a.m] = a.p[0];  // c counts as a weight
     wall[a.m] = c;
   } else {
     for (int i = 0; i < b.m; ++i) all[a.m + i] = b.p[i], wall[a.m + i] = b.w[i];
   }
-  const int degree = b.m == 0 ? 2 * a.m : 2 * (a.m + b.m - 1);
-  const int shift = detail::scaling_exponent(all, n, D, (weighted || b.m == 0) ? wall : nullptr, degree);
-  double store[9][D];
-  const double* sp[9];
-  double sw[9];
-  scale_points<D>(all, wall, n, shift, store, sp, sw);
+  const ScaledPoints<D, 8> s(all, wall, n, weighted || b.m == 0, b.m == 0 ? 2 * a.m : 2 * (a.m + b.m - 1));
   OrthoFrame<Expansion, D> fa;
-  detail::ortho_frame<Expansion, D>(sp, weighted ? sw : nullptr, a.m, fa);
-  if (b.m == 0) return (fa.num - fa.den * Expansion(sw[a.m])).sign();
+  detail::ortho_frame<Expansion, D>(s.p, weighted ? s.w : nullptr, a.m, fa);
+  if (b.m == 0) return (fa.num - fa.den * Expansion(s.w[a.m])).sign();
   OrthoFrame<Expansion, D> fb;
-  detail::ortho_frame<Expansion, D>(sp + a.m, weighted ? sw + a.m : nullptr, b.m, fb);
+  detail::ortho_frame<Expansion, D>(s.p + a.m, weighted ? s.w + a.m : nullptr, b.m, fb);
   return (fa.num * fb.den - fb.num * fa.den).sign();
 }
 
 // The exact sign of P(y) for the simplex a.
 template <int D>
-int exact_attach(const SimplexPoints& a, const double* y, double wy, bool weighted) {
+int exact_attach(const detail::AlphaSimplex& a, const double* y, double wy, bool weighted) {
   const double* all[5];
   double wall[5];
   for (int i = 0; i < a.m; ++i) all[i] = a.p[i], wall[i] = a.w[i];
   all[a.m] = y;
   wall[a.m] = wy;
-  const int shift = detail::scaling_exponent(all, a.m + 1, D, weighted ? wall : nullptr, 2 * a.m);
-  double store[5][D];
-  const double* sp[5];
-  double sw[5];
-  scale_points<D>(all, wall, a.m + 1, shift, store, sp, sw);
+  const ScaledPoints<D, 5> s(all, wall, a.m + 1, weighted, 2 * a.m);
   OrthoFrame<Expansion, D> f;
-  detail::ortho_frame<Expansion, D>(sp, weighted ? sw : nullptr, a.m, f);
-  return detail::attach_polynomial<Expansion, D>(f, sp[a.m], weighted ? sw[a.m] : 0.0).sign();
+  detail::ortho_frame<Expansion, D>(s.p, weighted ? s.w : nullptr, a.m, f);
+  return detail::attach_polynomial<Expansion, D>(f, s.p[a.m], weighted ? s.w[a.m] : 0.0).sign();
 }
 
 // x rounded down or up, given that fl(x) = q and x - q has the sign of r (0: exact).
@@ -148,21 +139,12 @@ std::array<std::uint32_t, 2> AlphaComplex::simplex_of(std::uint32_t global) cons
   return {k, static_cast<std::uint32_t>(global - offsets_[k])};
 }
 
-namespace {
-SimplexPoints as_points(const detail::AlphaSimplex& s) {
-  SimplexPoints out;
-  out.m = s.m;
-  for (int i = 0; i < s.m; ++i) out.p[i] = s.p[i], out.w[i] = s.w[i];
-  return out;
-}
-}  // namespace
-
 int AlphaComplex::compare(std::uint32_t a, std::uint32_t b) const {
   const std::uint32_t sa = source_[a], sb = source_[b];
   if (sa == sb) return 0;
   if (upper_[sa] < lower_[sb]) return -1;
   if (upper_[sb] < lower_[sa]) return 1;
-  const SimplexPoints pa = as_points(simplex_points(sa)), pb = as_points(simplex_points(sb));
+  const detail::AlphaSimplex pa = simplex_points(sa), pb = simplex_points(sb);
   return ambient_ == 2 ? exact_difference<2>(pa, pb, weighted(), 0.0)
                        : exact_difference<3>(pa, pb, weighted(), 0.0);
 }
@@ -176,8 +158,7 @@ int AlphaComplex::compare(std::uint32_t a, double alpha2) const {
   if (std::isinf(c)) return c > 0 ? -1 : 1;
   if (upper_[s] < c) return -1;
   if (c < lower_[s]) return 1;
-  const SimplexPoints p = as_points(simplex_points(s));
-  SimplexPoints none;
+  const detail::AlphaSimplex p = simplex_points(s), none;
   return ambient_ == 2 ? exact_difference<2>(p, none, weighted(), c) : exact_difference<3>(p, none, weighted(), c);
 }
 
@@ -230,17 +211,10 @@ struct AlphaBuilder {
     }
     // Exact: the quotient of the expansions' estimates, each within a few units in the last
     // place of the exact numerator and denominator.
-    const double* all[4];
-    double wall[4];
-    for (int i = 0; i < s.m; ++i) all[i] = s.p[i], wall[i] = s.w[i];
-    const int shift = detail::scaling_exponent(all, s.m, D, weighted ? wall : nullptr, 2 * s.m);
-    double store[4][D];
-    const double* sp[4];
-    double sw[4];
-    scale_points<D>(all, wall, s.m, shift, store, sp, sw);
+    const ScaledPoints<D, 4> scaled(s.p, s.w, s.m, weighted, 2 * s.m);
     OrthoFrame<Expansion, D> e;
-    detail::ortho_frame<Expansion, D>(sp, weighted ? sw : nullptr, s.m, e);
-    const double v = std::ldexp(e.num.estimate() / e.den.estimate(), -2 * shift);
+    detail::ortho_frame<Expansion, D>(scaled.p, weighted ? scaled.w : nullptr, s.m, e);
+    const double v = std::ldexp(e.num.estimate() / e.den.estimate(), -2 * scaled.shift);
     ac.lower_[global] = v - std::abs(v) * 0x1p-46 - 0x1p-1020;
     ac.upper_[global] = v + std::abs(v) * 0x1p-46 + 0x1p-1020;
   }
@@ -251,7 +225,7 @@ struct AlphaBuilder {
     const double wy = weighted ? ac.weights_[y] : 0.0;
     const int sign = detail::certain_sign(detail::approx_attach<D>(sphere_for(global), py, wy));
     if (sign != 2) return sign < 0;
-    return exact_attach<D>(as_points(ac.simplex_points(global)), py, wy, weighted) < 0;
+    return exact_attach<D>(ac.simplex_points(global), py, wy, weighted) < 0;
   }
 
   // Folds cofacet c (opposite vertex y, kNone on the hull side) into simplex g's aggregates.

@@ -1,6 +1,7 @@
-// The smallest sphere orthogonal to m = 1..4 weighted points in D = 2 or 3 dimensions, as
-// polynomials in the inputs, written once over a number type: Approx (a double with a
-// proven bound on its error, the filter) or Expansion (exact).
+// The smallest sphere orthogonal to m = 1..4 weighted points in D = 2 or 3 dimensions: the
+// exact polynomials (ortho_frame, attach_polynomial, over Expansion) and the filter's
+// better-conditioned form of the same (approx_sphere, approx_attach, over Approx: a double
+// with a proven bound on its error).
 //
 // With p the first point, u_j = p_j - p, G the Gram matrix u_i . u_j, A_j = u_j.u_j + w_p - w_j
 // and mu = adj(G) A, the centre is p + sum_j mu_j u_j / (2 det G) and the squared radius is
