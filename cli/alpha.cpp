@@ -24,6 +24,7 @@ struct AlphaOptions {
   bool optimal = false;
   std::size_t components = 1;
   std::string mode = "general";
+  bool mode_given = false, manifold = false;
   std::string spectrum, persistence;
   double min_persistence = 0.0;
   unsigned threads = 0;
@@ -48,7 +49,9 @@ int run_alpha(const AlphaOptions& o) {
   if (!o.output.paths.empty() && !o.alpha && !o.optimal)
     throw UsageError("a shape (-o) needs --alpha A or --optimal");
   if (o.alpha && !std::isfinite(*o.alpha)) throw UsageError("--alpha needs a finite number");
-  const AlphaMode mode = o.mode == "regularized" ? AlphaMode::regularized : AlphaMode::general;
+  if (o.manifold && o.mode_given && o.mode == "general")
+    throw UsageError("--manifold is the boundary of the solid part: it goes with --mode regularized, not general");
+  const AlphaMode mode = o.manifold || o.mode == "regularized" ? AlphaMode::regularized : AlphaMode::general;
   Progress progress("tessera alpha");
   progress.stage("reading " + o.input.path);
   const Stopwatch read_clock;
@@ -71,7 +74,7 @@ int run_alpha(const AlphaOptions& o) {
   stats.add("command", "alpha").add("input", o.input.path).add("input_points", points.size())
       .add("weighted", weighted ? 1 : 0).add("dimension", ac.dimension()).add("vertices", ac.count(0))
       .add("edges", ac.count(1)).add("triangles", ac.count(2)).add("tetrahedra", ac.count(3))
-      .add("mode", o.mode);
+      .add("mode", mode == AlphaMode::general ? "general" : "regularized");
   const std::vector<double> spectrum = ac.spectrum(mode);
   stats.add("spectrum_size", spectrum.size()).add("alpha_solid", ac.alpha_solid());
 
@@ -82,7 +85,7 @@ int run_alpha(const AlphaOptions& o) {
   }
   double write_ms = 0.0;
   if (alpha) {
-    const AlphaBoundary boundary = ac.boundary(*alpha, mode);
+    const AlphaBoundary boundary = o.manifold ? ac.manifold_boundary(*alpha) : ac.boundary(*alpha, mode);
     const std::size_t width = std::max(1, ac.dimension());
     const std::size_t facets = boundary.facets.size() / width;
     const bool empty = boundary.facets.empty() && boundary.singular_edges.empty() &&
@@ -99,6 +102,9 @@ int run_alpha(const AlphaOptions& o) {
         .add("singular_vertices", boundary.singular_vertices.size()).add("non_manifold", boundary.non_manifold)
         .add("vertices_on_boundary", boundary.vertices_on_boundary).add("vertices_inside", boundary.vertices_inside)
         .add("betti", std::vector<double>{double(betti[0]), double(betti[1]), double(betti[2])});
+    if (o.manifold)
+      stats.add("manifold", 1).add("split_edges", boundary.split_edges).add("split_vertices", boundary.split_vertices)
+          .add("boundary_vertices", boundary.copies.size());
     const Stopwatch write_clock;
     for (std::size_t k = 0; k < o.output.paths.size(); ++k) {
       progress.stage("writing " + o.output.paths[k]);
@@ -146,7 +152,11 @@ Command add_alpha(CLI::App& parent) {
   app->add_option("--components", options->components, "For --optimal (default 1)")->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
   app->add_option("--mode", options->mode, "general (default: singular simplices count) or regularized (only the "
                                            "solid part)")
-      ->check(CLI::IsMember({"general", "regularized"}));
+      ->check(CLI::IsMember({"general", "regularized"}))
+      ->each([options](const std::string&) { options->mode_given = true; });
+  app->add_flag("--manifold", options->manifold,
+                "The boundary of the solid part as a 2-manifold (2D: disjoint polygons): pinched edges and vertices "
+                "are split into copies");
   app->add_option("--spectrum", options->spectrum, "Write the spectrum (the alpha values where the shape changes) "
                                                    "to this file, one per line");
   app->add_option("--persistence", options->persistence, "Write the persistence pairs of the filtration to this "

@@ -180,12 +180,12 @@ public:
     if (k < 1) throw py::value_error("components must be at least 1");
     return bisection ? ac_->optimal_alpha_by_bisection(k, mode_of(mode)) : ac_->optimal_alpha(k, mode_of(mode));
   }
-  py::dict boundary(double alpha2, const std::string& mode) const {
+  py::dict boundary(double alpha2, const std::string& mode, bool manifold) const {
     const AlphaMode m = mode_of(mode);
     AlphaBoundary b;
     {
       py::gil_scoped_release release;
-      b = ac_->boundary(alpha2, m);
+      b = manifold ? ac_->manifold_boundary(alpha2) : ac_->boundary(alpha2, m);
     }
     const auto width = ssize(std::max(1, ac_->dimension()));
     py::dict d;
@@ -199,6 +199,12 @@ public:
     d["non_manifold"] = b.non_manifold;
     d["vertices_on_boundary"] = b.vertices_on_boundary;
     d["vertices_inside"] = b.vertices_inside;
+    if (manifold) {
+      d["split_edges"] = b.split_edges;
+      d["split_vertices"] = b.split_vertices;
+      const auto nc = ssize(b.copies.size());
+      d["copies"] = adopt(std::move(b.copies), {nc});
+    }
     return d;
   }
   // (dimension, birth, death) as three arrays, and the simplices (global ids).
@@ -768,7 +774,7 @@ PYBIND11_MODULE(_tessera, m) {
       .def("solid_components", &Alpha::solid_components, py::arg("alpha"))
       .def("alpha_solid", &Alpha::alpha_solid)
       .def("optimal_alpha", &Alpha::optimal_alpha, py::arg("components"), py::arg("mode"), py::arg("bisection"))
-      .def("boundary", &Alpha::boundary, py::arg("alpha"), py::arg("mode"))
+      .def("boundary", &Alpha::boundary, py::arg("alpha"), py::arg("mode"), py::arg("manifold"))
       .def("persistence", &Alpha::persistence, py::arg("min_persistence"), py::arg("keep_zero_length"))
       .def("betti", &Alpha::betti, py::arg("alpha"));
   tessera::python::bind_common(t2);

@@ -91,6 +91,7 @@ tessera_library(tessera tessera
   interp/natural_neighbor.cpp
   shape/alpha_complex.cpp
   shape/alpha_shape.cpp
+  shape/alpha_manifold.cpp
   shape/alpha_persistence.cpp
 )
 target_link_libraries(tessera PUBLIC tessera_kernel)

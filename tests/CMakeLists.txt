@@ -80,6 +80,8 @@ tessera_test(test_proximity proximity/test_proximity.cpp)
 tessera_test(test_interpolate interp/test_interpolate.cpp)
 tessera_test(test_quality quality/test_quality.cpp)
 tessera_test(test_alpha shape/test_alpha.cpp)
+tessera_test(test_alpha_manifold shape/test_alpha_manifold.cpp)
+target_compile_definitions(test_alpha_manifold PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 
 tessera_test(test_io io/test_io.cpp)
 target_compile_definitions(test_io PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

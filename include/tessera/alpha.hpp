@@ -81,6 +81,11 @@ struct AlphaBoundary {
   std::size_t non_manifold = 0;
   // Vertices of the triangulation on the boundary (or on a singular simplex), and inside.
   std::size_t vertices_on_boundary = 0, vertices_inside = 0;
+  // manifold_boundary only: facets refer to these vertices (an input id each; a pinched
+  // vertex has a copy per fan of triangles, 2D per pair of edges), and how many input
+  // edges (3D) and vertices were split into copies.
+  std::vector<std::uint32_t> copies;
+  std::size_t split_edges = 0, split_vertices = 0;
 };
 
 // The alpha complex of a triangulation: it copies what it needs, so the triangulation may go.
@@ -143,6 +148,14 @@ public:
   double optimal_alpha_by_bisection(std::size_t components = 1, AlphaMode mode = AlphaMode::general) const;
   // The boundary of the shape at alpha2.
   AlphaBoundary boundary(double alpha2, AlphaMode mode = AlphaMode::general) const;
+  // The boundary of the solid part (REGULARIZED) at alpha2 as a closed 2-manifold (2D: a
+  // set of disjoint closed polygons), oriented as boundary() orients it: where the solid
+  // pinches, an edge of 2k boundary triangles is split into k edges, pairing the two
+  // triangles of each solid wedge around it, and a vertex gets one copy per fan of
+  // triangles (2D: per pair of boundary edges at it), so that every edge has two
+  // triangles and every vertex one fan. facets index copies; vertices_on_boundary counts
+  // input points.
+  AlphaBoundary manifold_boundary(double alpha2) const;
 
   // ---- Persistence (Z/2 coefficients: subcomplexes of the plane and of space have no
   // torsion, so any field gives the same diagram). keep_zero_length keeps every pair;

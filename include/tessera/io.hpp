@@ -342,7 +342,8 @@ void write_svg(const std::string& path, const SvgPicture& picture);
 // The boundary of an alpha shape (alpha.hpp) over the input points `points` (ambient
 // dimension of `ac`). In space a triangle mesh: off, ply, ply-binary, obj, vtu (face
 // property "regular": 1 for regular facets, 0 for singular ones). In the plane its edges as
-// a graph (txt, edge, obj, vtu, geojson, svg). Throws OutputError.
+// a graph (txt, edge, obj, vtu, geojson, svg). A manifold boundary (copies not empty) is
+// written over its copies of the points. Throws OutputError.
 void write_alpha_shape(const std::string& path, const AlphaComplex& ac, const AlphaBoundary& boundary,
                        std::span<const double> points, const WriteOptions& options = {});
 // The spectrum, one value per line (txt), shortest round-trip decimals.

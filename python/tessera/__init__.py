@@ -842,13 +842,18 @@ class AlphaComplex:
         3 interior (uint8 arrays)."""
         return self._core.classes(float(alpha), mode)
 
-    def shape(self, alpha, mode="general"):
+    def shape(self, alpha, mode="general", *, manifold=False):
         """The alpha shape at alpha: a dict with ``facets`` (the boundary: 3D triangles,
         counter-clockwise seen from outside, 2D edges with the interior on their left; the
         first ``regular_facets`` are regular, the rest singular), ``singular_edges``,
         ``singular_vertices``, ``non_manifold``, ``vertices_on_boundary``,
-        ``vertices_inside``, ``solid_components``."""
-        out = self._core.boundary(float(alpha), mode)
+        ``vertices_inside``, ``solid_components``.
+
+        manifold=True gives the boundary of the solid (regularized) part as a closed
+        2-manifold (2D: disjoint polygons): ``facets`` then index ``copies`` (an input id
+        each; a pinched vertex has one copy per fan), and ``split_edges`` and
+        ``split_vertices`` count what was split."""
+        out = self._core.boundary(float(alpha), "regularized" if manifold else mode, bool(manifold))
         out["solid_components"] = self.solid_components(alpha)
         return out
 

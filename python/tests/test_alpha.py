@@ -88,3 +88,21 @@ def test_shape_and_errors():
         ac.shape(float("nan"))
     with pytest.raises(ValueError):
         tessera.AlphaComplex([[0.0, 0.0, 0.0], [1.0, float("nan"), 0.0]])
+
+
+def test_manifold_shape():
+    points = np.random.default_rng(3).random((2000, 3))
+    ac = tessera.AlphaComplex(points)
+    spectrum = ac.spectrum("regularized")
+    alpha = spectrum[len(spectrum) // 20]
+    plain = ac.shape(alpha, mode="regularized")
+    shape = ac.shape(alpha, manifold=True)
+    assert plain["non_manifold"] > 0 and shape["non_manifold"] == 0
+    assert shape["split_edges"] == plain["non_manifold"] and shape["split_vertices"] > 0
+    facets, copies = shape["facets"], shape["copies"]
+    # The same triangles over the input ids; every directed edge once, its reverse once.
+    assert sorted(map(tuple, np.sort(copies[facets], axis=1))) == sorted(map(tuple, np.sort(plain["facets"], axis=1)))
+    directed = np.vstack([facets[:, [0, 1]], facets[:, [1, 2]], facets[:, [2, 0]]])
+    pairs = {tuple(e) for e in directed}
+    assert len(pairs) == len(directed) and all((b, a) in pairs for a, b in pairs)
+    assert len(np.unique(copies)) == shape["vertices_on_boundary"] < len(copies)

@@ -10,6 +10,13 @@ namespace tessera {
 
 void write_alpha_shape(const std::string& path, const AlphaComplex& ac, const AlphaBoundary& boundary,
                        std::span<const double> points, const WriteOptions& options) {
+  // A manifold boundary refers to copies of the input points.
+  std::vector<double> copied;
+  if (!boundary.copies.empty()) {
+    const std::size_t d = static_cast<std::size_t>(ac.ambient_dimension());
+    for (const std::uint32_t id : boundary.copies) copied.insert(copied.end(), &points[d * id], &points[d * id] + d);
+    points = copied;
+  }
   const std::size_t n = ac.ambient_dimension() == 3 ? points.size() / 3 : points.size() / 2;
   std::vector<double> xy(2 * n), z;
   if (ac.ambient_dimension() == 3) {
@@ -34,8 +41,12 @@ void write_alpha_shape(const std::string& path, const AlphaComplex& ac, const Al
     mesh.indices = boundary.facets;
     for (std::size_t f = 0; f < nf; ++f) mesh.labels.push_back(f < boundary.regular_facets ? 1 : 0);
     mesh.label_name = "regular";
-    mesh.description = "alpha shape boundary: " + std::to_string(boundary.regular_facets) + " regular, " +
-                       std::to_string(nf - boundary.regular_facets) + " singular triangles";
+    mesh.description = boundary.copies.empty()
+                           ? "alpha shape boundary: " + std::to_string(boundary.regular_facets) + " regular, " +
+                                 std::to_string(nf - boundary.regular_facets) + " singular triangles"
+                           : "alpha shape boundary, a 2-manifold: " + std::to_string(nf) + " triangles, " +
+                                 std::to_string(boundary.split_edges) + " edges and " +
+                                 std::to_string(boundary.split_vertices) + " vertices split";
     io_detail::write_polygon_mesh(path, format, mesh);
     return;
   }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "tessera/cdt2.hpp"
@@ -775,6 +776,40 @@ TEST_F(Cli, AlphaOptimalOnAScanAndBadUsage) {
   ASSERT_EQ(run("alpha " + bunny.string() + " --alpha 0 --mode regularized -o " + path("out/e.off")), 0) << err_;
   EXPECT_NE(err_.find("warning"), std::string::npos) << err_;
   EXPECT_EQ(slurp(path("out/e.off")).rfind("OFF\n1000 0 0\n", 0), 0u);
+}
+
+TEST_F(Cli, AlphaManifoldSplitsThePinches) {
+  const fs::path bunny = fs::path(TESSERA_SHARED_DATA) / "points3" / "bunny_1000.txt";
+  if (!fs::exists(bunny)) GTEST_SKIP() << bunny << " not found";
+  ASSERT_EQ(run("alpha " + bunny.string() + " --optimal --manifold -o " + path("out/m.off") + " --stats json"), 0)
+      << err_;
+  // The bunny's optimal shape pinches (the regularized boundary has edges of four
+  // triangles); the manifold one has none left, over copies of the pinched points.
+  EXPECT_NE(out_.find("\"non_manifold\": 0"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"mode\": \"regularized\""), std::string::npos) << out_;
+  EXPECT_EQ(out_.find("\"split_edges\": 0,"), std::string::npos) << out_;
+  // OFF: "n f 0", every edge in two triangles, once each way.
+  std::istringstream off(slurp(path("out/m.off")));
+  std::string magic;
+  std::size_t n = 0, f = 0, e = 0;
+  off >> magic >> n >> f >> e;
+  for (std::size_t i = 0; i < 3 * n; ++i) {
+    double x;
+    off >> x;
+  }
+  std::map<std::pair<int, int>, int> directed;
+  for (std::size_t i = 0; i < f; ++i) {
+    int three, a, b, c;
+    off >> three >> a >> b >> c;
+    ++directed[{a, b}], ++directed[{b, c}], ++directed[{c, a}];
+  }
+  ASSERT_GT(f, 0u);
+  for (const auto& [edge, count] : directed) {
+    EXPECT_EQ(count, 1);
+    EXPECT_EQ(directed.count({edge.second, edge.first}), 1u);
+  }
+  EXPECT_EQ(run("alpha " + bunny.string() + " --optimal --manifold --mode general -o " + path("out/g.off")), 2);
+  expect_one_error_line("tessera alpha: usage error:");
 }
 
 TEST_F(Cli, AlphaBadInputExits3WithoutOutput) {
