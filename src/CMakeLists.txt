@@ -92,6 +92,7 @@ tessera_library(tessera tessera
   shape/alpha_complex.cpp
   shape/alpha_shape.cpp
   shape/alpha_manifold.cpp
+  shape/union_of_balls.cpp
   shape/alpha_persistence.cpp
 )
 target_link_libraries(tessera PUBLIC tessera_kernel)

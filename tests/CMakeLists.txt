@@ -81,6 +81,7 @@ tessera_test(test_interpolate interp/test_interpolate.cpp)
 tessera_test(test_quality quality/test_quality.cpp)
 tessera_test(test_alpha shape/test_alpha.cpp)
 tessera_test(test_alpha_manifold shape/test_alpha_manifold.cpp)
+tessera_test(test_union_of_balls shape/test_union_of_balls.cpp)
 target_compile_definitions(test_alpha_manifold PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 
 tessera_test(test_io io/test_io.cpp)

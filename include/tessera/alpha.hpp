@@ -88,6 +88,16 @@ struct AlphaBoundary {
   std::size_t split_edges = 0, split_vertices = 0;
 };
 
+// The union of the balls B_i = (p_i, sqrt(w_i + alpha^2)) (Edelsbrunner 1995, "The union of
+// balls and its dual shape"): in space its volume and boundary area, in the plane its area
+// and perimeter (in `volume` and `area`). Per input point, the exposed part of its sphere
+// (circle) and the volume (area) of its ball inside its power cell, which partition the
+// union; zero for points whose ball is covered by the others.
+struct UnionOfBalls {
+  double volume = 0.0, area = 0.0;
+  std::vector<double> ball_volume, ball_area;
+};
+
 // The alpha complex of a triangulation: it copies what it needs, so the triangulation may go.
 class AlphaComplex {
 public:
@@ -156,6 +166,18 @@ public:
   // triangles and every vertex one fan. facets index copies; vertices_on_boundary counts
   // input points.
   AlphaBoundary manifold_boundary(double alpha2) const;
+
+  // ---- The union of balls at alpha2 (weighted points: alpha2 = 0 gives the balls of
+  // squared radius w, the van der Waals body of a molecule; unweighted: the balls of
+  // radius sqrt(alpha2)). Which intersections count is exact: the simplices of the complex
+  // at alpha2 (its nerve), and the measure is the short inclusion-exclusion over them: per
+  // sphere, the caps, two-cap lenses and three-cap triangles cut by its edges, triangles
+  // and tetrahedra (their areas by Gauss-Bonnet, their vector areas by Stokes; the volume
+  // by the divergence theorem). The per-ball volumes are computed apart, from the power
+  // faces; their sum equals `volume` up to rounding. Needs dimension() == ambient or less
+  // (coplanar balls in space are fine); empty for an empty complex. Throws
+  // std::invalid_argument for a NaN alpha2.
+  UnionOfBalls union_of_balls(double alpha2 = 0.0) const;
 
   // ---- Persistence (Z/2 coefficients: subcomplexes of the plane and of space have no
   // torsion, so any field gives the same diagram). keep_zero_length keeps every pair;
