@@ -25,7 +25,7 @@ struct AlphaOptions {
   std::size_t components = 1;
   std::string mode = "general";
   bool mode_given = false, manifold = false;
-  std::string spectrum, persistence;
+  std::string spectrum, persistence, union_of_balls;
   double min_persistence = 0.0;
   unsigned threads = 0;
 };
@@ -49,6 +49,8 @@ int run_alpha(const AlphaOptions& o) {
   if (!o.output.paths.empty() && !o.alpha && !o.optimal)
     throw UsageError("a shape (-o) needs --alpha A or --optimal");
   if (o.alpha && !std::isfinite(*o.alpha)) throw UsageError("--alpha needs a finite number");
+  if (!o.union_of_balls.empty() && !o.alpha && !o.optimal && !o.input.weights && !o.input.radii)
+    throw UsageError("--union of unweighted points needs --alpha A (the balls' squared radius)");
   if (o.manifold && o.mode_given && o.mode == "general")
     throw UsageError("--manifold is the boundary of the solid part: it goes with --mode regularized, not general");
   const AlphaMode mode = o.manifold || o.mode == "regularized" ? AlphaMode::regularized : AlphaMode::general;
@@ -116,6 +118,14 @@ int run_alpha(const AlphaOptions& o) {
     write_ms = write_clock.ms();
   }
   std::vector<std::string> written = o.output.paths;
+  if (!o.union_of_balls.empty()) {
+    progress.stage("measuring the union of balls");
+    const Stopwatch clock;
+    const UnionOfBalls u = ac.union_of_balls(alpha.value_or(0.0));
+    stats.add("union_volume", u.volume).add("union_area", u.area).add_ms("union_ms", clock.ms());
+    write_union_of_balls(o.union_of_balls, u, points.first_index);
+    written.push_back(o.union_of_balls);
+  }
   if (!o.spectrum.empty()) {
     write_alpha_spectrum(o.spectrum, spectrum);
     written.push_back(o.spectrum);
@@ -161,6 +171,10 @@ Command add_alpha(CLI::App& parent) {
                                                    "to this file, one per line");
   app->add_option("--persistence", options->persistence, "Write the persistence pairs of the filtration to this "
                                                          "file, \"dimension birth death\" per line");
+  app->add_option("--union", options->union_of_balls,
+                  "Write the union of the balls (squared radius weight + alpha; alpha 0 without --alpha) to this "
+                  "file: per point its exposed area and its volume inside its power cell (in the plane: perimeter "
+                  "and area); the totals go to the statistics");
   app->add_option("--min-persistence", options->min_persistence,
                   "Leave out pairs with death - birth at most this (default 0: the zero-length ones)");
   add_threads_option(*app, options->threads);

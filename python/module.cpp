@@ -207,6 +207,20 @@ public:
     }
     return d;
   }
+  py::dict union_of_balls(double alpha2) const {
+    UnionOfBalls u;
+    {
+      py::gil_scoped_release release;
+      u = ac_->union_of_balls(alpha2);
+    }
+    py::dict d;
+    d["volume"] = u.volume;
+    d["area"] = u.area;
+    const auto n = ssize(u.ball_volume.size());
+    d["ball_volume"] = adopt(std::move(u.ball_volume), {n});
+    d["ball_area"] = adopt(std::move(u.ball_area), {n});
+    return d;
+  }
   // (dimension, birth, death) as three arrays, and the simplices (global ids).
   py::tuple persistence(double min_persistence, bool keep_zero_length) const {
     std::vector<PersistencePair> pairs;
@@ -776,6 +790,7 @@ PYBIND11_MODULE(_tessera, m) {
       .def("optimal_alpha", &Alpha::optimal_alpha, py::arg("components"), py::arg("mode"), py::arg("bisection"))
       .def("boundary", &Alpha::boundary, py::arg("alpha"), py::arg("mode"), py::arg("manifold"))
       .def("persistence", &Alpha::persistence, py::arg("min_persistence"), py::arg("keep_zero_length"))
+      .def("union_of_balls", &Alpha::union_of_balls, py::arg("alpha"))
       .def("betti", &Alpha::betti, py::arg("alpha"));
   tessera::python::bind_common(t2);
   tessera::python::bind_common(t3);

@@ -346,6 +346,9 @@ void write_svg(const std::string& path, const SvgPicture& picture);
 // written over its copies of the points. Throws OutputError.
 void write_alpha_shape(const std::string& path, const AlphaComplex& ac, const AlphaBoundary& boundary,
                        std::span<const double> points, const WriteOptions& options = {});
+// The union of balls per input point: "# id area volume" and a line per point (ids from
+// first_index), then the totals as a comment.
+void write_union_of_balls(const std::string& path, const UnionOfBalls& u, std::size_t first_index = 0);
 // The spectrum, one value per line (txt), shortest round-trip decimals.
 void write_alpha_spectrum(const std::string& path, std::span<const double> values);
 // Persistence pairs, "dimension birth death" per line (death "inf" for an essential class).

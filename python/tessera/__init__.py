@@ -872,3 +872,12 @@ class AlphaComplex:
     def betti(self, alpha):
         """Betti numbers (b0, b1, b2) of the complex at alpha."""
         return tuple(self._core.betti(float(alpha)))
+
+    def union_of_balls(self, alpha=0.0):
+        """The union of the balls of squared radius weight + alpha (weighted points at
+        alpha 0: the balls themselves, a molecule's van der Waals body; unweighted: balls of
+        radius sqrt(alpha)), from the complex at alpha by inclusion-exclusion: a dict with
+        ``volume`` and ``area`` (points in the plane: area and perimeter), and per input
+        point ``ball_volume`` (its ball inside its power cell; they sum to the volume) and
+        ``ball_area`` (its exposed sphere), 0 for covered balls."""
+        return self._core.union_of_balls(float(alpha))

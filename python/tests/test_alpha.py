@@ -106,3 +106,17 @@ def test_manifold_shape():
     pairs = {tuple(e) for e in directed}
     assert len(pairs) == len(directed) and all((b, a) in pairs for a, b in pairs)
     assert len(np.unique(copies)) == shape["vertices_on_boundary"] < len(copies)
+
+
+def test_union_of_balls():
+    # Two crossing unit balls and a far small one: the closed form of the lens.
+    points = np.array([[0.0, 0, 0], [1.0, 0, 0], [0.3, 5, 0], [0.2, 0.1, 7]])
+    weights = np.array([1.0, 1.0, 0.01, 0.01])
+    union = tessera.AlphaComplex(points, weights).union_of_balls()
+    ball = 4 / 3 * math.pi
+    lens = math.pi * (2 - 1) ** 2 * (1 + 2 + 2 - 3 + 6 - 3) / 12
+    assert union["volume"] == pytest.approx(2 * ball - lens + 2 * ball * 1e-3, rel=1e-12)
+    assert union["ball_volume"].sum() == pytest.approx(union["volume"], rel=1e-10)
+    assert union["area"] == pytest.approx(8 * math.pi - 2 * 2 * math.pi * 0.5 + 8 * math.pi * 0.01, rel=1e-12)
+    with pytest.raises(ValueError):
+        tessera.AlphaComplex(points, weights).union_of_balls(float("nan"))

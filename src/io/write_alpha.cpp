@@ -57,6 +57,15 @@ void write_alpha_shape(const std::string& path, const AlphaComplex& ac, const Al
   write_graph(path, xy, edges, "alpha shape boundary: " + std::to_string(edges.size() / 2) + " edges", graph);
 }
 
+void write_union_of_balls(const std::string& path, const UnionOfBalls& u, std::size_t first_index) {
+  io_detail::AtomicFile out(path);
+  out.text("# id area volume (in the plane: perimeter area); each ball's exposed boundary and its part in its power cell\n");
+  for (std::size_t i = 0; i < u.ball_volume.size(); ++i)
+    out.integer(static_cast<std::int64_t>(first_index + i)).ch(' ').real(u.ball_area[i]).ch(' ').real(u.ball_volume[i]).ch('\n');
+  out.text("# total ").real(u.area).ch(' ').real(u.volume).ch('\n');
+  out.commit();
+}
+
 void write_alpha_spectrum(const std::string& path, std::span<const double> values) {
   io_detail::AtomicFile out(path);
   for (const double v : values) out.real(v).ch('\n');

@@ -812,6 +812,25 @@ TEST_F(Cli, AlphaManifoldSplitsThePinches) {
   expect_one_error_line("tessera alpha: usage error:");
 }
 
+TEST_F(Cli, AlphaUnionOfBalls) {
+  // Two crossing unit balls (a lens of 5 pi / 12) and a far small one, weighted.
+  const std::string input = write("balls.xyzw", "0 0 0 1\n1 0 0 1\n0.3 5 0 0.01\n0.2 0.1 7 0.01\n");
+  ASSERT_EQ(run("alpha " + input + " --weights --union " + path("out/u.txt") + " --stats json"), 0) << err_;
+  const std::size_t at = out_.find("\"union_volume\": ");
+  ASSERT_NE(at, std::string::npos) << out_;
+  const double volume = std::stod(out_.substr(at + 16));
+  const double pi = 3.14159265358979323846;
+  EXPECT_NEAR(volume, 8 * pi / 3 - 5 * pi / 12 + 8 * pi / 3 * 1e-3, 1e-12);
+  const std::string table = slurp(path("out/u.txt"));
+  EXPECT_EQ(table.rfind("# id area volume", 0), 0u) << table;
+  EXPECT_NE(table.find("\n3 "), std::string::npos) << table;
+  EXPECT_NE(table.find("# total "), std::string::npos) << table;
+  // Unweighted points need the balls' radius.
+  const std::string plain = write("p.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
+  EXPECT_EQ(run("alpha " + plain + " --union " + path("out/v.txt")), 2);
+  ASSERT_EQ(run("alpha " + plain + " --alpha 0.36 --union " + path("out/v.txt")), 0) << err_;
+}
+
 TEST_F(Cli, AlphaBadInputExits3WithoutOutput) {
   const std::string input = write("bad.xyz", "0 0 0\n1 0 nan\n0 1 0\n");
   EXPECT_EQ(run("alpha " + input + " --alpha 1 -o " + path("out/s.off")), 3);
