@@ -31,10 +31,10 @@ void add_threads_option(CLI::App& app, unsigned& threads, const std::string& wha
 }
 
 void add_input_options(CLI::App& app, InputOptions& input) {
-  app.add_option("INPUT", input.path, "Points: .xy .xyz .txt .csv (text), .node (Triangle), .geojson, .wkt")
+  app.add_option("INPUT", input.path, "Points: .xy .xyz .txt .csv (text), .node (Triangle), .geojson, .wkt, .ply")
       ->required();
   app.add_option("--input-format", input.format, "Read INPUT as this format instead of by its extension")
-      ->check(CLI::IsMember({"auto", "text", "csv", "node", "geojson", "wkt"}));
+      ->check(CLI::IsMember({"auto", "text", "csv", "node", "geojson", "wkt", "ply"}));
   app.add_option("--dimension", input.dimension,
                  "Values per point: 2 or 3 (default: from the data); keeps the first 2 or 3 columns")
       ->check(CLI::IsMember({2, 3}));

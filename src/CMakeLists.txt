@@ -108,6 +108,7 @@ tessera_library(tessera_io io
   io/read_poly.cpp
   io/read_text.cpp
   io/read_wkt.cpp
+  io/read_ply.cpp
   io/source.cpp
   io/svg.cpp
   io/write_geojson.cpp

@@ -72,7 +72,7 @@ public:
 // ---------------------------------------------------------------------------------------
 // Reading points
 
-enum class PointFormat { automatic, text, node, geojson, wkt };
+enum class PointFormat { automatic, text, node, geojson, wkt, ply };
 
 // The format a file name's extension implies (text for an unknown extension).
 PointFormat point_format_for(std::string_view path);

@@ -24,6 +24,7 @@ void run_parser(PointFormat format, const io_detail::Source& source, int dimensi
     case PointFormat::node: return io_detail::parse_node(source, dimension, values);
     case PointFormat::geojson: return io_detail::parse_geojson(source, dimension, values);
     case PointFormat::wkt: return io_detail::parse_wkt(source, dimension, values);
+    case PointFormat::ply: return io_detail::parse_ply(source, dimension, values);
     case PointFormat::automatic:
     case PointFormat::text: return io_detail::parse_text(source, dimension, values);
   }
@@ -36,6 +37,7 @@ PointFormat point_format_for(std::string_view path) {
   if (ext == "node") return PointFormat::node;
   if (ext == "geojson" || ext == "json") return PointFormat::geojson;
   if (ext == "wkt") return PointFormat::wkt;
+  if (ext == "ply") return PointFormat::ply;
   return PointFormat::text;
 }
 
@@ -44,6 +46,7 @@ std::optional<PointFormat> parse_point_format(std::string_view name) {
   if (name == "node") return PointFormat::node;
   if (name == "geojson" || name == "json") return PointFormat::geojson;
   if (name == "wkt") return PointFormat::wkt;
+  if (name == "ply") return PointFormat::ply;
   if (name == "auto") return PointFormat::automatic;
   return std::nullopt;
 }
@@ -55,6 +58,7 @@ std::string_view point_format_name(PointFormat format) {
     case PointFormat::node: return "node";
     case PointFormat::geojson: return "geojson";
     case PointFormat::wkt: return "wkt";
+    case PointFormat::ply: return "ply";
   }
   return "?";
 }
@@ -87,7 +91,7 @@ PointSet parse_points(std::string_view text, const std::string& name, const Read
     source.fail(source.text.size(), source.text.empty() ? "no points: the file is empty" : "no points: the file is blank");
 
   if (options.weights != WeightColumn::none && (format == PointFormat::geojson || format == PointFormat::wkt))
-    source.fail(0, "weighted points are read from text and .node files; " + std::string(point_format_name(format)) +
+    source.fail(0, "weighted points are read from text, .node and .ply files; " + std::string(point_format_name(format)) +
                        " has no weight column");
 
   io_detail::Values values;

@@ -106,5 +106,6 @@ void parse_text(const Source& source, int forced_dimension, Values& values);
 void parse_node(const Source& source, int forced_dimension, Values& values);
 void parse_geojson(const Source& source, int forced_dimension, Values& values);
 void parse_wkt(const Source& source, int forced_dimension, Values& values);
+void parse_ply(const Source& source, int forced_dimension, Values& values);
 
 }  // namespace tessera::io_detail

@@ -354,10 +354,84 @@ TEST(ReadWkt, Errors) {
   EXPECT_INPUT_ERROR("POINT EMPTY", "in.wkt", 1, 12, "no points");
 }
 
+// A binary PLY: a header, then raw values of `type`s in `order` (little or big endian).
+std::string binary_ply(bool little, const std::string& header, const std::vector<std::pair<char, double>>& values) {
+  std::string out = "ply\nformat " + std::string(little ? "binary_little_endian" : "binary_big_endian") + " 1.0\n" +
+                    header + "end_header\n";
+  for (const auto& [type, value] : values) {
+    unsigned char b[8];
+    std::size_t n = 0;
+    if (type == 'd') {
+      std::memcpy(b, &value, 8), n = 8;
+    } else if (type == 'f') {
+      const float f = static_cast<float>(value);
+      std::memcpy(b, &f, 4), n = 4;
+    } else if (type == 'i') {
+      const std::int32_t i = static_cast<std::int32_t>(value);
+      std::memcpy(b, &i, 4), n = 4;
+    } else {
+      b[0] = static_cast<unsigned char>(value), n = 1;
+    }
+    if (!little) std::reverse(b, b + n);  // the test host is little-endian
+    out.append(reinterpret_cast<const char*>(b), n);
+  }
+  return out;
+}
+
+TEST(ReadPly, AsciiAndBinaryBothEndians) {
+  const std::string ascii = "ply\nformat ascii 1.0\ncomment made by hand\nelement vertex 2\nproperty float x\n"
+                            "property float y\nproperty float z\nproperty uchar red\nelement face 1\n"
+                            "property list uchar int vertex_indices\nend_header\n1 2 3 255\n4.5 5 6 0\n3 0 1 1\n";
+  EXPECT_EQ(parse(ascii, "in.ply").coordinates, (std::vector<double>{1, 2, 3, 4.5, 5, 6}));
+  EXPECT_EQ(parse(ascii, "in.ply", 2).coordinates, (std::vector<double>{1, 2, 4.5, 5}));
+  // An element before the vertices (with a list) is skipped; doubles, floats, normals.
+  const std::string header = "element camera 1\nproperty list uchar int ids\nelement vertex 2\nproperty double x\n"
+                             "property double y\nproperty double z\nproperty float nx\n";
+  const std::vector<std::pair<char, double>> body = {{'u', 2}, {'i', 7}, {'i', 8}, {'d', 0.1}, {'d', -2}, {'d', 1e30},
+                                                     {'f', 1},  {'d', 3}, {'d', 4}, {'d', 5}, {'f', 0}};
+  for (const bool little : {true, false}) {
+    const PointSet p = parse(binary_ply(little, header, body), "in.ply");
+    EXPECT_EQ(p.dimension, 3);
+    EXPECT_EQ(p.coordinates, (std::vector<double>{0.1, -2, 1e30, 3, 4, 5}));
+  }
+  // 2D: no z. Weighted: the "weight" (or "radius") property.
+  ReadOptions weighted;
+  weighted.weights = WeightColumn::radius;
+  const std::string two = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                          "property float radius\nend_header\n1 2 3\n";
+  const PointSet w = parse_points(two, "in.ply", weighted);
+  EXPECT_EQ(w.dimension, 2);
+  EXPECT_EQ(w.weights, std::vector<double>{9});
+}
+
+TEST(ReadPly, Errors) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nend_header\n";
+  EXPECT_INPUT_ERROR(head + "1 2\n3 nan\n", "in.ply", 8, 3, "not a finite number");
+  EXPECT_INPUT_ERROR(head + "1 2\n", "in.ply", 8, 1, "announces 2 vertices");
+  EXPECT_INPUT_ERROR("plyx\n", "in.ply", 1, 1, "starts with the line");
+  EXPECT_INPUT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n1\n", "in.ply", 5, 1,
+                     "unknown PLY header line");
+  EXPECT_INPUT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n", "in.ply", 1, 1,
+                     "no x and y");
+  EXPECT_INPUT_ERROR("ply\nformat text 1.0\n", "in.ply", 2, 8, "unknown PLY format");
+  EXPECT_INPUT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty float128 x\n", "in.ply", 4, 1, "a property line");
+  const std::string header = "element vertex 2\nproperty double x\nproperty double y\n";
+  const double nan = std::nan("");
+  const InputError e = error_of(binary_ply(true, header, {{'d', 1}, {'d', 2}, {'d', 3}, {'d', nan}}), "in.ply");
+  EXPECT_NE(std::string(e.what()).find("vertex 1: y is NaN"), std::string::npos) << e.what();
+  const InputError t = error_of(binary_ply(true, header, {{'d', 1}, {'d', 2}, {'d', 3}}), "in.ply");
+  EXPECT_NE(std::string(t.what()).find("announces 2 vertices of 16 bytes; the file holds 1"), std::string::npos)
+      << t.what();
+  ReadOptions weighted;
+  weighted.weights = WeightColumn::weight;
+  EXPECT_THROW(parse_points(head + "1 2\n3 4\n", "in.ply", weighted), InputError);  // no weight property
+}
+
 TEST(ReadPoints, FormatByExtensionOrOption) {
   EXPECT_EQ(point_format_for("a/b.NODE"), PointFormat::node);
   EXPECT_EQ(point_format_for("x.geojson"), PointFormat::geojson);
   EXPECT_EQ(point_format_for("x.wkt"), PointFormat::wkt);
+  EXPECT_EQ(point_format_for("scan.PLY"), PointFormat::ply);
   EXPECT_EQ(point_format_for("dir.node/x"), PointFormat::text);
   EXPECT_EQ(point_format_for("x.csv"), PointFormat::text);
   ReadOptions options;

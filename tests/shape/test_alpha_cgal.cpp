@@ -172,7 +172,7 @@ void compare_3d(const std::vector<double>& p, bool general) {
 }
 
 TEST(AlphaCgal, ScansBothModes) {
-  for (const std::string name : {"bunny_1000.txt", "blobby.xyz", "sphere_1k.xyz"}) {
+  for (const std::string name : {"bunny_1000.txt", "blobby.xyz", "sphere_1k.xyz", "hippo1.ply"}) {
     const auto p = read3(name);
     if (p.empty()) GTEST_SKIP() << "no ../shared/data";
     SCOPED_TRACE(name);

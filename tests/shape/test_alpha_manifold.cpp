@@ -156,7 +156,7 @@ std::vector<double> read3(const std::string& name) {
 }
 
 TEST(AlphaManifold, ScansOverASweep) {
-  for (const std::string name : {"bunny_1000.txt", "bunny_5000.txt", "blobby.xyz", "sphere_1k.xyz"}) {
+  for (const std::string name : {"bunny_1000.txt", "bunny_5000.txt", "blobby.xyz", "sphere_1k.xyz", "hippo1.ply"}) {
     const auto p = read3(name);
     if (p.empty()) GTEST_SKIP() << "no ../shared/data";
     SCOPED_TRACE(name);
