@@ -195,6 +195,24 @@ UnionOfBalls AlphaComplex::union_of_balls(double alpha2) const {
     return dot(x - ck, x - ck) - r2(k) - dot(x - ci, x - ci) + r2(i);
   };
   const auto gap_gradient = [&](std::uint32_t i, std::uint32_t k) { return 2.0 * (centre(i) - centre(k)); };
+  // The length of the chord foot + t along, |t| <= half, where ball i's power is at most
+  // every link vertex's but `skip`'s (the piece of a power edge inside the ball).
+  const auto chord = [&](std::uint32_t i, const V3& foot, const V3& along, double half,
+                         const std::vector<std::uint32_t>& around, std::uint32_t skip) {
+    double lo = -half, top = half;
+    for (const std::uint32_t l : around) {
+      if (l == skip) continue;
+      const double f0 = power_gap(i, l, foot), f1 = dot(gap_gradient(i, l), along);
+      if (f1 == 0.0) {
+        if (f0 < 0.0) top = lo;
+      } else if (f1 > 0.0) {
+        lo = std::max(lo, -f0 / f1);
+      } else {
+        top = std::min(top, -f0 / f1);
+      }
+    }
+    return std::max(0.0, top - lo);
+  };
 
   // Simplices in the complex, and each edge's link (the third vertices of its triangles).
   std::array<std::vector<std::uint32_t>, 4> member;
@@ -290,19 +308,7 @@ UnionOfBalls AlphaComplex::union_of_balls(double alpha2) const {
         if (s2 <= 0.0) continue;
         const V3 foot = m - (g0 / (glen * glen)) * (g1 * e1 + g2 * e2);
         const V3 along = (1.0 / glen) * (-g2 * e1 + g1 * e2);
-        double lo = -std::sqrt(s2), top = std::sqrt(s2);
-        for (const std::uint32_t l : around) {
-          if (l == k) continue;
-          const double f0 = power_gap(i, l, foot), f1 = dot(gap_gradient(i, l), along);
-          if (f1 == 0.0) {
-            if (f0 < 0.0) top = lo;
-          } else if (f1 > 0.0) {
-            lo = std::max(lo, -f0 / f1);
-          } else {
-            top = std::min(top, -f0 / f1);
-          }
-        }
-        if (top > lo) chords += dist * (top - lo);
+        chords += dist * chord(i, foot, along, std::sqrt(s2), around, k);
       }
       const double face = 0.5 * (rho * rho * uncovered(covered) + chords);
       out.ball_volume[i] += hi * face / 3.0;
@@ -379,20 +385,9 @@ UnionOfBalls AlphaComplex::union_of_balls(double alpha2) const {
     const double s2 = r2(i) - hi * hi;
     if (s2 <= 0.0) continue;
     const V3 foot = ci + hi * u, along{-u[1], u[0], 0.0};
-    double lo = -std::sqrt(s2), top = std::sqrt(s2);
-    for (const std::uint32_t l : link[x]) {
-      const double f0 = power_gap(i, l, foot), f1 = dot(gap_gradient(i, l), along);
-      if (f1 == 0.0) {
-        if (f0 < 0.0) top = lo;
-      } else if (f1 > 0.0) {
-        lo = std::max(lo, -f0 / f1);
-      } else {
-        top = std::min(top, -f0 / f1);
-      }
-    }
-    if (top <= lo) continue;
-    out.ball_volume[i] += 0.5 * hi * (top - lo);
-    out.ball_volume[j] += 0.5 * hj * (top - lo);
+    const double length = chord(i, foot, along, std::sqrt(s2), link[x], kNone);
+    out.ball_volume[i] += 0.5 * hi * length;
+    out.ball_volume[j] += 0.5 * hj * length;
   }
   for (double& v : out.ball_volume) v *= unscale_volume;
   return out;

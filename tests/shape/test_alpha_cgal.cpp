@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "random.hpp"
+#include "shared_data.hpp"
 #include "tessera/alpha.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/delaunay3.hpp"
@@ -154,14 +155,6 @@ void expect_same_3d(Shape& as, const AlphaComplex& ac, bool general) {
   EXPECT_EQ(ac.solid_components(minimum), as.number_of_solid_components());
 }
 
-std::vector<double> read3(const std::string& name) {
-  const auto path = std::filesystem::path(TESSERA_SHARED_DATA) / "points3" / name;
-  if (!std::filesystem::exists(path)) return {};
-  ReadOptions options;
-  options.dimension = 3;
-  return read_points(path.string(), options).coordinates;
-}
-
 void compare_3d(const std::vector<double>& p, bool general) {
   std::vector<std::pair<K::Point_3, std::uint32_t>> input;
   for (std::uint32_t i = 0; i < p.size() / 3; ++i) input.push_back({K::Point_3(p[3 * i], p[3 * i + 1], p[3 * i + 2]), i});
@@ -173,7 +166,7 @@ void compare_3d(const std::vector<double>& p, bool general) {
 
 TEST(AlphaCgal, ScansBothModes) {
   for (const std::string name : {"bunny_1000.txt", "blobby.xyz", "sphere_1k.xyz", "hippo1.ply"}) {
-    const auto p = read3(name);
+    const auto p = shared_points3(name);
     if (p.empty()) GTEST_SKIP() << "no ../shared/data";
     SCOPED_TRACE(name);
     compare_3d(p, true);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "random.hpp"
+#include "shared_data.hpp"
 #include "tessera/alpha.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/delaunay3.hpp"
@@ -147,17 +148,9 @@ Sweep sweep_3d(std::span<const double> p, const AlphaComplex& ac) {
   return total;
 }
 
-std::vector<double> read3(const std::string& name) {
-  const auto path = std::filesystem::path(TESSERA_SHARED_DATA) / "points3" / name;
-  if (!std::filesystem::exists(path)) return {};
-  ReadOptions options;
-  options.dimension = 3;
-  return read_points(path.string(), options).coordinates;
-}
-
 TEST(AlphaManifold, ScansOverASweep) {
   for (const std::string name : {"bunny_1000.txt", "bunny_5000.txt", "blobby.xyz", "sphere_1k.xyz", "hippo1.ply"}) {
-    const auto p = read3(name);
+    const auto p = shared_points3(name);
     if (p.empty()) GTEST_SKIP() << "no ../shared/data";
     SCOPED_TRACE(name);
     const AlphaComplex ac{Delaunay3(p)};
