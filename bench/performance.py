@@ -477,6 +477,13 @@ v3_total1 = gbench("bench_voronoi3", "tessera_total/1000000/1/real_time")
 mesh_cgal = gbench("bench_cdt2", "mesh/cgal/iterations:1")
 r3_build1 = gbench("bench_regular", "tessera_regular3/1000000")
 A = "bench_alpha"
+
+
+def alpha_row(label, case, threads=1, fmt=fmt_s, target=("<=", 0.5, "≤ 0.5 × CGAL")):
+    """bench_alpha: ours (tessera_alpha<weighted>/n/threads) against CGAL's one-thread run of the same points."""
+    cgal = gbench(A, f"cgal_alpha<{case}/1")
+    return Row(label, gbench(A, f"tessera_alpha<{case}/{threads}"), fmt=fmt, anchor=cgal,
+               ratios=[Ratio("over", cgal, "× CGAL", target)])
 voropp_poly = gbench("bench_voronoi3", "voropp_poly/1000000/real_time")
 power_total1 = gbench("bench_voronoi3", "power_total/1000000/1/real_time")
 power_agreement = gbench("bench_voronoi3", "power_agreement/10000/iterations:1")
@@ -599,24 +606,12 @@ TABLES = [
             ratios=[queries]),
     ]),
     Table("alpha", "^bench_alpha:", "triangulation + full filtration", "CGAL (Alpha_shape_3, Epick, GENERAL)", [
-        Row("bunny_5000 (../shared/data), 1 thread", gbench(A, "tessera_alpha<false>/0/1"),
-            anchor=gbench(A, "cgal_alpha<false>/0/1"),
-            ratios=[Ratio("over", gbench(A, "cgal_alpha<false>/0/1"), "× CGAL", ("<=", 0.5, "≤ 0.5 × CGAL"))]),
-        Row("10^5 uniform in the unit cube, 1 thread", gbench(A, "tessera_alpha<false>/100000/1"), fmt=fmt_s,
-            anchor=gbench(A, "cgal_alpha<false>/100000/1"),
-            ratios=[Ratio("over", gbench(A, "cgal_alpha<false>/100000/1"), "× CGAL", ("<=", 0.5, "≤ 0.5 × CGAL"))]),
-        Row("10^6 uniform, 1 thread", gbench(A, "tessera_alpha<false>/1000000/1"), fmt=fmt_s,
-            anchor=gbench(A, "cgal_alpha<false>/1000000/1"),
-            ratios=[Ratio("over", gbench(A, "cgal_alpha<false>/1000000/1"), "× CGAL", ("<=", 0.5, "≤ 0.5 × CGAL"))]),
-        Row("the same, 2 threads (the triangulation's)", gbench(A, "tessera_alpha<false>/1000000/2"), fmt=fmt_s,
-            anchor=gbench(A, "cgal_alpha<false>/1000000/1"),
-            ratios=[Ratio("over", gbench(A, "cgal_alpha<false>/1000000/1"), "× CGAL")]),
-        Row("10^5 weighted (weights in [0, 1e-4)), 1 thread", gbench(A, "tessera_alpha<true>/100000/1"), fmt=fmt_s,
-            anchor=gbench(A, "cgal_alpha<true>/100000/1"),
-            ratios=[Ratio("over", gbench(A, "cgal_alpha<true>/100000/1"), "× CGAL", ("<=", 0.5, "≤ 0.5 × CGAL"))]),
-        Row("10^6 weighted, 1 thread", gbench(A, "tessera_alpha<true>/1000000/1"), fmt=fmt_s,
-            anchor=gbench(A, "cgal_alpha<true>/1000000/1"),
-            ratios=[Ratio("over", gbench(A, "cgal_alpha<true>/1000000/1"), "× CGAL", ("<=", 0.5, "≤ 0.5 × CGAL"))]),
+        alpha_row("bunny_5000 (../shared/data), 1 thread", "false>/0", fmt=fmt_ms),
+        alpha_row("10^5 uniform in the unit cube, 1 thread", "false>/100000"),
+        alpha_row("10^6 uniform, 1 thread", "false>/1000000"),
+        alpha_row("the same, 2 threads (the triangulation's)", "false>/1000000", threads=2, target=None),
+        alpha_row("10^5 weighted (weights in [0, 1e-4)), 1 thread", "true>/100000"),
+        alpha_row("10^6 weighted, 1 thread", "true>/1000000"),
         Row("persistence of the filtration alone, bunny_5000", gbench(A, "tessera_persistence/0/1")),
         Row("persistence of the filtration alone, 10^5 uniform", gbench(A, "tessera_persistence/100000/1"), fmt=fmt_s),
     ]),

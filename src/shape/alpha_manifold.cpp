@@ -4,21 +4,12 @@
 #include <algorithm>
 #include <numeric>
 
+#include "shape/alpha_internal.hpp"
 #include "tessera/alpha.hpp"
 #include "tessera/tds3.hpp"
 
 namespace tessera {
 namespace {
-
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
-};
 
 int local_index(const std::uint32_t* v, int n, std::uint32_t id) {
   for (int i = 0; i < n; ++i)
@@ -125,7 +116,7 @@ AlphaBoundary AlphaComplex::manifold_boundary(double alpha2) const {
   }
   std::vector<std::uint32_t> copy_of(mate.size());
   const auto glue = [&] {
-    UnionFind fans(mate.size());
+    detail::UnionFind fans(mate.size());
     for (std::uint32_t f = 0; f < nf; ++f) {
       if (K == 2) {
         fans.unite(2 * f + 1, 2 * mate[2 * f]);  // the head of f is the tail of its successor
@@ -149,7 +140,6 @@ AlphaBoundary AlphaComplex::manifold_boundary(double alpha2) const {
       copy_of[c] = root_copy[r];
     }
   };
-  glue();
   if (K == 3) {
     // The edges of more than two boundary triangles, with their triangles.
     std::vector<std::array<std::uint32_t, 3>> edges;  // (a, b, facet), a < b
@@ -196,7 +186,7 @@ AlphaBoundary AlphaComplex::manifold_boundary(double alpha2) const {
         auto hi = std::partition_point(lo, by_vertex.end(), [&](std::uint32_t c) { return corner_ids[c] == v; });
         std::vector<std::uint32_t> corners(lo, hi);
         std::sort(corners.begin(), corners.end());
-        UnionFind local(corners.size());
+        detail::UnionFind local(corners.size());
         const auto at = [&](std::uint32_t c) {
           return static_cast<std::uint32_t>(std::lower_bound(corners.begin(), corners.end(), c) - corners.begin());
         };
@@ -314,9 +304,9 @@ AlphaBoundary AlphaComplex::manifold_boundary(double alpha2) const {
             mate[order[i + 1]] = order[i] / 3;
           }
       }
-      if (changed) glue();
     }
   }
+  glue();
   out.facets.assign(copy_of.begin(), copy_of.end());
   out.regular_facets = nf;
   std::vector<std::uint32_t> inputs = out.copies;

@@ -21,18 +21,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Union-find whose roots are the members entered first (forward) or last (reverse): the
-// elder of two roots stays the root.
-struct ElderForest {
-  std::vector<std::uint32_t> parent;
-  explicit ElderForest(std::size_t n) : parent(n) {
-    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-};
 
 }  // namespace
 
@@ -58,7 +46,7 @@ std::vector<PersistencePair> AlphaComplex::persistence(double min_persistence, b
   for (std::uint32_t v = 0; v < nv; ++v) local[vertices_[0][v]] = v;
   std::vector<std::uint8_t> negative_edge(dimension_ >= 1 ? counts_[1] : 0, 0);
   {
-    ElderForest forest(nv);
+    detail::UnionFind forest(nv);
     for (const std::uint32_t g : filtration_) {
       if (dimension_ < 1 || g < offsets_[1] || g >= offsets_[2]) continue;
       const std::uint32_t e = static_cast<std::uint32_t>(g - offsets_[1]);
@@ -67,7 +55,7 @@ std::vector<PersistencePair> AlphaComplex::persistence(double min_persistence, b
       const bool a_younger = position[a] > position[b];
       const std::uint32_t younger = a_younger ? a : b, elder = a_younger ? b : a;
       add(0, younger, g);
-      forest.parent[younger] = elder;
+      forest.parent[younger] = elder;  // the elder root stays
       negative_edge[e] = 1;
     }
     if (nv > 0) add(0, forest.find(0), kNone);
@@ -80,7 +68,7 @@ std::vector<PersistencePair> AlphaComplex::persistence(double min_persistence, b
     const std::size_t nt = counts_[d];
     const std::uint32_t top0 = static_cast<std::uint32_t>(offsets_[d]);
     const std::uint32_t outside = static_cast<std::uint32_t>(nt);
-    ElderForest forest(nt + 1);
+    detail::UnionFind forest(nt + 1);
     auto age = [&](std::uint32_t t) { return t == outside ? total : std::size_t{position[top0 + t]}; };
     void_facet.assign(counts_[d - 1], 0);
     for (std::size_t i = total; i-- > 0;) {

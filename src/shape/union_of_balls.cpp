@@ -17,6 +17,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 
 #include "tessera/alpha.hpp"
@@ -75,6 +76,17 @@ Cap cap_of(const V3& ci, double r2i, const V3& cj, double r2j) {
   return c;
 }
 
+// The longest piece that the arcs [lo, hi] and [delta - half, delta + half] of a circle
+// (angles about the same origin, delta in (-pi, pi]) share; empty when hi <= lo.
+std::pair<double, double> shared_arc(double lo, double hi, double delta, double half) {
+  double best_lo = 0.0, best_hi = 0.0;
+  for (const double shift : {-2 * kPi, 0.0, 2 * kPi}) {
+    const double l = std::max(lo, delta + shift - half), h = std::min(hi, delta + shift + half);
+    if (h - l > best_hi - best_lo) best_lo = l, best_hi = h;
+  }
+  return {best_lo, best_hi};
+}
+
 struct Patch {
   double area = 0.0;
   V3 vector{0, 0, 0};
@@ -120,14 +132,7 @@ Patch patch(const Cap* caps, int m) {
         base = centre, lo = -half, hi = half, first = false;
         continue;
       }
-      // The piece of [lo, hi] (around base) that [centre +- half] overlaps most.
-      const double delta = wrap(centre - base);
-      double best_lo = 0.0, best_hi = 0.0;
-      for (const double shift : {-2 * kPi, 0.0, 2 * kPi}) {
-        const double l = std::max(lo, delta + shift - half), h = std::min(hi, delta + shift + half);
-        if (h - l > best_hi - best_lo) best_lo = l, best_hi = h;
-      }
-      lo = best_lo, hi = best_hi;
+      std::tie(lo, hi) = shared_arc(lo, hi, wrap(centre - base), half);
     }
     const Cap& c = caps[a];
     const double phi = hi - lo;
@@ -350,12 +355,7 @@ UnionOfBalls AlphaComplex::union_of_balls(double alpha2) const {
         // The arc of circle a inside both other disks.
         const auto [c1, h1] = arc_of(t[a], t[(a + 1) % 3]);
         const auto [c2, h2] = arc_of(t[a], t[(a + 2) % 3]);
-        const double delta = wrap(c2 - c1);
-        double best_lo = 0.0, best_hi = 0.0;
-        for (const double shift : {-2 * kPi, 0.0, 2 * kPi}) {
-          const double l = std::max(-h1, delta + shift - h2), h = std::min(h1, delta + shift + h2);
-          if (h - l > best_hi - best_lo) best_lo = l, best_hi = h;
-        }
+        const auto [best_lo, best_hi] = shared_arc(-h1, h1, wrap(c2 - c1), h2);
         if (best_hi <= best_lo) continue;
         angle[t[a]] += best_hi - best_lo;
         turn[t[a]] = turn[t[a]] + unit_arc(c1 + 0.5 * (best_lo + best_hi), 0.5 * (best_hi - best_lo));
