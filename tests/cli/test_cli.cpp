@@ -783,7 +783,7 @@ TEST_F(Cli, AlphaManifoldSplitsThePinches) {
   if (!fs::exists(bunny)) GTEST_SKIP() << bunny << " not found";
   ASSERT_EQ(run("alpha " + bunny.string() + " --optimal --manifold -o " + path("out/m.off") + " --stats json"), 0)
       << err_;
-  // The bunny's optimal shape pinches (the regularized boundary has edges of four
+  // The bunny's optimal shape pinches (the regularized boundary has edges of more than two
   // triangles); the manifold one has none left, over copies of the pinched points.
   EXPECT_NE(out_.find("\"non_manifold\": 0"), std::string::npos) << out_;
   EXPECT_NE(out_.find("\"mode\": \"regularized\""), std::string::npos) << out_;
