@@ -105,3 +105,6 @@ if(CGAL_FOUND)
   target_link_libraries(bench_alpha PRIVATE CGAL::CGAL)
   target_compile_definitions(bench_alpha PRIVATE TESSERA_HAVE_CGAL=1)
 endif()
+
+add_executable(memory_alpha memory_alpha.cpp)
+target_link_libraries(memory_alpha PRIVATE tessera tessera_options)

@@ -70,11 +70,21 @@ def memory(binary, *args):
     return case_id
 
 
+def python_script(case_id, script, *args):
+    """A Python script of bench/ that prints one JSON object, run with the build's module."""
+    CASES[case_id] = {"kind": "python", "script": script, "args": list(args)}
+    return case_id
+
+
 def python_rows(dims):
     """bench/python_vs_scipy.py --dims `dims` (one process for all of that dimension's rows)."""
-    case_id = f"python_vs_scipy:{dims}d"
-    CASES[case_id] = {"kind": "python", "binary": "python_vs_scipy.py", "dims": dims}
-    return case_id
+    return python_script(f"python_vs_scipy:{dims}d", "python_vs_scipy.py", "--dims", str(dims), "--json")
+
+
+def gudhi_case(lib, points, weighted=False):
+    """bench/alpha_vs_gudhi.py: one library, one input."""
+    args = ["--lib", lib, "--input", points] + (["--weighted"] if weighted else [])
+    return python_script(f"alpha_vs_gudhi:{lib}/{points}{'/weighted' if weighted else ''}", "alpha_vs_gudhi.py", *args)
 
 
 def case_command(case_id, build):
@@ -83,7 +93,7 @@ def case_command(case_id, build):
         return engine_table.benchmark_command(build, case["binary"], case["name"])
     if case["kind"] == "memory":
         return [os.path.join(build, "bench", case["binary"])] + case["args"]
-    return [PYTHON, os.path.join(HERE, "python_vs_scipy.py"), "--dims", str(case["dims"]), "--json"]
+    return [PYTHON, os.path.join(HERE, case["script"])] + case["args"]
 
 
 def shown_command(case_id, build):
@@ -91,7 +101,7 @@ def shown_command(case_id, build):
     rel = os.path.relpath(build, ROOT)
     case = CASES[case_id]
     if case["kind"] == "python":
-        return f"PYTHONPATH={rel}/python /usr/bin/python3 bench/python_vs_scipy.py --dims {case['dims']} --json"
+        return f"PYTHONPATH={rel}/python /usr/bin/python3 bench/{case['script']} " + " ".join(case["args"])
     if case["kind"] == "gbench":
         return (f"{rel}/bench/{case['binary']} --benchmark_filter='^{re.escape(case['name'])}$' "
                 f"--benchmark_format=json")
@@ -206,6 +216,14 @@ def fmt_ms(v):
 
 def fmt_s(v):
     return f"{v / 1000:.2f} s"
+
+
+def fmt_mib(v):
+    return f"{v:.0f} MiB"
+
+
+def peak_mib(run):
+    return run["benchmarks"][0]["peak_growth_mib"]
 
 
 def fmt_bpp(v):
@@ -484,6 +502,20 @@ def alpha_row(label, case, threads=1, fmt=fmt_s, target=("<=", 0.5, "≤ 0.5 × 
     cgal = gbench(A, f"cgal_alpha<{case}/1")
     return Row(label, gbench(A, f"tessera_alpha<{case}/{threads}"), fmt=fmt, anchor=cgal,
                ratios=[Ratio("over", cgal, "× CGAL", target)])
+def memory_alpha_row(label, *args):
+    """memory_alpha: the complex's peak growth, and its ratio to the triangulation's in the same run."""
+    return Row(label, memory("memory_alpha", *args), metric=bytes_per_point(1), fmt=fmt_bpp,
+               ratios=[Ratio("value", None, "× the triangulation's", ("<=", 2.0, "≤ 2 × the triangulation's"),
+                             metric=lambda run: run["bytes_per_point"][1] / run["bytes_per_point"][0])])
+
+
+def gudhi_row(label, points, weighted=False, fmt=fmt_s):
+    """alpha_vs_gudhi.py: tessera's Python module against GUDHI's on the same points."""
+    theirs = gudhi_case("gudhi", points, weighted)
+    return Row(label, gudhi_case("tessera", points, weighted), fmt=fmt, anchor=theirs,
+               ratios=[Ratio("over", theirs, "× GUDHI", ("<=", 0.2, "≤ 0.2 × GUDHI"))])
+
+
 voropp_poly = gbench("bench_voronoi3", "voropp_poly/1000000/real_time")
 power_total1 = gbench("bench_voronoi3", "power_total/1000000/1/real_time")
 power_agreement = gbench("bench_voronoi3", "power_agreement/10000/iterations:1")
@@ -614,6 +646,23 @@ TABLES = [
         alpha_row("10^6 weighted, 1 thread", "true>/1000000"),
         Row("persistence of the filtration alone, bunny_5000", gbench(A, "tessera_persistence/0/1")),
         Row("persistence of the filtration alone, 10^5 uniform", gbench(A, "tessera_persistence/100000/1"), fmt=fmt_s),
+    ]),
+    Table("alpha_memory", "^memory_alpha:", "peak memory, 1 thread", "—", [
+        memory_alpha_row("the complex, 10^6 uniform", "1000000"),
+        memory_alpha_row("the complex, 10^6 weighted", "1000000", "weighted"),
+        Row("its Delaunay3, in the same run", memory("memory_alpha", "1000000"), metric=bytes_per_point(0), fmt=fmt_bpp),
+        Row("persistence() on top of the complex", memory("memory_alpha", "1000000"), metric=bytes_per_point(2),
+            fmt=fmt_bpp),
+    ]),
+    Table("alpha_gudhi", "^alpha_vs_gudhi:", "filtration + persistence, from the points", "GUDHI (AlphaComplex + persistence)", [
+        gudhi_row("bunny_5000 (../shared/data)", "bunny", fmt=fmt_ms),
+        gudhi_row("10^5 uniform in the unit cube", "100000"),
+        gudhi_row("10^5 weighted (weights in [0, 1e-4))", "100000", weighted=True),
+        gudhi_row("10^6 uniform", "1000000"),
+        Row("peak memory of the call, 10^5 uniform", gudhi_case("tessera", "100000"), metric=peak_mib, fmt=fmt_mib,
+            anchor=gudhi_case("gudhi", "100000"), ratios=[Ratio("over", gudhi_case("gudhi", "100000"), "× GUDHI")]),
+        Row("peak memory of the call, 10^6 uniform", gudhi_case("tessera", "1000000"), metric=peak_mib, fmt=fmt_mib,
+            anchor=gudhi_case("gudhi", "1000000"), ratios=[Ratio("over", gudhi_case("gudhi", "1000000"), "× GUDHI")]),
     ]),
     Table("python", "^python_vs_scipy:", None, None,
           [Row("", python_rows(2)), Row("", python_rows(3))], facts=facts_python, columns=render_python),
