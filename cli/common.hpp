@@ -54,6 +54,7 @@ Command add_cdt(CLI::App& parent);
 Command add_mesh(CLI::App& parent);
 Command add_triangle(CLI::App& parent);
 Command add_alpha(CLI::App& parent);
+Command add_reconstruct(CLI::App& parent);
 
 // Names as CLI11's IsMember takes them (from the library's *_names()).
 std::vector<std::string> strings(const std::vector<std::string_view>& names);

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.footer(std::string("Run 'tessera COMMAND --help' for the options of a command.\n\n") + kExitCodeHelp);
   const Command commands[] = {add_delaunay(app), add_voronoi(app), add_graph(app), add_interpolate(app),
                               add_quality(app), add_check(app), add_empty(app), add_cdt(app),
-                              add_mesh(app), add_triangle(app), add_alpha(app)};
+                              add_mesh(app), add_triangle(app), add_alpha(app), add_reconstruct(app)};
 
   try {
     app.parse(argc, argv);

@@ -29,6 +29,7 @@
 #include "tessera/delaunay3.hpp"
 #include "tessera/error.hpp"
 #include "tessera/proximity.hpp"
+#include "tessera/reconstruct.hpp"
 #include "tessera/regular2.hpp"
 #include "tessera/regular3.hpp"
 #include "tessera/voronoi2.hpp"
@@ -642,6 +643,30 @@ py::array proximity_graph(const Points& points, const std::string& kind, std::si
   return adopt(std::move(flat), {ssize(edges.size()), 2});
 }
 
+// The curves through (n, 2) points (reconstruct.hpp): (edges (m, 2), [curve], [closed]).
+py::tuple reconstruct_curve(const Points& points, const std::string& method) {
+  const auto [xyz, d] = points_2d_or_3d(points);
+  const auto parsed = parse_curve_method(method);
+  if (!parsed) throw py::value_error("unknown curve method '" + method + "' (crust, nn-crust)");
+  if (d != 2) throw py::value_error("reconstruct_curve: points must be (n, 2)");
+  const CurveReconstruction r = naming("points", [&, xyz = xyz] {
+    py::gil_scoped_release release;
+    return tessera::reconstruct_curve(Delaunay2(xyz), *parsed);
+  });
+  std::vector<Index> flat;
+  flat.reserve(2 * r.edges.size());
+  for (const Edge& e : r.edges) {
+    flat.push_back(e.a);
+    flat.push_back(e.b);
+  }
+  py::list curves, closed;
+  for (const Polyline& c : r.curves) {
+    curves.append(adopt(std::vector<Index>(c.vertices.begin(), c.vertices.end()), {ssize(c.vertices.size())}));
+    closed.append(c.closed);
+  }
+  return py::make_tuple(adopt(std::move(flat), {ssize(r.edges.size()), 2}), curves, closed);
+}
+
 // The box the cells of (n, 2) or (n, 3) points are clipped to by default: (xmin, ymin,
 // xmax, ymax) or (xmin, ymin, zmin, xmax, ymax, zmax).
 py::array default_clip_box(const Points& points) {
@@ -749,6 +774,7 @@ PYBIND11_MODULE(_tessera, m) {
   });
   m.def("proximity_graph", &tessera::python::proximity_graph, py::arg("points"), py::arg("kind"), py::arg("k"));
   m.def("largest_empty_circle", &tessera::python::largest_empty_circle, py::arg("points"));
+  m.def("reconstruct_curve", &tessera::python::reconstruct_curve, py::arg("points"), py::arg("method"));
   m.def("default_clip_box", &tessera::python::default_clip_box, py::arg("points"));
   m.attr("__version__") = TESSERA_VERSION;
   m.attr("max_points") = tessera::Delaunay2::kMaxPoints;

@@ -94,6 +94,7 @@ tessera_library(tessera tessera
   shape/alpha_manifold.cpp
   shape/union_of_balls.cpp
   shape/alpha_persistence.cpp
+  reconstruct/curve_crust.cpp
 )
 target_link_libraries(tessera PUBLIC tessera_kernel)
 # OpenMP (GCC's libgomp) runs the parallel rounds of the builds (delaunay2/3 parallel.cpp).

@@ -62,6 +62,7 @@ class Regular2;
 class Regular3;
 class Voronoi3;
 struct Interpolated;
+struct Polyline;
 
 // An output file could not be created or written.
 class OutputError : public Error {
@@ -286,6 +287,11 @@ void write_cells(const std::string& path, const CellsView& cells, const WriteOpt
 // vtu (a graph in space; the others show x and y). Throws OutputError, also for the other formats.
 void write_graph(const std::string& path, std::span<const double> xy, std::span<const std::uint32_t> edges,
                  const std::string& title, const WriteOptions& options = {});
+
+// Writes reconstructed curves (reconstruct.hpp) as text: a comment line, then one curve
+// per line, "closed" or "open" and its vertex numbers in order (from first_index). Throws
+// OutputError.
+void write_curves(const std::string& path, std::span<const Polyline> curves, std::uint32_t first_index = 0);
 
 // A grid of values (an interpolated surface): ncols x nrows square cells of side `cell`,
 // the lower left corner at (x, y); values row by row from the top (north) row, NaN where

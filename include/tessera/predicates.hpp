@@ -155,6 +155,13 @@ int orient2d_circumcenter(const double* p, const double* q, const double* a, con
                           const double* c) noexcept;
 int compare_bisector_crossings(const double* p, const double* q, const double* s, const double* u,
                                const double* w) noexcept;
+// For the crust of a curve sample (reconstruct.hpp): for an edge pq of a Delaunay
+// triangulation with triangles pqr on its left and qps on its right, the sign of
+// ((r - p).(r - q)) ((s - p).(s - q)) + orient2d(p, q, r) orient2d(p, q, s), that is of
+// cot(angle at r) cot(angle at s) - 1 times a positive number: >= 0 exactly when a circle
+// through p and q holds neither a sample nor either Voronoi vertex u, v (the circumcentres
+// of pqr and qps) inside (Gold and Snoeyink's one-step crust test).
+int crust_edge_sign(const double* p, const double* q, const double* r, const double* s) noexcept;
 // For the largest empty sphere: the sign of orient3d(a, b, c, circumcenter of p, q, r, s);
 // 0 also when p, q, r, s are coplanar (no circumcenter).
 int orient3d_circumcenter(const double* a, const double* b, const double* c, const double* p, const double* q,

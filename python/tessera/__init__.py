@@ -27,11 +27,14 @@ identical for every count).
 import gc
 import operator
 
+import typing
+
 import numpy as np
 
 from . import _tessera
 
-__all__ = ["Delaunay", "Voronoi", "ConvexHull", "AlphaComplex", "proximity_graph", "largest_empty_circle"]
+__all__ = ["Delaunay", "Voronoi", "ConvexHull", "AlphaComplex", "proximity_graph", "largest_empty_circle",
+           "reconstruct", "Curves"]
 __version__ = _tessera.__version__
 
 # The C++ triangulation class per dimension of the points; every class below dispatches
@@ -739,6 +742,33 @@ def proximity_graph(points, kind="emst", k=6):
     Merged duplicates take no part (they share the index of their first occurrence).
     """
     return _tessera.proximity_graph(np.ascontiguousarray(points, dtype=np.float64), kind, int(k))
+
+
+class Curves(typing.NamedTuple):
+    """Curves through (n, 2) points: ``edges`` (m, 2) of point indices (sorted), ``curves``
+    a list of index arrays in order along each curve, ``closed`` whether each one closes
+    (closed ones first, counter-clockwise from their smallest index)."""
+    edges: np.ndarray
+    curves: list
+    closed: list
+
+
+def reconstruct(points, method="crust"):
+    """The curves through a sample of (n, 2) points, by Voronoi filtering, exact.
+
+    method: "crust" (Amenta, Bern and Eppstein: the Delaunay edges with a circle through
+    their ends that holds no sample and no Voronoi vertex) or "nn-crust" (Dey and Kumar:
+    each point's edge to its nearest neighbour and to its nearest one on the other side).
+    On a dense enough sample of closed smooth curves (epsilon < 0.25, < 1/3 for nn-crust)
+    the curves are exactly the polygons through the samples in their order. Returns
+    :class:`Curves`. Merged duplicates share the index of their first occurrence.
+    Surface reconstruction of (n, 3) points is not built yet: NotImplementedError.
+    """
+    points = _as_array(points, "points", 2)
+    if points.ndim == 2 and points.shape[1] == 3:
+        raise NotImplementedError("reconstruct: surfaces from (n, 3) points are not built yet; curves need (n, 2)")
+    edges, curves, closed = _tessera.reconstruct_curve(points, method)
+    return Curves(edges, [c.astype(np.int32) for c in curves], list(closed))
 
 
 def largest_empty_circle(points):

@@ -2,6 +2,7 @@
 // that carry lines.
 #include "atomic_file.hpp"
 #include "tessera/io.hpp"
+#include "tessera/reconstruct.hpp"
 
 namespace tessera {
 
@@ -71,6 +72,18 @@ void write_graph(const std::string& path, std::span<const double> xy, std::span<
       }
       out.text("\n]}\n");
       break;
+  }
+  out.commit();
+}
+
+void write_curves(const std::string& path, std::span<const Polyline> curves, std::uint32_t first_index) {
+  io_detail::AtomicFile out(path);
+  out.text("# ").integer(static_cast<std::int64_t>(curves.size()))
+      .text(" curves: \"closed\" or \"open\", then the point numbers in order\n");
+  for (const Polyline& c : curves) {
+    out.text(c.closed ? "closed" : "open");
+    for (const std::uint32_t v : c.vertices) out.ch(' ').integer(std::int64_t{v} + first_index);
+    out.ch('\n');
   }
   out.commit();
 }

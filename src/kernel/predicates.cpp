@@ -552,6 +552,30 @@ int compare_bisector_crossings(const double* p, const double* q, const double* s
       .sign();
 }
 
+int crust_edge_sign(const double* p, const double* q, const double* r, const double* s) noexcept {
+  auto expression = [&](auto&& diff) {
+    const auto qx = diff(q[0], p[0]), qy = diff(q[1], p[1]);
+    const auto rx = diff(r[0], p[0]), ry = diff(r[1], p[1]), sx = diff(s[0], p[0]), sy = diff(s[1], p[1]);
+    const auto dot_r = rx * (rx - qx) + ry * (ry - qy), dot_s = sx * (sx - qx) + sy * (sy - qy);
+    const auto orient_r = qx * ry - qy * rx, orient_s = qx * sy - qy * sx;
+    return dot_r * dot_s + orient_r * orient_s;
+  };
+  const double value = expression([](double x, double y) { return x - y; });
+  const double magnitude = [&] {
+    const auto a = [](double x, double y) { return std::abs(x - y); };
+    const double qx = a(q[0], p[0]), qy = a(q[1], p[1]), rx = a(r[0], p[0]), ry = a(r[1], p[1]);
+    const double sx = a(s[0], p[0]), sy = a(s[1], p[1]);
+    const double dot_r = rx * (rx + qx) + ry * (ry + qy), dot_s = sx * (sx + qx) + sy * (sy + qy);
+    return dot_r * dot_s + (qx * ry + qy * rx) * (qx * sy + qy * sx);
+  }();
+  const double bound = 32.0 * detail::kUnitRoundoff * magnitude + detail::kUnderflowGuard;
+  if (std::abs(value) > bound) return detail::sign_of(value);
+  const double* pts[] = {p, q, r, s};
+  const int shift = detail::scaling_exponent(pts, 4, 2, nullptr, 4);
+  return expression([shift](double x, double y) { return Expansion::difference(std::ldexp(x, shift), std::ldexp(y, shift)); })
+      .sign();
+}
+
 namespace {
 
 // 2 D (n . (a - p)) - n . N, where the circumcenter of p, q, r, s is p + N / (2 D) with

@@ -840,5 +840,29 @@ TEST_F(Cli, AlphaBadInputExits3WithoutOutput) {
   EXPECT_TRUE(outputs().empty());
 }
 
+TEST_F(Cli, ReconstructCurves) {
+  // A square's corners and edge midpoints, out of order: the crust is the octagon.
+  const std::string input = write("sq.xy", "0 0\n2 2\n1 0\n0 2\n2 0\n1 2\n0 1\n2 1\n");
+  for (const char* method : {"crust", "nn-crust"}) {
+    ASSERT_EQ(run(std::string("reconstruct ") + input + " --method " + method + " -o " + path("out/c.svg") +
+                  " --curves " + path("out/c.txt") + " --stats json"),
+              0)
+        << err_;
+    EXPECT_NE(out_.find("\"closed_curves\": 1"), std::string::npos) << out_;
+    EXPECT_NE(out_.find("\"edges\": 8"), std::string::npos) << out_;
+    EXPECT_EQ(slurp(path("out/c.txt")), "# 1 curves: \"closed\" or \"open\", then the point numbers in order\n"
+                                        "closed 0 2 4 7 1 5 3 6\n");
+  }
+  // 3D points are not curves; a NaN is an input error at its place; no output either way.
+  const std::string space = write("p.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
+  EXPECT_EQ(run("reconstruct " + space + " -o " + path("out/d.svg")), 2);
+  const std::string bad = write("bad.xy", "0 0\n1 nan\n");
+  EXPECT_EQ(run("reconstruct " + bad + " -o " + path("out/e.svg")), 3);
+  expect_one_error_line(bad + ":2:3:");
+  EXPECT_EQ(run("reconstruct " + input + " --method cocone -o " + path("out/f.svg")), 2);
+  EXPECT_FALSE(std::filesystem::exists(path("out/d.svg")));
+  EXPECT_FALSE(std::filesystem::exists(path("out/e.svg")));
+}
+
 }  // namespace
 }  // namespace tessera::test
