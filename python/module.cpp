@@ -667,6 +667,24 @@ py::tuple reconstruct_curve(const Points& points, const std::string& method) {
   return py::make_tuple(adopt(std::move(flat), {ssize(r.edges.size()), 2}), curves, closed);
 }
 
+// The cocone surface through (n, 3) points: (indices (k,) of the input points at the
+// surface's vertices, triangles (m, 3) over them).
+py::tuple reconstruct_surface(const Points& points) {
+  const auto [xyz, d] = points_2d_or_3d(points);
+  if (d != 3) throw py::value_error("reconstruct_surface: points must be (n, 3)");
+  int dimension = 0;
+  const SurfaceReconstruction s = naming("points", [&, xyz = xyz] {
+    py::gil_scoped_release release;
+    const Delaunay3 dt(xyz);
+    dimension = dt.dimension();
+    return tessera::cocone(dt);
+  });
+  if (dimension < 3) throw py::value_error("reconstruct: the points are coplanar or fewer than four: no surface in space");
+  std::vector<Index> copies(s.copies.begin(), s.copies.end()), triangles(s.triangles.begin(), s.triangles.end());
+  return py::make_tuple(adopt(std::move(copies), {ssize(s.copies.size())}),
+                        adopt(std::move(triangles), {ssize(s.triangles.size() / 3), 3}));
+}
+
 // The box the cells of (n, 2) or (n, 3) points are clipped to by default: (xmin, ymin,
 // xmax, ymax) or (xmin, ymin, zmin, xmax, ymax, zmax).
 py::array default_clip_box(const Points& points) {
@@ -775,6 +793,7 @@ PYBIND11_MODULE(_tessera, m) {
   m.def("proximity_graph", &tessera::python::proximity_graph, py::arg("points"), py::arg("kind"), py::arg("k"));
   m.def("largest_empty_circle", &tessera::python::largest_empty_circle, py::arg("points"));
   m.def("reconstruct_curve", &tessera::python::reconstruct_curve, py::arg("points"), py::arg("method"));
+  m.def("reconstruct_surface", &tessera::python::reconstruct_surface, py::arg("points"));
   m.def("default_clip_box", &tessera::python::default_clip_box, py::arg("points"));
   m.attr("__version__") = TESSERA_VERSION;
   m.attr("max_points") = tessera::Delaunay2::kMaxPoints;

@@ -92,9 +92,11 @@ tessera_library(tessera tessera
   shape/alpha_complex.cpp
   shape/alpha_shape.cpp
   shape/alpha_manifold.cpp
+  shape/solid_boundary.cpp
   shape/union_of_balls.cpp
   shape/alpha_persistence.cpp
   reconstruct/curve_crust.cpp
+  reconstruct/cocone.cpp
 )
 target_link_libraries(tessera PUBLIC tessera_kernel)
 # OpenMP (GCC's libgomp) runs the parallel rounds of the builds (delaunay2/3 parallel.cpp).
@@ -114,6 +116,7 @@ tessera_library(tessera_io io
   io/svg.cpp
   io/write_geojson.cpp
   io/write_graph.cpp
+  io/write_surface.cpp
   io/write_mesh.cpp
   io/write_raster.cpp
   io/write_tetmesh.cpp

@@ -84,6 +84,8 @@ tessera_test(test_alpha_manifold shape/test_alpha_manifold.cpp)
 tessera_test(test_union_of_balls shape/test_union_of_balls.cpp)
 target_compile_definitions(test_alpha_manifold PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 tessera_test(test_curve_crust reconstruct/test_curve_crust.cpp)
+tessera_test(test_cocone reconstruct/test_cocone.cpp)
+target_compile_definitions(test_cocone PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_compile_definitions(test_curve_crust PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 
 tessera_test(test_io io/test_io.cpp)

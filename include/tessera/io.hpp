@@ -214,7 +214,7 @@ enum class Content {
   raster,                     // write_raster
   values,                     // write_interpolated
   constrained_triangulation,  // write_cdt
-  surface,                    // write_alpha_shape in space (a triangle mesh)
+  surface,                    // write_alpha_shape in space, write_surface (a triangle mesh)
   values_list,                // write_alpha_spectrum, write_persistence (text)
 };
 // "triangulations", "tetrahedralizations", "Voronoi cells", ... (for messages).
@@ -287,6 +287,12 @@ void write_cells(const std::string& path, const CellsView& cells, const WriteOpt
 // vtu (a graph in space; the others show x and y). Throws OutputError, also for the other formats.
 void write_graph(const std::string& path, std::span<const double> xy, std::span<const std::uint32_t> edges,
                  const std::string& title, const WriteOptions& options = {});
+
+// Writes a triangle surface: xyz per vertex, three vertex indices per triangle, in a format
+// holding Content::surface (off, ply, ply_binary, obj, vtu); `description` goes into the
+// formats that carry comments. Throws OutputError.
+void write_surface(const std::string& path, std::span<const double> xyz, std::span<const std::uint32_t> triangles,
+                   const std::string& description, const WriteOptions& options = {});
 
 // Writes reconstructed curves (reconstruct.hpp) as text: a comment line, then one curve
 // per line, "closed" or "open" and its vertex numbers in order (from first_index). Throws

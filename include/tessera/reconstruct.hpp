@@ -1,5 +1,5 @@
 // Reconstruction of curves and surfaces from points sampled on them, by Voronoi filtering
-// (seed 004; Amenta, Bern and Eppstein; Dey and Kumar).
+// (seed 004; Amenta, Bern and Eppstein; Dey and Kumar; Amenta, Choi, Dey and Leekha).
 //
 // Curves in the plane. Both methods keep a subset of the Delaunay edges, decided exactly:
 //   crust     an edge pq is kept when some circle through p and q holds no sample and
@@ -30,6 +30,7 @@
 namespace tessera {
 
 class Delaunay2;
+class Delaunay3;
 
 enum class CurveMethod { crust, nn_crust };
 // "crust", "nn-crust".
@@ -58,5 +59,49 @@ CurveReconstruction reconstruct_curve(const Delaunay2& dt, CurveMethod method = 
 // and the cycles of degree-two vertices. `points`: x, y per vertex id (the cycles are
 // oriented by them).
 std::vector<Polyline> assemble_curves(std::span<const Edge> edges, std::span<const double> points);
+
+// ---- Surfaces in space (seed 004: Amenta, Choi, Dey and Leekha's cocone).
+//
+// The Voronoi cell of a sample p on a smooth surface is long and thin along the normal: its
+// farthest vertex, the pole p+, gives the normal's direction (the pole vector p+ - p; for a
+// sample on the convex hull, whose cell is unbounded, the mean of the outward normals of its
+// hull triangles). The cocone of p is the part of its cell within an angle theta of the plane
+// normal to the pole vector. The cocone triangles are the Delaunay triangles whose dual
+// Voronoi edge meets the cocones of all three vertices; on a dense sample they lie close to
+// the surface. Constructions (circumcentres, angles) are in double: they choose candidates;
+// what follows is combinatorial and exact, so the result is always a valid closed manifold.
+
+// Per sample (vertex id; merged duplicates and removed ids get NaN): the pole, the unit pole
+// vector (the normal up to sign), and the pole's distance (infinite on the convex hull).
+struct Poles {
+  std::vector<double> pole;    // 3 per id (NaN on the hull: at infinity)
+  std::vector<double> normal;  // 3 per id, unit
+  std::vector<double> radius;  // per id
+};
+Poles poles(const Delaunay3& dt);
+
+struct SurfaceOptions {
+  double cocone_angle = 0.39269908169872414;  // theta, radians (pi / 8, the papers' choice)
+};
+
+// The surface: vertex copies (pinched vertices split, as AlphaComplex::manifold_boundary
+// splits them), and triangles over them, each oriented counter-clockwise seen from outside.
+struct SurfaceReconstruction {
+  std::vector<std::uint32_t> triangles;  // 3 copy indices each
+  std::vector<std::uint32_t> copies;     // the vertex id of each copy
+  std::size_t candidates = 0;            // cocone triangles
+  std::size_t pruned = 0;                // of those, removed at sharp edges
+  std::size_t split_edges = 0, split_vertices = 0, non_manifold = 0;
+  std::size_t samples_on_surface = 0, samples = 0;
+};
+
+// Cocone: the cocone triangles, pruned at sharp edges (an edge of one triangle, or whose
+// triangles around it leave a gap wider than 3 pi / 2), then the outer boundary of what they
+// enclose: the tetrahedra reached from outside the convex hull without crossing a kept
+// triangle are outside, the others solid, and the surface is the solid's boundary, a closed
+// oriented 2-manifold. For closed surfaces: where the cocone triangles leave a hole, the
+// outside floods in and that part is lost (tight and bound cocone, which handle holes and
+// open scans, are not built yet). Needs dimension() == 3 (else the result is empty).
+SurfaceReconstruction cocone(const Delaunay3& dt, const SurfaceOptions& options = {});
 
 }  // namespace tessera

@@ -34,7 +34,7 @@ import numpy as np
 from . import _tessera
 
 __all__ = ["Delaunay", "Voronoi", "ConvexHull", "AlphaComplex", "proximity_graph", "largest_empty_circle",
-           "reconstruct", "Curves"]
+           "reconstruct", "Curves", "Surface"]
 __version__ = _tessera.__version__
 
 # The C++ triangulation class per dimension of the points; every class below dispatches
@@ -753,7 +753,17 @@ class Curves(typing.NamedTuple):
     closed: list
 
 
-def reconstruct(points, method="crust"):
+class Surface(typing.NamedTuple):
+    """A closed oriented surface through (n, 3) points: ``vertices`` (k, 3) float64,
+    ``triangles`` (m, 3) int32 over them (counter-clockwise seen from outside), and
+    ``indices`` (k,) int32, the input point at each vertex (a pinched point appears once per
+    sheet through it)."""
+    vertices: np.ndarray
+    triangles: np.ndarray
+    indices: np.ndarray
+
+
+def reconstruct(points, method=None):
     """The curves through a sample of (n, 2) points, by Voronoi filtering, exact.
 
     method: "crust" (Amenta, Bern and Eppstein: the Delaunay edges with a circle through
@@ -762,12 +772,21 @@ def reconstruct(points, method="crust"):
     On a dense enough sample of closed smooth curves (epsilon < 0.25, < 1/3 for nn-crust)
     the curves are exactly the polygons through the samples in their order. Returns
     :class:`Curves`. Merged duplicates share the index of their first occurrence.
-    Surface reconstruction of (n, 3) points is not built yet: NotImplementedError.
+
+    For (n, 3) points, method "cocone" (the default there; Amenta, Choi, Dey and Leekha):
+    the Delaunay triangles dual to Voronoi edges that meet the cocones of their vertices,
+    pruned at sharp edges, and the outer boundary of what they enclose: a closed oriented
+    2-manifold, returned as :class:`Surface`. Open scans and holes in the samples are not
+    handled yet (the outside floods in there).
     """
     points = _as_array(points, "points", 2)
-    if points.ndim == 2 and points.shape[1] == 3:
-        raise NotImplementedError("reconstruct: surfaces from (n, 3) points are not built yet; curves need (n, 2)")
-    edges, curves, closed = _tessera.reconstruct_curve(points, method)
+    if points.shape[1] == 3:
+        if method not in (None, "cocone"):
+            raise ValueError(f"method {method!r} reconstructs curves: give (n, 2) points (in space: 'cocone')")
+        indices, triangles = _tessera.reconstruct_surface(points)
+        indices = indices.astype(np.int32)
+        return Surface(points[indices], triangles.astype(np.int32), indices)
+    edges, curves, closed = _tessera.reconstruct_curve(points, method or "crust")
     return Curves(edges, [c.astype(np.int32) for c in curves], list(closed))
 
 

@@ -30,11 +30,35 @@ def test_open_arc_is_one_polyline():
     np.testing.assert_array_equal(result.curves[0], np.arange(41))
 
 
+def sphere(n):
+    i = np.arange(n)
+    z = 1 - (2 * i + 1) / n
+    r = np.sqrt(1 - z * z)
+    a = np.pi * (3 - np.sqrt(5)) * i
+    return np.column_stack([r * np.cos(a), r * np.sin(a), z])
+
+
+def test_sphere_surface_is_closed_and_outward():
+    points = sphere(1000)
+    s = tessera.reconstruct(points)
+    assert len(s.indices) == 1000 and len(s.triangles) == 2 * 1000 - 4   # Euler: genus 0
+    # Every directed edge once and its reverse once.
+    e = np.concatenate([s.triangles[:, [0, 1]], s.triangles[:, [1, 2]], s.triangles[:, [2, 0]]])
+    forward = {tuple(x) for x in e}
+    assert len(forward) == len(e) and all((b, a) in forward for a, b in forward)
+    v = s.vertices[s.triangles]
+    volume = np.einsum("ij,ij->i", v[:, 0], np.cross(v[:, 1], v[:, 2])).sum() / 6
+    assert 0.95 * 4 * np.pi / 3 < volume < 4 * np.pi / 3
+    np.testing.assert_array_equal(s.vertices, points[s.indices])
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="unknown curve method"):
         tessera.reconstruct(flower(10), method="cocone2d")
-    with pytest.raises(NotImplementedError):
-        tessera.reconstruct(np.zeros((5, 3)))
+    with pytest.raises(ValueError, match="reconstructs curves"):
+        tessera.reconstruct(sphere(50), method="crust")
+    with pytest.raises(ValueError, match="coplanar"):
+        tessera.reconstruct(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.0]]))
     bad = flower(10)
     bad[3, 1] = np.nan
     with pytest.raises(ValueError):

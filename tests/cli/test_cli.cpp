@@ -853,13 +853,29 @@ TEST_F(Cli, ReconstructCurves) {
     EXPECT_EQ(slurp(path("out/c.txt")), "# 1 curves: \"closed\" or \"open\", then the point numbers in order\n"
                                         "closed 0 2 4 7 1 5 3 6\n");
   }
-  // 3D points are not curves; a NaN is an input error at its place; no output either way.
-  const std::string space = write("p.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
-  EXPECT_EQ(run("reconstruct " + space + " -o " + path("out/d.svg")), 2);
+  // Points in space give a surface: a closed manifold through a sphere's samples.
+  std::string sphere;
+  for (int i = 0; i < 400; ++i) {
+    const double z = 1 - (2 * i + 1.0) / 400, r = std::sqrt(1 - z * z), a = 2.399963229728653 * i;
+    sphere += std::to_string(r * std::cos(a)) + " " + std::to_string(r * std::sin(a)) + " " + std::to_string(z) + "\n";
+  }
+  const std::string ball = write("sphere.xyz", sphere);
+  ASSERT_EQ(run("reconstruct " + ball + " -o " + path("out/s.off") + " --stats json"), 0) << err_;
+  EXPECT_NE(out_.find("\"method\": \"cocone\""), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"samples_on_surface\": 400"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("\"triangles\": 796"), std::string::npos) << out_;  // 2 V - 4, genus 0
+  EXPECT_EQ(slurp(path("out/s.off")).rfind("OFF", 0), 0u);
+  // Curves need the plane, surfaces space; coplanar points in space have no surface; a NaN
+  // is an input error at its place; no output in any of these.
+  EXPECT_EQ(run("reconstruct " + ball + " --method crust -o " + path("out/d.off")), 2);
+  EXPECT_EQ(run("reconstruct " + input + " --method cocone -o " + path("out/d.svg")), 2);
+  const std::string flat = write("flat.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0\n");
+  EXPECT_EQ(run("reconstruct " + flat + " -o " + path("out/d.off")), 2);
+  EXPECT_EQ(run("reconstruct " + ball + " -o " + path("out/d.svg")), 2);
+  EXPECT_FALSE(std::filesystem::exists(path("out/d.off")));
   const std::string bad = write("bad.xy", "0 0\n1 nan\n");
   EXPECT_EQ(run("reconstruct " + bad + " -o " + path("out/e.svg")), 3);
   expect_one_error_line(bad + ":2:3:");
-  EXPECT_EQ(run("reconstruct " + input + " --method cocone -o " + path("out/f.svg")), 2);
   EXPECT_FALSE(std::filesystem::exists(path("out/d.svg")));
   EXPECT_FALSE(std::filesystem::exists(path("out/e.svg")));
 }
