@@ -97,6 +97,7 @@ tessera_library(tessera tessera
   shape/alpha_persistence.cpp
   reconstruct/curve_crust.cpp
   reconstruct/cocone.cpp
+  mesh/surface_mesh.cpp
 )
 target_link_libraries(tessera PUBLIC tessera_kernel)
 # OpenMP (GCC's libgomp) runs the parallel rounds of the builds (delaunay2/3 parallel.cpp).

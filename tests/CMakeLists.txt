@@ -85,6 +85,8 @@ tessera_test(test_union_of_balls shape/test_union_of_balls.cpp)
 target_compile_definitions(test_alpha_manifold PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 tessera_test(test_curve_crust reconstruct/test_curve_crust.cpp)
 tessera_test(test_cocone reconstruct/test_cocone.cpp)
+tessera_test(test_surface_mesh mesh/test_surface_mesh.cpp)
+target_compile_definitions(test_surface_mesh PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_compile_definitions(test_cocone PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_compile_definitions(test_curve_crust PRIVATE TESSERA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 

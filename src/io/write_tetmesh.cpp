@@ -99,20 +99,12 @@ void write_tetrahedralization(const std::string& path, const Delaunay3& dt, cons
     case OutputFormat::ply_binary:
     case OutputFormat::obj: {
       // The hull surface over all the points (ids = input indices).
-      std::vector<double> xy(2 * n), z(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        xy[2 * i] = xyz[3 * i];
-        xy[2 * i + 1] = xyz[3 * i + 1];
-        z[i] = xyz[3 * i + 2];
-      }
-      io_detail::PolygonMesh mesh;
-      mesh.xy = xy;
-      mesh.z = z;
-      mesh.indices = faces;
-      mesh.offsets.resize(faces.size() / 3 + 1);
-      for (std::size_t f = 0; f < mesh.offsets.size(); ++f) mesh.offsets[f] = static_cast<std::uint32_t>(3 * f);
-      mesh.description = "tessera: convex hull of " + std::to_string(n) + " points, " + std::to_string(faces.size() / 3) + " triangles";
-      return io_detail::write_polygon_mesh(path, format, mesh);
+      WriteOptions surface;
+      surface.format = format;
+      return write_surface(path, xyz, faces,
+                           "tessera: convex hull of " + std::to_string(n) + " points, " +
+                               std::to_string(faces.size() / 3) + " triangles",
+                           surface);
     }
     default: break;  // output_format refused the others
   }

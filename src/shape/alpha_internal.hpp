@@ -1,4 +1,5 @@
-// What the alpha complex's files share: the flags, a simplex's points, the builder's entry.
+// What the alpha complex's files share: the flags, a simplex's points, the builder's entry
+// (and util/union_find.hpp).
 #pragma once
 
 #include <cstdint>
@@ -6,24 +7,11 @@
 #include <vector>
 
 #include "tessera/alpha.hpp"
+#include "util/union_find.hpp"
 
 namespace tessera::detail {
 
 inline constexpr std::uint8_t kAlphaAttached = 1, kAlphaHull = 2;
-
-// Union-find with path halving. unite() links the first root under the second; callers
-// that choose which root stays (persistence: the elder) write parent[] themselves.
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) {
-    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
-};
 
 // The vertices of a simplex: ids, scaled points and weights (0 unweighted).
 struct AlphaSimplex {

@@ -9,9 +9,9 @@
 #include <random>
 #include <sstream>
 
-#include "surface_check.hpp"
 #include "tessera/delaunay3.hpp"
 #include "tessera/reconstruct.hpp"
+#include "tessera/surface_mesh.hpp"
 
 namespace tessera::test {
 namespace {
@@ -41,22 +41,22 @@ std::vector<double> torus_points(int nu, int nv, double big, double small) {
   return xyz;
 }
 
-// The copies' coordinates, for the checker.
-std::vector<double> copy_points(const SurfaceReconstruction& s, const Delaunay3& dt) {
-  std::vector<double> out;
-  for (const std::uint32_t v : s.copies) out.insert(out.end(), &dt.points()[3 * std::size_t{v}], &dt.points()[3 * std::size_t{v}] + 3);
-  return out;
+// The surface as a mesh over its vertex copies, for the checks.
+SurfaceMesh mesh_of(const SurfaceReconstruction& s, const Delaunay3& dt) {
+  std::vector<double> xyz;
+  for (const std::uint32_t v : s.copies) xyz.insert(xyz.end(), &dt.points()[3 * std::size_t{v}], &dt.points()[3 * std::size_t{v}] + 3);
+  return SurfaceMesh(std::move(xyz), s.triangles);
 }
 
 void expect_closed(const std::vector<double>& xyz, int genus, double min_used, const std::string& what) {
   const Delaunay3 dt(xyz);
   const SurfaceReconstruction s = cocone(dt);
-  const std::vector<double> points = copy_points(s, dt);
-  const SurfaceFacts facts = surface_facts(s.triangles, points);
-  EXPECT_TRUE(facts.closed_manifold) << what;
+  const SurfaceMesh mesh = mesh_of(s, dt);
+  const SurfaceTopology facts = mesh.topology();
+  EXPECT_TRUE(facts.watertight()) << what;
   EXPECT_EQ(facts.components, 1u) << what;
   EXPECT_EQ(facts.genus, std::vector<int>{genus}) << what;
-  EXPECT_GT(facts.volume, 0.0) << what << ": oriented outward";
+  EXPECT_GT(mesh.signed_volume(), 0.0) << what << ": oriented outward";
   EXPECT_EQ(s.non_manifold, 0u) << what;
   EXPECT_GE(static_cast<double>(s.samples_on_surface), min_used * static_cast<double>(s.samples)) << what;
 }
@@ -94,8 +94,8 @@ TEST(Cocone, PolesPointAlongTheSphereNormals) {
 TEST(Cocone, DegenerateInputGivesAnEmptySurface) {
   EXPECT_TRUE(cocone(Delaunay3(std::vector<double>{})).triangles.empty());
   EXPECT_TRUE(cocone(Delaunay3(std::vector<double>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0})).triangles.empty());  // coplanar
-  // A grid: cospherical everywhere, no surface to find; whatever is returned is a valid
-  // closed manifold (or nothing).
+  // A grid: cospherical everywhere, no surface to find; whatever is returned is watertight
+  // (or nothing).
   std::vector<double> grid;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
@@ -103,7 +103,7 @@ TEST(Cocone, DegenerateInputGivesAnEmptySurface) {
   const Delaunay3 dt(grid);
   const SurfaceReconstruction s = cocone(dt);
   if (!s.triangles.empty()) {
-    EXPECT_TRUE(surface_facts(s.triangles, copy_points(s, dt)).closed_manifold);
+    EXPECT_TRUE(mesh_of(s, dt).topology().watertight());
   }
 }
 
@@ -138,10 +138,11 @@ TEST(Cocone, ReferenceMeshVerticesGiveTheirGenus) {
     if (xyz.empty()) GTEST_SKIP() << "no ../shared/data";
     const Delaunay3 dt(xyz);
     const SurfaceReconstruction s = cocone(dt);
-    const SurfaceFacts facts = surface_facts(s.triangles, copy_points(s, dt));
-    EXPECT_TRUE(facts.closed_manifold) << c.name;
+    const SurfaceMesh mesh = mesh_of(s, dt);
+    const SurfaceTopology facts = mesh.topology();
+    EXPECT_TRUE(facts.watertight()) << c.name;
     EXPECT_EQ(s.non_manifold, 0u) << c.name;
-    EXPECT_GT(facts.volume, 0.0) << c.name;
+    EXPECT_GT(mesh.signed_volume(), 0.0) << c.name;
     if (c.dense) {
       EXPECT_EQ(facts.components, 1u) << c.name;
       EXPECT_EQ(facts.genus, std::vector<int>{c.genus}) << c.name;
