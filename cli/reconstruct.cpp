@@ -138,7 +138,7 @@ Command add_reconstruct(CLI::App& parent) {
                                         "The curves through a sample of points in the plane (crust, nn-crust), or the "
                                         "surface through a sample in space (cocone)");
   add_input_options(*app, options->input);
-  add_output_options(*app, options->output, "the kept edges");
+  add_output_options(*app, options->output, "the kept edges (curves) or the surface");
   add_stats_option(*app, options->stats);
   app->add_option("--method", options->method,
                   "Curves (x y input): crust (the default; Amenta, Bern and Eppstein), nn-crust (Dey and Kumar). "
@@ -147,12 +147,14 @@ Command add_reconstruct(CLI::App& parent) {
   app->add_option("--curves", options->curves,
                   "Write the curves, one per line: \"closed\" or \"open\", then its point numbers in order");
   add_threads_option(*app, options->threads);
-  app->footer(std::string("Every decision is exact. On a dense enough sample of closed smooth curves (epsilon < 0.25 "
+  app->footer(std::string("Curves: every decision is exact. On a dense enough sample of closed smooth curves (epsilon < 0.25 "
                           "for the crust, < 1/3 for the nn-crust) the curves are exactly the polygons through the "
                           "samples in their order; the statistics count the vertices where that fails (ends, "
                           "branches).\nOutputs by extension: .txt (\"a b\" per edge, 0-based), .edge (Triangle's, "
                           "numbered as the input .node), .obj, .vtu, .geojson (LineStrings), .svg (a picture). A surface: .off, "
-                          ".ply, .obj, .vtu; a closed oriented 2-manifold, pinched edges and vertices split.\n"
+                          ".ply, .obj, .vtu; always a closed oriented 2-manifold (pinched edges and vertices split), whose "
+                          "candidates are chosen with circumcentres and angles in double; where the sample leaves "
+                          "holes among them, that part of the surface is lost (tight cocone is not built yet).\n"
                           "Without -o or --curves, prints the statistics.\n\n") +
               kExitCodeHelp);
   return {app, [options] { return run_reconstruct(*options); }};
