@@ -95,8 +95,9 @@ struct SurfaceReconstruction {
   std::size_t samples_on_surface = 0, samples = 0;
 };
 
-// Cocone: the cocone triangles, pruned at sharp edges (an edge of one triangle, or whose
-// triangles around it leave a gap wider than 3 pi / 2), then the outer boundary of what they
+// Cocone: the cocone triangles, pruned at sharp edges (whose triangles around them leave a
+// gap wider than 3 pi / 2; a free edge stays, since pruning it would unravel a hole's rim),
+// then the outer boundary of what they
 // enclose: the tetrahedra reached from outside the convex hull without crossing a kept
 // triangle are outside, the others solid, and the surface is the solid's boundary, a closed
 // oriented 2-manifold. For closed surfaces: where the cocone triangles leave a hole, the

@@ -156,8 +156,8 @@ SurfaceReconstruction cocone(const Delaunay3& dt, const SurfaceOptions& options)
     out.candidates += all;
   }
 
-  // Pruning: an edge is sharp when one kept triangle has it, or the kept triangles around
-  // it leave a gap wider than 3 pi / 2; triangles at sharp edges go, until none is left.
+  // Pruning: an edge is sharp when the kept triangles around it leave a gap wider than
+  // 3 pi / 2; triangles at sharp edges go, until none is left.
   struct EdgeRef {
     std::uint64_t key;
     std::uint32_t facet;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "../proximity/delaunay_graph.hpp"
 #include "../proximity/edges.hpp"
 #include "tessera/delaunay2.hpp"
 #include "tessera/predicates.hpp"
@@ -43,24 +44,7 @@ std::vector<std::uint64_t> crust_edges(const Delaunay2& dt) {
 std::vector<std::uint64_t> nn_crust_edges(const Delaunay2& dt) {
   const auto xy = dt.points();
   auto point = [&](std::uint32_t v) { return &xy[2 * std::size_t{v}]; };
-  const std::size_t n = dt.input_size();
-  std::vector<std::uint32_t> start(n + 1, 0), adjacent;
-  std::vector<std::uint64_t> all;
-  detail::for_each_delaunay_edge(dt, [&](std::uint32_t a, std::uint32_t b, std::uint32_t, std::uint32_t) {
-    all.push_back(detail::edge_key(a, b));
-    ++start[a + 1];
-    ++start[b + 1];
-  });
-  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  adjacent.resize(start[n]);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (const std::uint64_t key : all) {
-      const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key);
-      adjacent[fill[a]++] = b;
-      adjacent[fill[b]++] = a;
-    }
-  }
+  const detail::DelaunayGraph graph = detail::delaunay_graph(dt);
   // Whether a is nearer to p than b (exact; equidistant: the smaller id).
   auto nearer = [&](std::uint32_t p, std::uint32_t a, std::uint32_t b) {
     const int c = compare_distance2d(point(p), point(a), point(b));
@@ -68,17 +52,16 @@ std::vector<std::uint64_t> nn_crust_edges(const Delaunay2& dt) {
   };
   std::vector<std::uint64_t> kept;
   kept.reserve(2 * dt.vertex_count());
-  for (std::uint32_t p = 0; p < n; ++p) {
-    if (start[p] == start[p + 1]) continue;
-    std::uint32_t q = kNone;
-    for (std::uint32_t k = start[p]; k < start[p + 1]; ++k)
-      if (q == kNone || nearer(p, adjacent[k], q)) q = adjacent[k];
+  for (std::uint32_t p = 0; p < dt.input_size(); ++p) {
+    const auto around = graph.neighbors_of(p);
+    if (around.empty()) continue;
+    std::uint32_t q = around[0];
+    for (const std::uint32_t r : around)
+      if (nearer(p, r, q)) q = r;
     kept.push_back(detail::edge_key(p, q));
     std::uint32_t half = kNone;
-    for (std::uint32_t k = start[p]; k < start[p + 1]; ++k) {
-      const std::uint32_t r = adjacent[k];
+    for (const std::uint32_t r : around)
       if (r != q && dot_sign2d(point(q), point(r), point(p)) <= 0 && (half == kNone || nearer(p, r, half))) half = r;
-    }
     if (half != kNone) kept.push_back(detail::edge_key(p, half));
   }
   return kept;
@@ -89,13 +72,14 @@ std::vector<std::uint64_t> nn_crust_edges(const Delaunay2& dt) {
 std::vector<Polyline> assemble_curves(std::span<const Edge> edges, std::span<const double> points) {
   std::uint32_t bound = 0;
   for (const Edge& e : edges) bound = std::max({bound, e.a + 1, e.b + 1});
+  // Per vertex its slots start[v] .. start[v + 1]: the other end of an edge at slot k, and
+  // which edge it is.
   std::vector<std::uint32_t> start(std::size_t{bound} + 1, 0), other(2 * edges.size());
   for (const Edge& e : edges) {
     ++start[e.a + 1];
     ++start[e.b + 1];
   }
   for (std::uint32_t v = 0; v < bound; ++v) start[v + 1] += start[v];
-  // other[k]: the edge index of slot k, then (walk) which slots are used.
   std::vector<std::uint32_t> slot_edge(2 * edges.size());
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
